@@ -21,3 +21,5 @@
 #![warn(missing_docs)]
 
 pub mod model;
+pub mod dynamics;
+pub mod analysis;
