@@ -23,3 +23,9 @@
 pub mod model;
 pub mod dynamics;
 pub mod analysis;
+pub mod damping;
+pub mod fe;
+pub mod modal;
+pub mod rigid;
+pub mod scene;
+pub mod vehicle;

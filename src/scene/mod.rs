@@ -1,0 +1,262 @@
+//! Scenes: TOML files that name a template and give its numbers.
+//!
+//! Reading goes in three steps, each in its own file: `load` parses the TOML
+//! and applies `--set` overrides (`overrides`), `raw`/`raw_frame` mirror the
+//! keys with serde (unknown keys rejected), and `validate`/`validate_frame`
+//! check every value and produce the SI scene below, which cannot hold a
+//! missing key or an angle in degrees. `build` turns a scene into models.
+//! Every key is documented in `scenes/README.md`.
+
+pub mod build;
+pub mod error;
+pub mod load;
+pub mod overrides;
+pub mod raw;
+pub mod raw_frame;
+pub mod validate;
+pub mod validate_frame;
+
+pub use error::SceneError;
+pub use load::{load, load_embedded_thesis, THESIS_SCENE};
+
+use crate::fe::element::Section;
+use crate::fe::frame::Frame;
+use crate::fe::wishbone::{Hardpoints, LinkForces};
+use crate::model::Rayleigh;
+use crate::rigid::QuarterCar;
+use crate::vehicle::joint_forces::JointGeometry;
+use crate::vehicle::Vehicle;
+use std::collections::BTreeMap;
+
+/// A validated scene.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    /// The file it came from, for messages.
+    pub file: String,
+    /// Its title.
+    pub title: String,
+    /// The template and its data.
+    pub kind: SceneKind,
+}
+
+/// The two templates.
+#[derive(Debug, Clone)]
+pub enum SceneKind {
+    /// `double_wishbone`: the thesis quarter car.
+    DoubleWishbone(Box<WishboneScene>),
+    /// `frame`: a general plane frame.
+    Frame(Box<FrameScene>),
+}
+
+/// How damping is given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DampingSpec {
+    /// Damping ratio ξ of the first two modes (eq 3.39).
+    pub ratio: f64,
+    /// Explicit Rayleigh coefficients; when given they are used, and the
+    /// coefficients from `ratio` are reported beside them.
+    pub explicit: Option<Rayleigh>,
+}
+
+/// Where the link axial forces come from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LinkLoadSource {
+    /// Given in the scene, N, tension positive.
+    Explicit(LinkForces),
+    /// From the vehicle load analysis at this speed, km/h.
+    Vehicle {
+        /// Vehicle speed, km/h.
+        speed_kmh: f64,
+    },
+}
+
+/// The road under the tire.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RoadSpec {
+    /// `y = Y sin(2πx/L_r)` (eq 3.34).
+    Sine {
+        /// L_r, m.
+        wavelength_m: f64,
+        /// Y, m.
+        amplitude_m: f64,
+    },
+    /// A raised-cosine bump.
+    Bump {
+        /// Length along the road, m.
+        length_m: f64,
+        /// Height, m.
+        height_m: f64,
+        /// Where it starts, m.
+        start_m: f64,
+    },
+    /// A kerb.
+    Step {
+        /// Height, m.
+        height_m: f64,
+        /// Where it is, m.
+        start_m: f64,
+    },
+    /// ISO 8608 random road.
+    Iso8608 {
+        /// Class index, A = 0 … H = 7.
+        class: usize,
+        /// Generator seed.
+        seed: u64,
+        /// Road length generated, m.
+        length_m: f64,
+    },
+}
+
+/// Integrator choice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IntegratorChoice {
+    /// Exact discretisation of the LTI system.
+    Exact,
+    /// Adaptive Dormand–Prince 5(4) (ode45).
+    Rk45,
+    /// Newmark average acceleration.
+    Newmark,
+}
+
+impl IntegratorChoice {
+    /// Parses `exact`, `rk45`, `newmark`.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "exact" => Some(Self::Exact),
+            "rk45" => Some(Self::Rk45),
+            "newmark" => Some(Self::Newmark),
+            _ => None,
+        }
+    }
+
+    /// The name used on the command line and in JSON.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Exact => "exact",
+            Self::Rk45 => "rk45",
+            Self::Newmark => "newmark",
+        }
+    }
+}
+
+/// Time-response settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimulationSettings {
+    /// Simulated time, s.
+    pub duration_s: f64,
+    /// Output samples per second, Hz.
+    pub output_hz: f64,
+    /// Integrator.
+    pub integrator: IntegratorChoice,
+    /// Relative tolerance of the adaptive integrator.
+    pub relative_tolerance: f64,
+    /// Absolute tolerance of the adaptive integrator.
+    pub absolute_tolerance: f64,
+    /// Step budget of the adaptive integrator.
+    pub max_steps: usize,
+}
+
+/// Viewer settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ViewSettings {
+    /// Displacement magnification of drawn deformations.
+    pub magnification: f64,
+    /// Cycles each mode animates.
+    pub mode_cycles: f64,
+    /// Period of one mode animation cycle on its timeline, s.
+    pub mode_period_s: f64,
+    /// Fore–aft offset between models drawn side by side, m.
+    pub model_spacing_m: f64,
+}
+
+/// Geometry used only for drawing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DrawingGeometry {
+    /// Wheel centre (lateral, vertical), m.
+    pub wheel_center_m: [f64; 2],
+    /// Tire radius, m.
+    pub wheel_radius_m: f64,
+    /// Tire width, m.
+    pub tire_width_m: f64,
+    /// Fore–aft distance between an A-arm's two inner pivots, m.
+    pub arm_spread_m: f64,
+    /// Upper spring seat on the body (lateral, vertical), m.
+    pub spring_top_m: [f64; 2],
+}
+
+/// The coil data of eq 3.12.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CoilSpring {
+    /// Wire diameter d, m.
+    pub wire_diameter_m: f64,
+    /// Shear modulus G_s, Pa.
+    pub shear_modulus_pa: f64,
+    /// Active coils n.
+    pub active_coils: f64,
+    /// Coil radius R_s, m.
+    pub coil_radius_m: f64,
+}
+
+impl CoilSpring {
+    /// Eq 3.12: k = G_s d⁴ / (64 n R_s³), N/m.
+    pub fn rate_n_per_m(&self) -> f64 {
+        self.shear_modulus_pa * self.wire_diameter_m.powi(4) / (64.0 * self.active_coils * self.coil_radius_m.powi(3))
+    }
+}
+
+/// The `double_wishbone` template, validated.
+#[derive(Debug, Clone)]
+pub struct WishboneScene {
+    /// Table 4.1 data.
+    pub vehicle: Vehicle,
+    /// Speeds analysed, km/h.
+    pub speeds_kmh: Vec<f64>,
+    /// Figure 2.10(b) link parameters.
+    pub joints: JointGeometry,
+    /// Table 4.4 data.
+    pub quarter_car: QuarterCar,
+    /// Eq 3.12 coil data, if given.
+    pub coil: Option<CoilSpring>,
+    /// Table 4.5 link section.
+    pub section: Section,
+    /// Elements per arm.
+    pub elements_per_arm: usize,
+    /// Arm hardpoints.
+    pub hardpoints: Hardpoints,
+    /// Drawing-only geometry.
+    pub drawing: DrawingGeometry,
+    /// Damping.
+    pub damping: DampingSpec,
+    /// Link axial forces for `fe_loaded`.
+    pub link_loads: LinkLoadSource,
+    /// Road.
+    pub road: RoadSpec,
+    /// Time response.
+    pub simulation: SimulationSettings,
+    /// Viewer.
+    pub view: ViewSettings,
+    /// Published values to show beside computed ones.
+    pub reference: Reference,
+}
+
+/// Published values a scene shows beside computed ones.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Reference {
+    /// Where they come from.
+    pub source: Option<String>,
+    /// Model name → natural frequencies, rad/s.
+    pub natural_frequencies_rad_s: BTreeMap<String, Vec<f64>>,
+}
+
+/// The `frame` template, validated.
+#[derive(Debug, Clone)]
+pub struct FrameScene {
+    /// Model name.
+    pub model_name: String,
+    /// The frame.
+    pub frame: Frame,
+    /// Damping, if any.
+    pub damping: Option<DampingSpec>,
+    /// Viewer.
+    pub view: ViewSettings,
+}

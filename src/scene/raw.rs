@@ -1,0 +1,246 @@
+//! The scene file as written: serde structs that mirror the TOML keys and
+//! reject unknown ones. Nothing here is checked beyond its type; `validate`
+//! turns it into the SI scene. Keys carry their unit in the name.
+#![allow(missing_docs)] // every key is documented in scenes/README.md
+
+use serde::Deserialize;
+
+/// `template = "double_wishbone"`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawWishbone {
+    pub title: Option<String>,
+    pub vehicle: RawVehicle,
+    pub joint_geometry: RawJointGeometry,
+    pub quarter_car: RawQuarterCar,
+    pub coil_spring: Option<RawCoilSpring>,
+    pub links: RawLinks,
+    pub hardpoints: RawHardpoints,
+    pub damping: RawDamping,
+    pub link_loads: RawLinkLoads,
+    pub road: RawRoad,
+    #[serde(default)]
+    pub simulation: RawSimulation,
+    #[serde(default)]
+    pub view: RawView,
+    #[serde(default)]
+    pub reference: RawReference,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawVehicle {
+    pub mass_kg: f64,
+    #[serde(default = "gravity")]
+    pub gravity_m_s2: f64,
+    pub width_m: f64,
+    pub track_m: f64,
+    pub height_m: f64,
+    pub cg_height_m: f64,
+    pub wheelbase_m: f64,
+    pub cg_to_front_axle_m: f64,
+    pub cg_to_rear_axle_m: f64,
+    pub tire_road_friction: f64,
+    pub curve_radius_m: f64,
+    pub downhill_grade_deg: f64,
+    #[serde(default)]
+    pub bank_angle_deg: f64,
+    pub rolling_resistance: f64,
+    pub drag_coefficient: f64,
+    pub air_density_kg_m3: f64,
+    #[serde(default = "frontal_area_fraction")]
+    pub frontal_area_fraction: f64,
+    pub braking_deceleration_m_s2: f64,
+    pub speeds_kmh: Vec<f64>,
+}
+
+fn gravity() -> f64 {
+    9.81
+}
+
+fn frontal_area_fraction() -> f64 {
+    0.80
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawJointGeometry {
+    pub a_m: f64,
+    pub b_m: f64,
+    pub c_m: f64,
+    pub d_m: f64,
+    pub upper_link_angle_deg: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawQuarterCar {
+    pub body_mass_kg: f64,
+    pub wheel_mass_kg: f64,
+    pub spring_rate_n_per_m: f64,
+    pub tire_rate_n_per_m: f64,
+    #[serde(default = "half")]
+    pub spring_seat_fraction: f64,
+}
+
+fn half() -> f64 {
+    0.5
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawCoilSpring {
+    pub wire_diameter_m: f64,
+    pub shear_modulus_pa: f64,
+    pub active_coils: f64,
+    pub coil_radius_m: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSection {
+    pub youngs_modulus_pa: f64,
+    pub area_m2: f64,
+    pub second_moment_m4: f64,
+    pub density_kg_m3: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawLinks {
+    pub section: RawSection,
+    #[serde(default = "two")]
+    pub elements_per_arm: i64,
+}
+
+fn two() -> i64 {
+    2
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawHardpoints {
+    pub upper_inner_m: [f64; 2],
+    pub upper_outer_m: [f64; 2],
+    pub lower_inner_m: [f64; 2],
+    pub lower_outer_m: [f64; 2],
+    pub wheel_center_m: [f64; 2],
+    pub wheel_radius_m: f64,
+    pub tire_width_m: f64,
+    pub arm_spread_m: f64,
+    pub spring_top_m: [f64; 2],
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDamping {
+    pub ratio: f64,
+    pub a1_per_s: Option<f64>,
+    pub a2_s: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(tag = "source", rename_all = "snake_case", deny_unknown_fields)]
+pub enum RawLinkLoads {
+    Explicit { upper_n: f64, lower_n: f64 },
+    Vehicle { speed_kmh: f64 },
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(tag = "profile", rename_all = "snake_case", deny_unknown_fields)]
+pub enum RawRoad {
+    Sine { wavelength_m: f64, amplitude_m: f64 },
+    Bump { length_m: f64, height_m: f64, start_m: f64 },
+    Step { height_m: f64, start_m: f64 },
+    Iso8608 { class: String, seed: u64, length_m: f64 },
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSimulation {
+    #[serde(default = "duration")]
+    pub duration_s: f64,
+    #[serde(default = "output_hz")]
+    pub output_hz: f64,
+    #[serde(default = "integrator")]
+    pub integrator: String,
+    #[serde(default = "rtol")]
+    pub relative_tolerance: f64,
+    #[serde(default = "atol")]
+    pub absolute_tolerance: f64,
+    #[serde(default = "max_steps")]
+    pub max_steps: i64,
+}
+
+impl Default for RawSimulation {
+    fn default() -> Self {
+        RawSimulation {
+            duration_s: duration(),
+            output_hz: output_hz(),
+            integrator: integrator(),
+            relative_tolerance: rtol(),
+            absolute_tolerance: atol(),
+            max_steps: max_steps(),
+        }
+    }
+}
+
+fn duration() -> f64 {
+    5.0
+}
+fn output_hz() -> f64 {
+    200.0
+}
+fn integrator() -> String {
+    "exact".into()
+}
+fn rtol() -> f64 {
+    1e-8
+}
+fn atol() -> f64 {
+    1e-12
+}
+fn max_steps() -> i64 {
+    5_000_000
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawView {
+    #[serde(default = "magnification")]
+    pub magnification: f64,
+    #[serde(default = "mode_cycles")]
+    pub mode_cycles: f64,
+    #[serde(default = "mode_period_s")]
+    pub mode_period_s: f64,
+    #[serde(default = "model_spacing_m")]
+    pub model_spacing_m: f64,
+}
+
+impl Default for RawView {
+    fn default() -> Self {
+        RawView { magnification: magnification(), mode_cycles: mode_cycles(), mode_period_s: mode_period_s(), model_spacing_m: model_spacing_m() }
+    }
+}
+
+fn magnification() -> f64 {
+    20.0
+}
+fn mode_cycles() -> f64 {
+    3.0
+}
+fn mode_period_s() -> f64 {
+    1.0
+}
+fn model_spacing_m() -> f64 {
+    1.6
+}
+
+/// Published values shown beside the computed ones (display only).
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct RawReference {
+    pub source: Option<String>,
+    #[serde(default)]
+    pub natural_frequencies_rad_s: std::collections::BTreeMap<String, Vec<f64>>,
+}

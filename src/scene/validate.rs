@@ -1,0 +1,238 @@
+//! Validation of the `double_wishbone` template: every value checked against
+//! its physical constraint, converted to SI, and gathered into
+//! [`WishboneScene`]. The first violated constraint is reported.
+
+use super::error::{Checker, SceneError};
+use super::raw::{self, RawWishbone};
+use super::*;
+
+/// Validates a parsed `double_wishbone` scene from `file`.
+pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
+    let c = Checker { file: file.into() };
+    let vehicle = vehicle(&c, &raw.vehicle)?;
+    let speeds_kmh = speeds(&c, "vehicle.speeds_kmh", &raw.vehicle.speeds_kmh)?;
+    let j = &raw.joint_geometry;
+    let joints = JointGeometry {
+        a_m: c.finite("joint_geometry.a_m", j.a_m)?,
+        b_m: c.finite("joint_geometry.b_m", j.b_m)?,
+        c_m: c.positive("joint_geometry.c_m", j.c_m)?,
+        d_m: c.finite("joint_geometry.d_m", j.d_m)?,
+        upper_link_angle_rad: c.angle_deg("joint_geometry.upper_link_angle_deg", j.upper_link_angle_deg, 80.0)?,
+    };
+    let q = &raw.quarter_car;
+    let quarter_car = QuarterCar {
+        body_mass_kg: c.positive("quarter_car.body_mass_kg", q.body_mass_kg)?,
+        wheel_mass_kg: c.positive("quarter_car.wheel_mass_kg", q.wheel_mass_kg)?,
+        spring_rate_n_per_m: c.positive("quarter_car.spring_rate_n_per_m", q.spring_rate_n_per_m)?,
+        tire_rate_n_per_m: c.positive("quarter_car.tire_rate_n_per_m", q.tire_rate_n_per_m)?,
+        spring_seat_fraction: c.within("quarter_car.spring_seat_fraction", q.spring_seat_fraction, 0.05, 0.95)?,
+    };
+    let coil = raw.coil_spring.as_ref().map(|s| coil(&c, s)).transpose()?;
+    let section = section(&c, "links.section", &raw.links.section)?;
+    let elements_per_arm = c.count("links.elements_per_arm", raw.links.elements_per_arm, 1, 64)?;
+    let (hardpoints, drawing) = hardpoints(&c, &raw.hardpoints)?;
+    let damping = damping(&c, "damping", &raw.damping)?;
+    let link_loads = match raw.link_loads {
+        raw::RawLinkLoads::Explicit { upper_n, lower_n } => LinkLoadSource::Explicit(LinkForces {
+            upper_n: c.finite("link_loads.upper_n", upper_n)?,
+            lower_n: c.finite("link_loads.lower_n", lower_n)?,
+        }),
+        raw::RawLinkLoads::Vehicle { speed_kmh } => {
+            LinkLoadSource::Vehicle { speed_kmh: c.within("link_loads.speed_kmh", speed_kmh, 0.0, 400.0)? }
+        }
+    };
+    let road = road(&c, &raw.road)?;
+    let simulation = simulation(&c, &raw.simulation)?;
+    let view = view(&c, &raw.view)?;
+    for (model, values) in &raw.reference.natural_frequencies_rad_s {
+        for (i, w) in values.iter().enumerate() {
+            c.positive(&format!("reference.natural_frequencies_rad_s.{model}[{i}]"), *w)?;
+        }
+    }
+    let reference = Reference { source: raw.reference.source, natural_frequencies_rad_s: raw.reference.natural_frequencies_rad_s };
+    let scene = WishboneScene {
+        vehicle,
+        speeds_kmh,
+        joints,
+        quarter_car,
+        coil,
+        section,
+        elements_per_arm,
+        hardpoints,
+        drawing,
+        damping,
+        link_loads,
+        road,
+        simulation,
+        view,
+        reference,
+    };
+    Ok(Scene { file: file.into(), title: raw.title.unwrap_or_else(|| "double wishbone".into()), kind: SceneKind::DoubleWishbone(Box::new(scene)) })
+}
+
+fn vehicle(c: &Checker, v: &raw::RawVehicle) -> Result<Vehicle, SceneError> {
+    let k = |name: &str| format!("vehicle.{name}");
+    let out = Vehicle {
+        mass_kg: c.positive(&k("mass_kg"), v.mass_kg)?,
+        gravity_m_s2: c.positive(&k("gravity_m_s2"), v.gravity_m_s2)?,
+        width_m: c.positive(&k("width_m"), v.width_m)?,
+        track_m: c.positive(&k("track_m"), v.track_m)?,
+        height_m: c.positive(&k("height_m"), v.height_m)?,
+        cg_height_m: c.positive(&k("cg_height_m"), v.cg_height_m)?,
+        wheelbase_m: c.positive(&k("wheelbase_m"), v.wheelbase_m)?,
+        cg_to_front_axle_m: c.positive(&k("cg_to_front_axle_m"), v.cg_to_front_axle_m)?,
+        cg_to_rear_axle_m: c.positive(&k("cg_to_rear_axle_m"), v.cg_to_rear_axle_m)?,
+        friction: c.within(&k("tire_road_friction"), v.tire_road_friction, 0.0, 2.0)?,
+        curve_radius_m: c.positive(&k("curve_radius_m"), v.curve_radius_m)?,
+        grade_rad: c.angle_deg(&k("downhill_grade_deg"), v.downhill_grade_deg, 45.0)?,
+        bank_rad: c.angle_deg(&k("bank_angle_deg"), v.bank_angle_deg, 45.0)?,
+        rolling_resistance: c.within(&k("rolling_resistance"), v.rolling_resistance, 0.0, 1.0)?,
+        drag_coefficient: c.within(&k("drag_coefficient"), v.drag_coefficient, 0.0, 3.0)?,
+        air_density_kg_m3: c.non_negative(&k("air_density_kg_m3"), v.air_density_kg_m3)?,
+        frontal_area_fraction: c.within(&k("frontal_area_fraction"), v.frontal_area_fraction, 0.0, 1.0)?,
+        braking_deceleration_m_s2: c.non_negative(&k("braking_deceleration_m_s2"), v.braking_deceleration_m_s2)?,
+    };
+    let sum = out.cg_to_front_axle_m + out.cg_to_rear_axle_m;
+    if (sum - out.wheelbase_m).abs() > 1e-6 * out.wheelbase_m {
+        return Err(c.error(
+            &k("wheelbase_m"),
+            format!("must equal cg_to_front_axle_m + cg_to_rear_axle_m = {sum} m, got {} m", out.wheelbase_m),
+        ));
+    }
+    Ok(out)
+}
+
+/// Speeds in km/h: at least one, each in (0, 400].
+pub fn speeds(c: &Checker, key: &str, values: &[f64]) -> Result<Vec<f64>, SceneError> {
+    if values.is_empty() {
+        return Err(c.error(key, "must list at least one speed"));
+    }
+    values.iter().enumerate().map(|(i, &v)| c.within(&format!("{key}[{i}]"), v, 0.0, 400.0)).collect()
+}
+
+fn coil(c: &Checker, s: &raw::RawCoilSpring) -> Result<CoilSpring, SceneError> {
+    Ok(CoilSpring {
+        wire_diameter_m: c.positive("coil_spring.wire_diameter_m", s.wire_diameter_m)?,
+        shear_modulus_pa: c.positive("coil_spring.shear_modulus_pa", s.shear_modulus_pa)?,
+        active_coils: c.positive("coil_spring.active_coils", s.active_coils)?,
+        coil_radius_m: c.positive("coil_spring.coil_radius_m", s.coil_radius_m)?,
+    })
+}
+
+/// A member section; all four values > 0, density ≥ 0.
+pub fn section(c: &Checker, key: &str, s: &raw::RawSection) -> Result<Section, SceneError> {
+    Ok(Section {
+        youngs_modulus_pa: c.positive(&format!("{key}.youngs_modulus_pa"), s.youngs_modulus_pa)?,
+        area_m2: c.positive(&format!("{key}.area_m2"), s.area_m2)?,
+        second_moment_m4: c.positive(&format!("{key}.second_moment_m4"), s.second_moment_m4)?,
+        density_kg_m3: c.non_negative(&format!("{key}.density_kg_m3"), s.density_kg_m3)?,
+    })
+}
+
+fn hardpoints(c: &Checker, h: &raw::RawHardpoints) -> Result<(Hardpoints, DrawingGeometry), SceneError> {
+    let p = |name: &str, v| c.point(&format!("hardpoints.{name}"), v);
+    let hp = Hardpoints {
+        upper_inner_m: p("upper_inner_m", h.upper_inner_m)?,
+        upper_outer_m: p("upper_outer_m", h.upper_outer_m)?,
+        lower_inner_m: p("lower_inner_m", h.lower_inner_m)?,
+        lower_outer_m: p("lower_outer_m", h.lower_outer_m)?,
+    };
+    for (name, a, b) in [("upper_outer_m", hp.upper_inner_m, hp.upper_outer_m), ("lower_outer_m", hp.lower_inner_m, hp.lower_outer_m)] {
+        let length = (b[0] - a[0]).hypot(b[1] - a[1]);
+        if length < 1e-3 {
+            return Err(c.error(&format!("hardpoints.{name}"), format!("the arm must be at least 1 mm long, got {length} m")));
+        }
+    }
+    let drawing = DrawingGeometry {
+        wheel_center_m: p("wheel_center_m", h.wheel_center_m)?,
+        wheel_radius_m: c.positive("hardpoints.wheel_radius_m", h.wheel_radius_m)?,
+        tire_width_m: c.positive("hardpoints.tire_width_m", h.tire_width_m)?,
+        arm_spread_m: c.positive("hardpoints.arm_spread_m", h.arm_spread_m)?,
+        spring_top_m: p("spring_top_m", h.spring_top_m)?,
+    };
+    Ok((hp, drawing))
+}
+
+/// Damping: a ratio in [0, 1), and optionally both explicit coefficients.
+pub fn damping(c: &Checker, key: &str, d: &raw::RawDamping) -> Result<DampingSpec, SceneError> {
+    let ratio = c.within(&format!("{key}.ratio"), d.ratio, 0.0, 0.999)?;
+    let explicit = match (d.a1_per_s, d.a2_s) {
+        (None, None) => None,
+        (Some(a1), Some(a2)) => Some(Rayleigh {
+            a1_per_s: c.non_negative(&format!("{key}.a1_per_s"), a1)?,
+            a2_s: c.non_negative(&format!("{key}.a2_s"), a2)?,
+        }),
+        (Some(_), None) => return Err(c.error(&format!("{key}.a2_s"), "missing: give both a1_per_s and a2_s, or neither")),
+        (None, Some(_)) => return Err(c.error(&format!("{key}.a1_per_s"), "missing: give both a1_per_s and a2_s, or neither")),
+    };
+    Ok(DampingSpec { ratio, explicit })
+}
+
+fn road(c: &Checker, r: &raw::RawRoad) -> Result<RoadSpec, SceneError> {
+    Ok(match *r {
+        raw::RawRoad::Sine { wavelength_m, amplitude_m } => RoadSpec::Sine {
+            wavelength_m: c.positive("road.wavelength_m", wavelength_m)?,
+            amplitude_m: c.within("road.amplitude_m", amplitude_m, 0.0, 1.0)?,
+        },
+        raw::RawRoad::Bump { length_m, height_m, start_m } => RoadSpec::Bump {
+            length_m: c.positive("road.length_m", length_m)?,
+            height_m: c.within("road.height_m", height_m, -1.0, 1.0)?,
+            start_m: c.non_negative("road.start_m", start_m)?,
+        },
+        raw::RawRoad::Step { height_m, start_m } => RoadSpec::Step {
+            height_m: c.within("road.height_m", height_m, -1.0, 1.0)?,
+            start_m: c.non_negative("road.start_m", start_m)?,
+        },
+        raw::RawRoad::Iso8608 { ref class, seed, length_m } => {
+            let classes = ["A", "B", "C", "D", "E", "F", "G", "H"];
+            let index = classes
+                .iter()
+                .position(|k| k.eq_ignore_ascii_case(class))
+                .ok_or_else(|| c.error("road.class", format!("must be one of A–H, got `{class}`")))?;
+            RoadSpec::Iso8608 { class: index, seed, length_m: c.within("road.length_m", length_m, 1.0, 1.0e6)? }
+        }
+    })
+}
+
+/// The largest simulated time accepted, s.
+pub const MAX_DURATION_S: f64 = 3600.0;
+/// The largest output rate accepted, Hz.
+pub const MAX_OUTPUT_HZ: f64 = 100_000.0;
+/// The largest number of output samples one run may produce.
+pub const MAX_OUTPUT_SAMPLES: f64 = 10_000_000.0;
+
+/// Checks duration, output rate and their product.
+pub fn time_grid(c: &Checker, duration_key: &str, duration_s: f64, rate_key: &str, output_hz: f64) -> Result<(), SceneError> {
+    c.within(duration_key, duration_s, 1e-6, MAX_DURATION_S)?;
+    c.within(rate_key, output_hz, 1e-3, MAX_OUTPUT_HZ)?;
+    let samples = duration_s * output_hz;
+    if samples > MAX_OUTPUT_SAMPLES {
+        return Err(c.error(rate_key, format!("{duration_s} s at {output_hz} Hz is {samples:.0} samples, more than {MAX_OUTPUT_SAMPLES:.0}")));
+    }
+    Ok(())
+}
+
+fn simulation(c: &Checker, s: &raw::RawSimulation) -> Result<SimulationSettings, SceneError> {
+    time_grid(c, "simulation.duration_s", s.duration_s, "simulation.output_hz", s.output_hz)?;
+    let integrator = IntegratorChoice::parse(&s.integrator)
+        .ok_or_else(|| c.error("simulation.integrator", format!("must be `exact`, `rk45` or `newmark`, got `{}`", s.integrator)))?;
+    Ok(SimulationSettings {
+        duration_s: s.duration_s,
+        output_hz: s.output_hz,
+        integrator,
+        relative_tolerance: c.within("simulation.relative_tolerance", s.relative_tolerance, 1e-14, 1e-1)?,
+        absolute_tolerance: c.within("simulation.absolute_tolerance", s.absolute_tolerance, 1e-20, 1.0)?,
+        max_steps: c.count("simulation.max_steps", s.max_steps, 1, 1_000_000_000)?,
+    })
+}
+
+/// Viewer settings.
+pub fn view(c: &Checker, v: &raw::RawView) -> Result<ViewSettings, SceneError> {
+    Ok(ViewSettings {
+        magnification: c.within("view.magnification", v.magnification, 0.0, 1.0e6)?,
+        mode_cycles: c.within("view.mode_cycles", v.mode_cycles, 0.25, 100.0)?,
+        mode_period_s: c.within("view.mode_period_s", v.mode_period_s, 0.05, 60.0)?,
+        model_spacing_m: c.within("view.model_spacing_m", v.model_spacing_m, 0.0, 100.0)?,
+    })
+}
+
