@@ -29,3 +29,4 @@ pub mod modal;
 pub mod rigid;
 pub mod scene;
 pub mod vehicle;
+pub mod cli;

@@ -1,0 +1,70 @@
+//! The JSON documents of `loads` and `modes` (the keys are a contract other
+//! tools read; README.md lists them).
+
+use crate::scene::build::SolvedModel;
+use crate::vehicle::report::{LoadReport, SpeedLoads};
+use serde_json::{json, Value};
+
+/// `wishbone loads --json`.
+pub fn loads(report: &LoadReport) -> Value {
+    let s = &report.static_loads;
+    json!({
+        "static": { "front_axle_n": s.front_axle_n, "rear_axle_n": s.rear_axle_n, "front_wheel_n": s.front_wheel_n },
+        "speeds": report.speeds.iter().map(speed).collect::<Vec<_>>(),
+    })
+}
+
+fn speed(s: &SpeedLoads) -> Value {
+    let j = &s.joints;
+    let b = &s.downhill_braking;
+    json!({
+        "speed_kmh": s.speed_kmh,
+        "g_dyn_n": s.wheel.vertical_n,
+        "s_dyn_n": s.wheel.lateral_n,
+        "joint_forces_n": { "a_x": j.a_x, "a_y": j.a_y, "b_x": j.b_x, "b_y": j.b_y },
+        "link_axial_forces_n": { "upper": j.upper_link_n(), "lower": j.lower_link_n() },
+        "load_cases": {
+            "braking_level": { "front_axle_n": s.braking_level.front_n, "rear_axle_n": s.braking_level.rear_n },
+            "cornering": { "outer_side_n": s.cornering.outer_n, "inner_side_n": s.cornering.inner_n, "cornering_force_n": s.cornering.cornering_force_n },
+            "downhill": { "front_axle_n": s.downhill.front_n, "rear_axle_n": s.downhill.rear_n },
+            "downhill_braking": {
+                "front_axle_n": b.axles.front_n, "rear_axle_n": b.axles.rear_n,
+                "deceleration_m_s2": b.deceleration_m_s2, "inertia_force_n": b.inertia_force_n,
+                "drag_n": b.drag_n, "rolling_resistance_n": b.rolling_resistance_n,
+            },
+        },
+    })
+}
+
+/// One model of `wishbone modes --json`.
+pub fn model(m: &SolvedModel, reference: Option<&Vec<f64>>) -> Value {
+    let w = &m.modes.omega_rad_s;
+    let ratios: Vec<f64> = w.iter().map(|&w| m.model.damping.ratio_at(w)).collect();
+    let modes: Vec<Value> = (0..w.len())
+        .map(|i| {
+            let phi = m.modes.shape(i);
+            let shape: serde_json::Map<String, Value> = m.model.dof_labels.iter().zip(phi.iter()).map(|(l, v)| (l.clone(), json!(v))).collect();
+            json!({ "omega_rad_s": w[i], "frequency_hz": m.modes.frequencies_hz()[i], "damping_ratio": ratios[i], "shape": shape })
+        })
+        .collect();
+    let mut v = json!({
+        "name": m.model.name,
+        "kind": m.model.kind.as_str(),
+        "dof_count": m.model.dof_count(),
+        "natural_frequencies_rad_s": w,
+        "natural_frequencies_hz": m.modes.frequencies_hz(),
+        "damping_ratios": ratios,
+        "rayleigh": { "a1": m.model.damping.a1_per_s, "a2": m.model.damping.a2_s },
+        "modes": modes,
+    });
+    if let Some(r) = m.rayleigh_from_ratio {
+        v["rayleigh_from_ratio"] = json!({ "a1": r.a1_per_s, "a2": r.a2_s });
+    }
+    if let Some(f) = m.link_forces {
+        v["link_axial_forces_n"] = json!({ "upper": f.upper_n, "lower": f.lower_n });
+    }
+    if let Some(r) = reference {
+        v["reference_rad_s"] = json!(r);
+    }
+    v
+}

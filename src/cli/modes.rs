@@ -1,0 +1,65 @@
+//! `wishbone modes`: natural frequencies, damping ratios and mode shapes of
+//! every model of a scene (thesis §3.5.1, §§4.2.1, 4.3.1, 4.4.1).
+
+use super::{json, output, SceneArgs};
+use crate::scene::build::{solve_scene, SolvedModel};
+use crate::scene::{Scene, SceneKind};
+use clap::Args;
+use serde_json::json;
+use std::process::ExitCode;
+
+/// Arguments of `wishbone modes`.
+#[derive(Debug, Args)]
+pub struct ModesArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+    /// Show every mode in the table, not only the first six.
+    #[arg(long)]
+    all: bool,
+}
+
+/// The published frequencies a scene gives for `model`.
+pub fn reference<'a>(scene: &'a Scene, model: &str) -> Option<&'a Vec<f64>> {
+    match &scene.kind {
+        SceneKind::DoubleWishbone(s) => s.reference.natural_frequencies_rad_s.get(model),
+        SceneKind::Frame(_) => None,
+    }
+}
+
+/// Runs the command.
+pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
+    let scene = args.scene.load()?;
+    let models = solve_scene(&scene)?;
+    if args.json {
+        let list: Vec<_> = models.iter().map(|m| json::model(m, reference(&scene, &m.model.name))).collect();
+        output::print_json(&json!({ "models": list }))?;
+    } else {
+        println!("{}", scene.title);
+        for m in &models {
+            print_model(m, reference(&scene, &m.model.name), args.all);
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_model(m: &SolvedModel, reference: Option<&Vec<f64>>, all: bool) {
+    let d = m.model.damping;
+    println!("\nmodel `{}` ({}, {} coordinates), Rayleigh a₁ = {:.4} 1/s, a₂ = {:.6} s", m.model.name, m.model.kind.as_str(), m.model.dof_count(), d.a1_per_s, d.a2_s);
+    if let Some(r) = m.rayleigh_from_ratio {
+        println!("  (from the damping ratio and this model's ω₁, ω₂, eq 3.39: a₁ = {:.4} 1/s, a₂ = {:.6} s)", r.a1_per_s, r.a2_s);
+    }
+    println!("  {:>4}  {:>14}  {:>12}  {:>8}  {:>12}", "mode", "ω (rad/s)", "f (Hz)", "ξ", "published");
+    let shown = if all { m.modes.omega_rad_s.len() } else { m.modes.omega_rad_s.len().min(6) };
+    let hz = m.modes.frequencies_hz();
+    for i in 0..shown {
+        let w = m.modes.omega_rad_s[i];
+        let published = reference.and_then(|r| r.get(i)).map(|p| format!("{p:.3}")).unwrap_or_default();
+        println!("  {:>4}  {:>14.4}  {:>12.4}  {:>8.4}  {:>12}", i + 1, w, hz[i], d.ratio_at(w), published);
+    }
+    if shown < m.modes.omega_rad_s.len() {
+        println!("  … {} more (use --all)", m.modes.omega_rad_s.len() - shown);
+    }
+}
