@@ -1,14 +1,20 @@
 //! The `wishbone` command line: parse, run, print any error with its whole
-//! chain, and exit 2 on error (0 on success, 130 when interrupted).
+//! chain, and exit 2 on error (0 on success, 130 when interrupted). A closed
+//! stdout (`wishbone modes | head`) ends the program quietly.
 
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
     match wishbone::cli::main() {
         Ok(code) => code,
+        Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::from(2)
         }
     }
+}
+
+fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| c.downcast_ref::<std::io::Error>().is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe))
 }

@@ -4,6 +4,7 @@ use super::{json, output, SceneArgs};
 use crate::scene::{SceneKind, WishboneScene};
 use crate::vehicle::report::{load_report, LoadReport};
 use clap::Args;
+use std::io::Write;
 use std::process::ExitCode;
 
 /// Arguments of `wishbone loads`.
@@ -32,30 +33,31 @@ pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
     if args.json {
         output::print_json(&json::loads(&report))?;
     } else {
-        print_table(&report);
+        print_table(&mut std::io::stdout().lock(), &report)?;
     }
     Ok(ExitCode::SUCCESS)
 }
 
-fn print_table(r: &LoadReport) {
+fn print_table(out: &mut dyn Write, r: &LoadReport) -> std::io::Result<()> {
     let s = &r.static_loads;
-    println!("Static loads (eqs 2.1–2.4)");
-    println!("  front axle G_FA  {:>10.1} N", s.front_axle_n);
-    println!("  rear axle  G_RA  {:>10.1} N", s.rear_axle_n);
-    println!("  front wheel G_FAw {:>9.1} N", s.front_wheel_n);
+    writeln!(out, "Static loads (eqs 2.1–2.4)")?;
+    writeln!(out, "  front axle G_FA  {:>10.1} N", s.front_axle_n)?;
+    writeln!(out, "  rear axle  G_RA  {:>10.1} N", s.rear_axle_n)?;
+    writeln!(out, "  front wheel G_FAw {:>9.1} N", s.front_wheel_n)?;
     for sp in &r.speeds {
         let j = &sp.joints;
-        println!("\nAt {} km/h", sp.speed_kmh);
-        println!("  Case 1 braking, level     front {:>9.1} N  rear {:>9.1} N", sp.braking_level.front_n, sp.braking_level.rear_n);
-        println!("  Case 2 cornering          outer {:>9.1} N  inner {:>8.1} N", sp.cornering.outer_n, sp.cornering.inner_n);
-        println!("  Case 3 downhill           front {:>9.1} N  rear {:>9.1} N", sp.downhill.front_n, sp.downhill.rear_n);
+        writeln!(out, "\nAt {} km/h", sp.speed_kmh)?;
+        writeln!(out, "  Case 1 braking, level     front {:>9.1} N  rear {:>9.1} N", sp.braking_level.front_n, sp.braking_level.rear_n)?;
+        writeln!(out, "  Case 2 cornering          outer {:>9.1} N  inner {:>8.1} N", sp.cornering.outer_n, sp.cornering.inner_n)?;
+        writeln!(out, "  Case 3 downhill           front {:>9.1} N  rear {:>9.1} N", sp.downhill.front_n, sp.downhill.rear_n)?;
         println!(
             "  Case 4 braking, downhill  front {:>9.1} N  rear {:>9.1} N  (a = {:.3} m/s²)",
             sp.downhill_braking.axles.front_n, sp.downhill_braking.axles.rear_n, sp.downhill_braking.deceleration_m_s2
         );
-        println!("  Front wheel G_dyn {:>9.1} N   S_dyn {:>9.1} N", sp.wheel.vertical_n, sp.wheel.lateral_n);
-        println!("  Joint A  A_x {:>9.1} N  A_y {:>9.1} N", j.a_x, j.a_y);
-        println!("  Joint B  B_x {:>9.1} N  B_y {:>9.1} N", j.b_x, j.b_y);
-        println!("  Link axial force (tension +)  upper {:>9.1} N  lower {:>9.1} N", j.upper_link_n(), j.lower_link_n());
+        writeln!(out, "  Front wheel G_dyn {:>9.1} N   S_dyn {:>9.1} N", sp.wheel.vertical_n, sp.wheel.lateral_n)?;
+        writeln!(out, "  Joint A  A_x {:>9.1} N  A_y {:>9.1} N", j.a_x, j.a_y)?;
+        writeln!(out, "  Joint B  B_x {:>9.1} N  B_y {:>9.1} N", j.b_x, j.b_y)?;
+        writeln!(out, "  Link axial force (tension +)  upper {:>9.1} N  lower {:>9.1} N", j.upper_link_n(), j.lower_link_n())?;
     }
+    Ok(())
 }

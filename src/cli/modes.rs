@@ -6,6 +6,7 @@ use crate::scene::build::{solve_scene, SolvedModel};
 use crate::scene::{Scene, SceneKind};
 use clap::Args;
 use serde_json::json;
+use std::io::Write;
 use std::process::ExitCode;
 
 /// Arguments of `wishbone modes`.
@@ -37,29 +38,31 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
         let list: Vec<_> = models.iter().map(|m| json::model(m, reference(&scene, &m.model.name))).collect();
         output::print_json(&json!({ "models": list }))?;
     } else {
-        println!("{}", scene.title);
+        let out = &mut std::io::stdout().lock();
+        writeln!(out, "{}", scene.title)?;
         for m in &models {
-            print_model(m, reference(&scene, &m.model.name), args.all);
+            print_model(out, m, reference(&scene, &m.model.name), args.all)?;
         }
     }
     Ok(ExitCode::SUCCESS)
 }
 
-fn print_model(m: &SolvedModel, reference: Option<&Vec<f64>>, all: bool) {
+fn print_model(out: &mut dyn Write, m: &SolvedModel, reference: Option<&Vec<f64>>, all: bool) -> std::io::Result<()> {
     let d = m.model.damping;
-    println!("\nmodel `{}` ({}, {} coordinates), Rayleigh a₁ = {:.4} 1/s, a₂ = {:.6} s", m.model.name, m.model.kind.as_str(), m.model.dof_count(), d.a1_per_s, d.a2_s);
+    writeln!(out, "\nmodel `{}` ({}, {} coordinates), Rayleigh a₁ = {:.4} 1/s, a₂ = {:.6} s", m.model.name, m.model.kind.as_str(), m.model.dof_count(), d.a1_per_s, d.a2_s)?;
     if let Some(r) = m.rayleigh_from_ratio {
-        println!("  (from the damping ratio and this model's ω₁, ω₂, eq 3.39: a₁ = {:.4} 1/s, a₂ = {:.6} s)", r.a1_per_s, r.a2_s);
+        writeln!(out, "  (from the damping ratio and this model's ω₁, ω₂, eq 3.39: a₁ = {:.4} 1/s, a₂ = {:.6} s)", r.a1_per_s, r.a2_s)?;
     }
-    println!("  {:>4}  {:>14}  {:>12}  {:>8}  {:>12}", "mode", "ω (rad/s)", "f (Hz)", "ξ", "published");
+    writeln!(out, "  {:>4}  {:>14}  {:>12}  {:>8}  {:>12}", "mode", "ω (rad/s)", "f (Hz)", "ξ", "published")?;
     let shown = if all { m.modes.omega_rad_s.len() } else { m.modes.omega_rad_s.len().min(6) };
     let hz = m.modes.frequencies_hz();
     for i in 0..shown {
         let w = m.modes.omega_rad_s[i];
         let published = reference.and_then(|r| r.get(i)).map(|p| format!("{p:.3}")).unwrap_or_default();
-        println!("  {:>4}  {:>14.4}  {:>12.4}  {:>8.4}  {:>12}", i + 1, w, hz[i], d.ratio_at(w), published);
+        writeln!(out, "  {:>4}  {:>14.4}  {:>12.4}  {:>8.4}  {:>12}", i + 1, w, hz[i], d.ratio_at(w), published)?;
     }
     if shown < m.modes.omega_rad_s.len() {
-        println!("  … {} more (use --all)", m.modes.omega_rad_s.len() - shown);
+        writeln!(out, "  … {} more (use --all)", m.modes.omega_rad_s.len() - shown)?;
     }
+    Ok(())
 }
