@@ -1,2 +1,29 @@
 //! Analyses beyond the thesis: frequency response, speed maps, load sweeps to
 //! buckling, the Rayleigh damping curve and ride comfort (ISO 2631-1).
+//!
+//! Every analysis consumes a [`crate::model::Model`] (or its bare matrices)
+//! and returns plain result structs; none names a viewer type.
+//!
+//! | module | concept | follows |
+//! |---|---|---|
+//! | [`frequency_response`] | complex response per unit road amplitude | (K + S − ω²M + iωC)X = r, thesis eq 3.40 |
+//! | [`speed_map`] | response amplitudes versus vehicle speed | ω_e = 2πV/L_r, thesis eq 3.34 |
+//! | [`generalized_eigen`] | symmetric generalized eigenproblems by Cholesky | thesis eq 3.41 |
+//! | [`load_sweep`] | natural frequencies versus load factor, linear buckling | (K + λS)φ = 0 |
+//! | [`rayleigh_curve`] | damping ratio versus frequency | thesis eq 3.37 |
+//! | [`iso2631`] | the W_k weighting, weighted RMS, comfort bands | ISO 2631-1:1997 Annex A, Annex C |
+//! | [`ride_comfort`] | a_w on an ISO 8608 random road, spectrally | ISO 8608, ISO 2631-1 |
+
+pub mod error;
+pub mod frequency_response;
+pub mod generalized_eigen;
+pub mod iso2631;
+pub mod load_sweep;
+pub mod rayleigh_curve;
+pub mod ride_comfort;
+pub mod speed_map;
+
+#[cfg(test)]
+mod test_models;
+
+pub use error::AnalysisError;
