@@ -14,6 +14,9 @@
 //! | [`iso2631`] | the W_k weighting, weighted RMS, comfort bands | ISO 2631-1:1997 Annex A, Annex C |
 //! | [`ride_comfort`] | a_w on an ISO 8608 random road, spectrally | ISO 8608, ISO 2631-1 |
 
+// Parameter checks are written `!(x > 0.0)` on purpose: they reject NaN too.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod error;
 pub mod frequency_response;
 pub mod generalized_eigen;
@@ -25,5 +28,7 @@ pub mod speed_map;
 
 #[cfg(test)]
 mod test_models;
+#[cfg(test)]
+mod timing;
 
 pub use error::AnalysisError;
