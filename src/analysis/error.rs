@@ -46,18 +46,32 @@ impl fmt::Display for AnalysisError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             AnalysisError::NoQuarterCarOutputs { model } => {
-                write!(f, "model `{model}` has no quarter-car outputs (body, wheel, tire)")
+                write!(
+                    f,
+                    "model `{model}` has no quarter-car outputs (body, wheel, tire)"
+                )
             }
             AnalysisError::SingularDynamicStiffness { frequency_hz } => {
-                write!(f, "dynamic stiffness K + S − ω²M + iωC is singular at {frequency_hz} Hz")
+                write!(
+                    f,
+                    "dynamic stiffness K + S − ω²M + iωC is singular at {frequency_hz} Hz"
+                )
             }
             AnalysisError::NotPositiveDefinite { matrix } => {
                 write!(f, "{matrix} must be symmetric positive definite")
             }
-            AnalysisError::DimensionMismatch { what, expected, found } => {
+            AnalysisError::DimensionMismatch {
+                what,
+                expected,
+                found,
+            } => {
                 write!(f, "{what}: expected size {expected}, found {found}")
             }
-            AnalysisError::InvalidParameter { name, constraint, value } => {
+            AnalysisError::InvalidParameter {
+                name,
+                constraint,
+                value,
+            } => {
                 write!(f, "parameter {name} = {value} must satisfy: {constraint}")
             }
         }

@@ -109,21 +109,30 @@ pub fn log_grid(f_min_hz: f64, f_max_hz: f64, points: usize) -> Result<Vec<f64>,
 
 /// The complex coordinate amplitudes X per unit road amplitude at
 /// `omega_rad_s`: the solution of (K + S − ω²M + iωC) X = r.
-pub fn coordinate_response(model: &Model, omega_rad_s: f64) -> Result<DVector<Complex<f64>>, AnalysisError> {
+pub fn coordinate_response(
+    model: &Model,
+    omega_rad_s: f64,
+) -> Result<DVector<Complex<f64>>, AnalysisError> {
     let stiffness = model.total_stiffness();
     let damping = model.damping_matrix();
     solve_dynamic(&stiffness, &damping, model, omega_rad_s)
 }
 
 /// The quarter-car outputs per unit road amplitude at `omega_rad_s`.
-pub fn quarter_car_response(model: &Model, omega_rad_s: f64) -> Result<QuarterCarResponse, AnalysisError> {
+pub fn quarter_car_response(
+    model: &Model,
+    omega_rad_s: f64,
+) -> Result<QuarterCarResponse, AnalysisError> {
     let outputs = outputs_of(model)?;
     let x = coordinate_response(model, omega_rad_s)?;
     Ok(outputs_from(outputs, &x, omega_rad_s))
 }
 
 /// The frequency response of `model` at each of `frequencies_hz`.
-pub fn frequency_response(model: &Model, frequencies_hz: &[f64]) -> Result<FrequencyResponse, AnalysisError> {
+pub fn frequency_response(
+    model: &Model,
+    frequencies_hz: &[f64],
+) -> Result<FrequencyResponse, AnalysisError> {
     let outputs = outputs_of(model)?;
     let stiffness = model.total_stiffness();
     let damping = model.damping_matrix();
@@ -133,11 +142,12 @@ pub fn frequency_response(model: &Model, frequencies_hz: &[f64]) -> Result<Frequ
         let x = solve_dynamic(&stiffness, &damping, model, omega)?;
         points.push(outputs_from(outputs, &x, omega));
     }
-    let channel = |name: &str, unit: &str, pick: fn(&QuarterCarResponse) -> Complex<f64>| ComplexChannel {
-        name: name.into(),
-        unit: unit.into(),
-        values: points.iter().map(pick).collect(),
-    };
+    let channel =
+        |name: &str, unit: &str, pick: fn(&QuarterCarResponse) -> Complex<f64>| ComplexChannel {
+            name: name.into(),
+            unit: unit.into(),
+            values: points.iter().map(pick).collect(),
+        };
     Ok(FrequencyResponse {
         model: model.name.clone(),
         frequencies_hz: frequencies_hz.to_vec(),
@@ -155,7 +165,9 @@ fn outputs_of(model: &Model) -> Result<&QuarterCarOutputs, AnalysisError> {
     model
         .outputs
         .as_ref()
-        .ok_or_else(|| AnalysisError::NoQuarterCarOutputs { model: model.name.clone() })
+        .ok_or_else(|| AnalysisError::NoQuarterCarOutputs {
+            model: model.name.clone(),
+        })
 }
 
 fn solve_dynamic(
@@ -172,17 +184,26 @@ fn solve_dynamic(
         )
     });
     let r = model.road_input_n_per_m.map(|v| Complex::new(v, 0.0));
-    let x = dynamic.lu().solve(&r).ok_or(AnalysisError::SingularDynamicStiffness {
-        frequency_hz: omega_rad_s / (2.0 * std::f64::consts::PI),
-    })?;
+    let x = dynamic
+        .lu()
+        .solve(&r)
+        .ok_or(AnalysisError::SingularDynamicStiffness {
+            frequency_hz: omega_rad_s / (2.0 * std::f64::consts::PI),
+        })?;
     if x.iter().all(|v| v.re.is_finite() && v.im.is_finite()) {
         Ok(x)
     } else {
-        Err(AnalysisError::SingularDynamicStiffness { frequency_hz: omega_rad_s / (2.0 * std::f64::consts::PI) })
+        Err(AnalysisError::SingularDynamicStiffness {
+            frequency_hz: omega_rad_s / (2.0 * std::f64::consts::PI),
+        })
     }
 }
 
-fn outputs_from(outputs: &QuarterCarOutputs, x: &DVector<Complex<f64>>, omega_rad_s: f64) -> QuarterCarResponse {
+fn outputs_from(
+    outputs: &QuarterCarOutputs,
+    x: &DVector<Complex<f64>>,
+    omega_rad_s: f64,
+) -> QuarterCarResponse {
     let body = x[outputs.body_dof];
     let wheel = x[outputs.wheel_dof];
     let deflection = outputs
@@ -211,7 +232,12 @@ mod tests {
     /// Closed-form 2-DOF transmissibility (Cramer's rule on eq 3.30 with
     /// C = a₁M + a₂K): returns (X_body, X_wheel) per unit road amplitude.
     fn closed_form_2dof(omega: f64) -> (Complex<f64>, Complex<f64>) {
-        let (mc, mt, k4, kt) = (BODY_MASS_KG, WHEEL_MASS_KG, SPRING_N_PER_M / 4.0, TIRE_N_PER_M);
+        let (mc, mt, k4, kt) = (
+            BODY_MASS_KG,
+            WHEEL_MASS_KG,
+            SPRING_N_PER_M / 4.0,
+            TIRE_N_PER_M,
+        );
         let (a1, a2) = (THESIS_DAMPING.a1_per_s, THESIS_DAMPING.a2_s);
         let i = Complex::new(0.0, 1.0);
         let z11 = k4 - omega * omega * mc + i * omega * (a1 * mc + a2 * k4);
@@ -268,13 +294,18 @@ mod tests {
             let grid = log_grid(lo_hz, hi_hz, 4000).unwrap();
             let r = frequency_response(&model, &grid).unwrap();
             let mags = r.channel(name).unwrap().magnitudes();
-            let j = (0..mags.len()).max_by(|&a, &b| mags[a].total_cmp(&mags[b])).unwrap();
+            let j = (0..mags.len())
+                .max_by(|&a, &b| mags[a].total_cmp(&mags[b]))
+                .unwrap();
             assert!(j > 0 && j < mags.len() - 1, "{name}: peak at the grid edge");
             2.0 * PI * grid[j]
         };
         let body_peak = peak_rad_s(BODY_DISPLACEMENT, 0.5, 4.0);
         let wheel_peak = peak_rad_s(WHEEL_DISPLACEMENT, 6.0, 30.0);
-        eprintln!("body peak {body_peak:.4} vs ω_d {:.4}; wheel peak {wheel_peak:.4} vs ω_d {:.4}", damped[0], damped[1]);
+        eprintln!(
+            "body peak {body_peak:.4} vs ω_d {:.4}; wheel peak {wheel_peak:.4} vs ω_d {:.4}",
+            damped[0], damped[1]
+        );
         assert!((body_peak / damped[0] - 1.0).abs() < 0.05);
         assert!((wheel_peak / damped[1] - 1.0).abs() < 0.05);
     }
@@ -286,7 +317,10 @@ mod tests {
         let model = quarter_car_2dof();
         for (speed_km_h, expected) in [(80.0, 0.1935), (120.0, 0.0885)] {
             let omega = 2.0 * PI * (speed_km_h / 3.6) / 6.0;
-            let x = quarter_car_response(&model, omega).unwrap().body_displacement.norm();
+            let x = quarter_car_response(&model, omega)
+                .unwrap()
+                .body_displacement
+                .norm();
             eprintln!("{speed_km_h} km/h: |X_body| = {x:.6}");
             assert!((x / expected - 1.0).abs() < 5e-4, "{speed_km_h} km/h: {x}");
         }
@@ -310,7 +344,9 @@ mod tests {
         model.outputs = None;
         assert_eq!(
             frequency_response(&model, &[1.0]).unwrap_err(),
-            AnalysisError::NoQuarterCarOutputs { model: "rigid".into() }
+            AnalysisError::NoQuarterCarOutputs {
+                model: "rigid".into()
+            }
         );
     }
 }

@@ -33,7 +33,9 @@ pub fn solve(
         .ok_or(AnalysisError::NotPositiveDefinite { matrix: b_name })?
         .l();
     // L⁻¹ A, then L⁻¹ (L⁻¹ A)ᵀ = L⁻¹ A L⁻ᵀ for symmetric A.
-    let l_inv_a = l.solve_lower_triangular(a).expect("Cholesky factor is nonsingular");
+    let l_inv_a = l
+        .solve_lower_triangular(a)
+        .expect("Cholesky factor is nonsingular");
     let reduced = l
         .solve_lower_triangular(&l_inv_a.transpose())
         .expect("Cholesky factor is nonsingular");
@@ -61,15 +63,25 @@ fn sorted(values: DVector<f64>, vectors: DMatrix<f64>) -> GeneralizedEigen {
     order.sort_by(|&i, &j| values[i].total_cmp(&values[j]));
     let eigenvalues = DVector::from_iterator(order.len(), order.iter().map(|&i| values[i]));
     let eigenvectors = DMatrix::from_columns(
-        &order.iter().map(|&i| vectors.column(i).into_owned()).collect::<Vec<_>>(),
+        &order
+            .iter()
+            .map(|&i| vectors.column(i).into_owned())
+            .collect::<Vec<_>>(),
     );
-    GeneralizedEigen { eigenvalues, eigenvectors }
+    GeneralizedEigen {
+        eigenvalues,
+        eigenvectors,
+    }
 }
 
 fn check_square(m: &DMatrix<f64>, n: usize, what: &'static str) -> Result<(), AnalysisError> {
     for found in [m.nrows(), m.ncols()] {
         if found != n {
-            return Err(AnalysisError::DimensionMismatch { what, expected: n, found });
+            return Err(AnalysisError::DimensionMismatch {
+                what,
+                expected: n,
+                found,
+            });
         }
     }
     Ok(())
@@ -109,6 +121,9 @@ mod tests {
     fn indefinite_b_is_reported() {
         let b = DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, -1.0]);
         let err = solve(&b, &b, "mass M").unwrap_err();
-        assert_eq!(err.to_string(), "mass M must be symmetric positive definite");
+        assert_eq!(
+            err.to_string(),
+            "mass M must be symmetric positive definite"
+        );
     }
 }

@@ -90,12 +90,28 @@ impl AnalogSection {
 
 fn analog_sections(p: &WeightingParameters) -> [AnalogSection; 4] {
     let w = |f: f64| 2.0 * PI * f;
-    let (w1, w2, w3, w4, w5, w6) = (w(p.f1_hz), w(p.f2_hz), w(p.f3_hz), w(p.f4_hz), w(p.f5_hz), w(p.f6_hz));
+    let (w1, w2, w3, w4, w5, w6) = (
+        w(p.f1_hz),
+        w(p.f2_hz),
+        w(p.f3_hz),
+        w(p.f4_hz),
+        w(p.f5_hz),
+        w(p.f6_hz),
+    );
     let step = (w5 / w6).powi(2) * p.gain;
     [
-        AnalogSection { b: [0.0, 0.0, 1.0], a: [w1 * w1, w1 / p.q1, 1.0] },
-        AnalogSection { b: [1.0, 0.0, 0.0], a: [1.0, 1.0 / (p.q2 * w2), 1.0 / (w2 * w2)] },
-        AnalogSection { b: [1.0, 1.0 / w3, 0.0], a: [1.0, 1.0 / (p.q4 * w4), 1.0 / (w4 * w4)] },
+        AnalogSection {
+            b: [0.0, 0.0, 1.0],
+            a: [w1 * w1, w1 / p.q1, 1.0],
+        },
+        AnalogSection {
+            b: [1.0, 0.0, 0.0],
+            a: [1.0, 1.0 / (p.q2 * w2), 1.0 / (w2 * w2)],
+        },
+        AnalogSection {
+            b: [1.0, 1.0 / w3, 0.0],
+            a: [1.0, 1.0 / (p.q4 * w4), 1.0 / (w4 * w4)],
+        },
         AnalogSection {
             b: [step, step / (p.q5 * w5), step / (w5 * w5)],
             a: [1.0, 1.0 / (p.q6 * w6), 1.0 / (w6 * w6)],
@@ -106,7 +122,10 @@ fn analog_sections(p: &WeightingParameters) -> [AnalogSection; 4] {
 /// The complex weighting W(i2πf) of `params` at `frequency_hz`.
 pub fn weighting_response(params: &WeightingParameters, frequency_hz: f64) -> Complex<f64> {
     let s = Complex::new(0.0, 2.0 * PI * frequency_hz);
-    analog_sections(params).iter().map(|sec| sec.at(s)).product()
+    analog_sections(params)
+        .iter()
+        .map(|sec| sec.at(s))
+        .product()
 }
 
 /// |W_k(f)|, the W_k weighting factor at `frequency_hz`.
@@ -128,10 +147,18 @@ impl DigitalBiquad {
         let wp = section.pole_rad_s();
         let c = wp / (wp / (2.0 * sample_rate_hz)).tan();
         let z = |q: &[f64; 3]| {
-            [q[0] + q[1] * c + q[2] * c * c, 2.0 * q[0] - 2.0 * q[2] * c * c, q[0] - q[1] * c + q[2] * c * c]
+            [
+                q[0] + q[1] * c + q[2] * c * c,
+                2.0 * q[0] - 2.0 * q[2] * c * c,
+                q[0] - q[1] * c + q[2] * c * c,
+            ]
         };
         let (b, a) = (z(&section.b), z(&section.a));
-        DigitalBiquad { b: [b[0] / a[0], b[1] / a[0], b[2] / a[0]], a: [a[1] / a[0], a[2] / a[0]], state: [0.0; 2] }
+        DigitalBiquad {
+            b: [b[0] / a[0], b[1] / a[0], b[2] / a[0]],
+            a: [a[1] / a[0], a[2] / a[0]],
+            state: [0.0; 2],
+        }
     }
 
     fn step(&mut self, x: f64) -> f64 {
@@ -159,7 +186,9 @@ impl WeightingFilter {
                 value: sample_rate_hz,
             });
         }
-        Ok(WeightingFilter { sections: analog_sections(params).map(|s| DigitalBiquad::bilinear(&s, sample_rate_hz)) })
+        Ok(WeightingFilter {
+            sections: analog_sections(params).map(|s| DigitalBiquad::bilinear(&s, sample_rate_hz)),
+        })
     }
 
     /// The W_k filter at `sample_rate_hz`.
@@ -315,7 +344,11 @@ mod tests {
                 worst = (deviation, f_hz);
             }
         }
-        eprintln!("worst |W_k|/table − 1 = {:.3} % at {} Hz", 100.0 * worst.0, worst.1);
+        eprintln!(
+            "worst |W_k|/table − 1 = {:.3} % at {} Hz",
+            100.0 * worst.0,
+            worst.1
+        );
         assert!(worst.0 < 5e-3);
     }
 
@@ -329,8 +362,9 @@ mod tests {
         let mut worst = 0.0f64;
         for f_hz in [0.5, 1.0, 2.0, 4.0, 6.3, 8.0, 16.0, 31.5, 63.0] {
             // 40 s: 20 s to settle, then an integer number of periods.
-            let signal: Vec<f64> =
-                (0..(40.0 * fs) as usize).map(|i| amplitude * (2.0 * PI * f_hz * i as f64 / fs).sin()).collect();
+            let signal: Vec<f64> = (0..(40.0 * fs) as usize)
+                .map(|i| amplitude * (2.0 * PI * f_hz * i as f64 / fs).sin())
+                .collect();
             let a_w = weighted_rms_m_per_s2(&signal, fs, 20.0).unwrap();
             let expected = wk_gain(f_hz) * amplitude / 2f64.sqrt();
             worst = worst.max((a_w / expected - 1.0).abs());
@@ -350,9 +384,15 @@ mod tests {
             let digital: Complex<f64> = filter
                 .sections
                 .iter()
-                .map(|s| (s.b[0] + z_inv * s.b[1] + z_inv * z_inv * s.b[2]) / (1.0 + z_inv * s.a[0] + z_inv * z_inv * s.a[1]))
+                .map(|s| {
+                    (s.b[0] + z_inv * s.b[1] + z_inv * z_inv * s.b[2])
+                        / (1.0 + z_inv * s.a[0] + z_inv * z_inv * s.a[1])
+                })
                 .product();
-            assert!((digital.norm() / wk_gain(f_hz) - 1.0).abs() < 2e-3, "{f_hz} Hz");
+            assert!(
+                (digital.norm() / wk_gain(f_hz) - 1.0).abs() < 2e-3,
+                "{f_hz} Hz"
+            );
         }
         assert!(WeightingFilter::wk(150.0).is_err());
     }
@@ -363,11 +403,17 @@ mod tests {
         use ComfortBand::*;
         assert_eq!(comfort_bands(0.2), vec![NotUncomfortable]);
         assert_eq!(comfort_bands(0.4), vec![ALittleUncomfortable]);
-        assert_eq!(comfort_bands(0.55), vec![ALittleUncomfortable, FairlyUncomfortable]);
+        assert_eq!(
+            comfort_bands(0.55),
+            vec![ALittleUncomfortable, FairlyUncomfortable]
+        );
         assert_eq!(comfort_bands(0.9), vec![FairlyUncomfortable, Uncomfortable]);
         assert_eq!(comfort_bands(1.1), vec![Uncomfortable]);
         assert_eq!(comfort_bands(1.4), vec![Uncomfortable, VeryUncomfortable]);
-        assert_eq!(comfort_bands(2.2), vec![VeryUncomfortable, ExtremelyUncomfortable]);
+        assert_eq!(
+            comfort_bands(2.2),
+            vec![VeryUncomfortable, ExtremelyUncomfortable]
+        );
         assert_eq!(comfort_bands(3.0), vec![ExtremelyUncomfortable]);
         // Every a_w falls in at least one band, at most two.
         for i in 0..400 {

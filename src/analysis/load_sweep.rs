@@ -74,7 +74,11 @@ pub fn linear_buckling(
     elastic_stiffness: &DMatrix<f64>,
     geometric_stiffness_unit: &DMatrix<f64>,
 ) -> Result<Option<Buckling>, AnalysisError> {
-    let eigen = solve(&(-geometric_stiffness_unit), elastic_stiffness, "elastic stiffness K")?;
+    let eigen = solve(
+        &(-geometric_stiffness_unit),
+        elastic_stiffness,
+        "elastic stiffness K",
+    )?;
     let n = eigen.eigenvalues.len();
     if n == 0 {
         return Ok(None);
@@ -86,7 +90,10 @@ pub fn linear_buckling(
     }
     let phi = eigen.eigenvectors.column(n - 1).into_owned();
     let k = phi.iamax();
-    Ok(Some(Buckling { load_factor: 1.0 / mu, mode_shape: &phi / phi[k] }))
+    Ok(Some(Buckling {
+        load_factor: 1.0 / mu,
+        mode_shape: &phi / phi[k],
+    }))
 }
 
 /// ω², rad²/s², ascending, of (K + λ S₁ − ω² M) φ = 0.
@@ -97,7 +104,11 @@ pub fn omega_squared_at(
     load_factor: f64,
 ) -> Result<Vec<f64>, AnalysisError> {
     let stiffness = elastic_stiffness + geometric_stiffness_unit * load_factor;
-    Ok(solve(&stiffness, mass, "mass M")?.eigenvalues.iter().copied().collect())
+    Ok(solve(&stiffness, mass, "mass M")?
+        .eigenvalues
+        .iter()
+        .copied()
+        .collect())
 }
 
 /// Sweeps λ over `points` values λᵢ = λ_end · i / points, i = 0 … points − 1,
@@ -110,7 +121,11 @@ pub fn load_sweep(
     stable_max_load_factor: f64,
 ) -> Result<LoadSweep, AnalysisError> {
     if points == 0 {
-        return Err(AnalysisError::InvalidParameter { name: "points", constraint: "points ≥ 1", value: 0.0 });
+        return Err(AnalysisError::InvalidParameter {
+            name: "points",
+            constraint: "points ≥ 1",
+            value: 0.0,
+        });
     }
     let buckling = linear_buckling(elastic_stiffness, geometric_stiffness_unit)?;
     let end = match &buckling {
@@ -124,13 +139,23 @@ pub fn load_sweep(
             });
         }
     };
-    let load_factors: Vec<f64> = (0..points).map(|i| end * i as f64 / points as f64).collect();
+    let load_factors: Vec<f64> = (0..points)
+        .map(|i| end * i as f64 / points as f64)
+        .collect();
     let omega_squared = load_factors
         .iter()
         .map(|&l| omega_squared_at(elastic_stiffness, mass, geometric_stiffness_unit, l))
         .collect::<Result<Vec<_>, _>>()?;
-    let natural_frequencies_rad_s = omega_squared.iter().map(|row| row.iter().map(|w2| w2.sqrt()).collect()).collect();
-    Ok(LoadSweep { load_factors, omega_squared_rad2_per_s2: omega_squared, natural_frequencies_rad_s, buckling })
+    let natural_frequencies_rad_s = omega_squared
+        .iter()
+        .map(|row| row.iter().map(|w2| w2.sqrt()).collect())
+        .collect();
+    Ok(LoadSweep {
+        load_factors,
+        omega_squared_rad2_per_s2: omega_squared,
+        natural_frequencies_rad_s,
+        buckling,
+    })
 }
 
 /// Each link's P/P_cr = 1/λ_cr for the load case's `buckling`.
@@ -159,9 +184,16 @@ mod tests {
     fn pinned_column_buckles_at_the_euler_load() {
         let p_n = 1000.0;
         let (k, _, s) = pinned_column(-p_n);
-        let b = linear_buckling(&k, &s).unwrap().expect("a compressed column buckles");
+        let b = linear_buckling(&k, &s)
+            .unwrap()
+            .expect("a compressed column buckles");
         let euler = PI * PI * E_PA * I_M4 / (p_n * LENGTH_M * LENGTH_M);
-        eprintln!("λ_cr = {:.6}, Euler {:.6}, error {:.2e}", b.load_factor, euler, b.load_factor / euler - 1.0);
+        eprintln!(
+            "λ_cr = {:.6}, Euler {:.6}, error {:.2e}",
+            b.load_factor,
+            euler,
+            b.load_factor / euler - 1.0
+        );
         assert!((b.load_factor / euler - 1.0).abs() < 5e-3);
         // The mode is a half sine: v at the middle node is the extreme, and
         // (K + λ_cr S) φ ≈ 0.
@@ -179,7 +211,13 @@ mod tests {
         assert!((sweep.load_factors[4] - 8.0).abs() < 1e-12);
         // Tension raises the first frequency.
         assert!(sweep.omega_squared_rad2_per_s2[4][0] > sweep.omega_squared_rad2_per_s2[0][0]);
-        let margins = link_margins(&[LinkLoad { name: "column".into(), axial_force_n: 1000.0 }], None);
+        let margins = link_margins(
+            &[LinkLoad {
+                name: "column".into(),
+                axial_force_n: 1000.0,
+            }],
+            None,
+        );
         assert_eq!(margins[0].load_ratio, 0.0);
         assert_eq!(margins[0].critical_axial_force_n, None);
     }
@@ -198,25 +236,46 @@ mod tests {
         let w1_exact = PI * PI * (E_PA * I_M4 / RHO_A_KG_PER_M).sqrt() / LENGTH_M.powi(2);
         assert!((w2_0.sqrt() / w1_exact - 1.0).abs() < 5e-3);
         let mut worst = 0.0f64;
-        for (l, row) in sweep.load_factors.iter().zip(&sweep.omega_squared_rad2_per_s2) {
+        for (l, row) in sweep
+            .load_factors
+            .iter()
+            .zip(&sweep.omega_squared_rad2_per_s2)
+        {
             let linear = w2_0 * (1.0 - l / lambda_cr);
             worst = worst.max((row[0] - linear).abs() / w2_0);
         }
         let at_cr = omega_squared_at(&k, &m, &s, lambda_cr).unwrap()[0];
-        eprintln!("worst deviation from linear {worst:.2e} of ω₁²(0); ω₁²(λ_cr)/ω₁²(0) = {:.2e}", at_cr / w2_0);
+        eprintln!(
+            "worst deviation from linear {worst:.2e} of ω₁²(0); ω₁²(λ_cr)/ω₁²(0) = {:.2e}",
+            at_cr / w2_0
+        );
         assert!(worst < 5e-3);
         assert!(at_cr.abs() < 1e-6 * w2_0);
         // Sorted rows, all below λ_cr.
         assert!(sweep.load_factors.iter().all(|&l| l < lambda_cr));
-        assert!(sweep.omega_squared_rad2_per_s2.iter().all(|r| r.windows(2).all(|w| w[0] <= w[1])));
+        assert!(
+            sweep
+                .omega_squared_rad2_per_s2
+                .iter()
+                .all(|r| r.windows(2).all(|w| w[0] <= w[1]))
+        );
     }
 
     #[test]
     fn each_link_ratio_is_the_inverse_load_factor() {
-        let b = Buckling { load_factor: 4.0, mode_shape: DVector::zeros(1) };
+        let b = Buckling {
+            load_factor: 4.0,
+            mode_shape: DVector::zeros(1),
+        };
         let links = [
-            LinkLoad { name: "upper".into(), axial_force_n: 2927.0 },
-            LinkLoad { name: "lower".into(), axial_force_n: -12009.0 },
+            LinkLoad {
+                name: "upper".into(),
+                axial_force_n: 2927.0,
+            },
+            LinkLoad {
+                name: "lower".into(),
+                axial_force_n: -12009.0,
+            },
         ];
         let m = link_margins(&links, Some(&b));
         assert_eq!(m[1].critical_axial_force_n, Some(-48036.0));

@@ -47,7 +47,10 @@ pub fn rayleigh_curve(
     RayleighCurve {
         damping,
         frequencies_rad_s: frequencies_rad_s.to_vec(),
-        damping_ratios: frequencies_rad_s.iter().map(|&w| damping.ratio_at(w)).collect(),
+        damping_ratios: frequencies_rad_s
+            .iter()
+            .map(|&w| damping.ratio_at(w))
+            .collect(),
         modes: natural_frequencies_rad_s
             .iter()
             .enumerate()
@@ -73,7 +76,10 @@ mod tests {
     #[test]
     fn curve_through_two_modes_of_equal_damping() {
         let (wi, wj, xi) = (9.0, 80.0, 0.2);
-        let damping = Rayleigh { a1_per_s: xi * 2.0 * wi * wj / (wi + wj), a2_s: xi * 2.0 / (wi + wj) };
+        let damping = Rayleigh {
+            a1_per_s: xi * 2.0 * wi * wj / (wi + wj),
+            a2_s: xi * 2.0 / (wi + wj),
+        };
         assert!((damping.a1_per_s - 3.236).abs() < 5e-4);
         let grid: Vec<f64> = log_grid(1.0, 500.0, 200).unwrap();
         let curve = rayleigh_curve(damping, &grid, &[wi, wj]);
@@ -94,13 +100,19 @@ mod tests {
     /// the analytic minimum √(a₁a₂).
     #[test]
     fn minimum_is_at_the_analytic_point() {
-        let damping = Rayleigh { a1_per_s: 3.236, a2_s: 0.0045 };
+        let damping = Rayleigh {
+            a1_per_s: 3.236,
+            a2_s: 0.0045,
+        };
         let grid = log_grid(1.0, 500.0, 2000).unwrap();
         let curve = rayleigh_curve(damping, &grid, &[]);
         let w_min = curve.minimum_frequency_rad_s.unwrap();
         let xi_min = (damping.a1_per_s * damping.a2_s).sqrt();
         assert!((damping.ratio_at(w_min) - xi_min).abs() < 1e-14);
         assert!(curve.damping_ratios.iter().all(|&x| x >= xi_min - 1e-15));
-        assert_eq!(rayleigh_curve(Rayleigh::NONE, &grid, &[]).minimum_frequency_rad_s, None);
+        assert_eq!(
+            rayleigh_curve(Rayleigh::NONE, &grid, &[]).minimum_frequency_rad_s,
+            None
+        );
     }
 }

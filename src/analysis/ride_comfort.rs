@@ -50,8 +50,16 @@ pub enum RoadClass {
 
 impl RoadClass {
     /// All classes, A to H.
-    pub const ALL: [RoadClass; 8] =
-        [RoadClass::A, RoadClass::B, RoadClass::C, RoadClass::D, RoadClass::E, RoadClass::F, RoadClass::G, RoadClass::H];
+    pub const ALL: [RoadClass; 8] = [
+        RoadClass::A,
+        RoadClass::B,
+        RoadClass::C,
+        RoadClass::D,
+        RoadClass::E,
+        RoadClass::F,
+        RoadClass::G,
+        RoadClass::H,
+    ];
 
     /// k = 0 for A … 7 for H.
     pub fn index(self) -> u32 {
@@ -72,7 +80,8 @@ impl RoadClass {
 
 /// Spatial displacement PSD G_d(n), m³, at `n_cycles_per_m`.
 pub fn displacement_psd_m3(class: RoadClass, n_cycles_per_m: f64) -> f64 {
-    class.reference_psd_m3() * (n_cycles_per_m / REFERENCE_SPATIAL_FREQUENCY_CYCLES_PER_M).powf(-WAVINESS)
+    class.reference_psd_m3()
+        * (n_cycles_per_m / REFERENCE_SPATIAL_FREQUENCY_CYCLES_PER_M).powf(-WAVINESS)
 }
 
 /// Temporal displacement PSD G(f) = G_d(f/V)/V, m²/Hz, seen at `speed_m_s`.
@@ -116,9 +125,15 @@ pub fn ride_comfort(
         });
     }
     if !(speed_m_s > 0.0) {
-        return Err(AnalysisError::InvalidParameter { name: "speed_m_s", constraint: "speed_m_s > 0", value: speed_m_s });
+        return Err(AnalysisError::InvalidParameter {
+            name: "speed_m_s",
+            constraint: "speed_m_s > 0",
+            value: speed_m_s,
+        });
     }
-    if !(frequencies_hz.first().is_some_and(|&f| f > 0.0) && frequencies_hz.windows(2).all(|w| w[1] > w[0])) {
+    if !(frequencies_hz.first().is_some_and(|&f| f > 0.0)
+        && frequencies_hz.windows(2).all(|w| w[1] > w[0]))
+    {
         return Err(AnalysisError::InvalidParameter {
             name: "frequencies_hz",
             constraint: "positive and strictly ascending",
@@ -130,8 +145,11 @@ pub fn ride_comfort(
         .zip(body_acceleration_per_m)
         .map(|(&f, h)| h.norm_sqr() * temporal_psd_m2_per_hz(class, f, speed_m_s))
         .collect();
-    let weighted: Vec<f64> =
-        frequencies_hz.iter().zip(&unweighted).map(|(&f, g)| wk_gain(f).powi(2) * g).collect();
+    let weighted: Vec<f64> = frequencies_hz
+        .iter()
+        .zip(&unweighted)
+        .map(|(&f, g)| wk_gain(f).powi(2) * g)
+        .collect();
     let a_w = trapezoid(frequencies_hz, &weighted).sqrt();
     Ok(RideComfort {
         road_class: class,
@@ -153,12 +171,17 @@ pub fn ride_comfort_of_model(
     frequencies_hz: &[f64],
 ) -> Result<RideComfort, AnalysisError> {
     let response = frequency_response(model, frequencies_hz)?;
-    let acc = response.channel(BODY_ACCELERATION).expect("frequency_response emits body acceleration");
+    let acc = response
+        .channel(BODY_ACCELERATION)
+        .expect("frequency_response emits body acceleration");
     ride_comfort(frequencies_hz, &acc.values, class, speed_m_s)
 }
 
 fn trapezoid(x: &[f64], y: &[f64]) -> f64 {
-    x.windows(2).zip(y.windows(2)).map(|(x, y)| 0.5 * (x[1] - x[0]) * (y[0] + y[1])).sum()
+    x.windows(2)
+        .zip(y.windows(2))
+        .map(|(x, y)| 0.5 * (x[1] - x[0]) * (y[0] + y[1]))
+        .sum()
 }
 
 #[cfg(test)]
@@ -174,14 +197,21 @@ mod tests {
     /// A 16, B 64, C 256, D 1024, E 4096, F 16384, G 65536, H 262144 ×10⁻⁶ m³.
     #[test]
     fn class_reference_psds_follow_iso_8608() {
-        let expected = [16.0, 64.0, 256.0, 1024.0, 4096.0, 16384.0, 65536.0, 262144.0];
+        let expected = [
+            16.0, 64.0, 256.0, 1024.0, 4096.0, 16384.0, 65536.0, 262144.0,
+        ];
         for (class, e) in RoadClass::ALL.iter().zip(expected) {
             assert!((class.reference_psd_m3() / (e * 1e-6) - 1.0).abs() < 1e-12);
         }
         assert_eq!(RoadClass::from_letter('c'), Some(RoadClass::C));
         assert_eq!(RoadClass::from_letter('I'), None);
         // Slope −2: a decade up in n is 100× down in G_d.
-        assert!((displacement_psd_m3(RoadClass::B, 1.0) / displacement_psd_m3(RoadClass::B, 0.1) - 0.01).abs() < 1e-15);
+        assert!(
+            (displacement_psd_m3(RoadClass::B, 1.0) / displacement_psd_m3(RoadClass::B, 0.1)
+                - 0.01)
+                .abs()
+                < 1e-15
+        );
     }
 
     /// The variance of the road between two wavenumbers is the same in space
@@ -190,7 +220,10 @@ mod tests {
     fn temporal_psd_keeps_the_road_variance() {
         let (v, n1, n2) = (80.0 / 3.6, 0.05, 2.0);
         let grid = log_grid(n1 * v, n2 * v, 20001).unwrap();
-        let g: Vec<f64> = grid.iter().map(|&f| temporal_psd_m2_per_hz(RoadClass::C, f, v)).collect();
+        let g: Vec<f64> = grid
+            .iter()
+            .map(|&f| temporal_psd_m2_per_hz(RoadClass::C, f, v))
+            .collect();
         let numeric = trapezoid(&grid, &g);
         let exact = RoadClass::C.reference_psd_m3() * 0.01 * (1.0 / n1 - 1.0 / n2);
         assert!((numeric / exact - 1.0).abs() < 1e-6, "{numeric} {exact}");
@@ -207,10 +240,21 @@ mod tests {
         let model = quarter_car_2dof();
         let (class, v, df) = (RoadClass::C, 80.0 / 3.6, 0.25);
         let freqs: Vec<f64> = (2..=320).map(|k| k as f64 * df).collect();
-        let h: Vec<Complex<f64>> =
-            freqs.iter().map(|&f| quarter_car_response(&model, 2.0 * PI * f).unwrap().body_acceleration).collect();
+        let h: Vec<Complex<f64>> = freqs
+            .iter()
+            .map(|&f| {
+                quarter_car_response(&model, 2.0 * PI * f)
+                    .unwrap()
+                    .body_acceleration
+            })
+            .collect();
         let comfort = ride_comfort(&freqs, &h, class, v).unwrap();
-        let spectral = comfort.weighted_psd_m2_per_s4_per_hz.iter().map(|g| g * df).sum::<f64>().sqrt();
+        let spectral = comfort
+            .weighted_psd_m2_per_s4_per_hz
+            .iter()
+            .map(|g| g * df)
+            .sum::<f64>()
+            .sqrt();
 
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2631);
         let comps: Vec<(f64, f64, f64)> = freqs
@@ -239,7 +283,11 @@ mod tests {
     fn scales_with_root_speed_and_class() {
         let model = quarter_car_2dof();
         let grid = log_grid(0.5, 80.0, 800).unwrap();
-        let at = |c, v| ride_comfort_of_model(&model, c, v, &grid).unwrap().weighted_rms_m_per_s2;
+        let at = |c, v| {
+            ride_comfort_of_model(&model, c, v, &grid)
+                .unwrap()
+                .weighted_rms_m_per_s2
+        };
         let base = at(RoadClass::B, 20.0);
         assert!((at(RoadClass::B, 80.0) / base - 2.0).abs() < 1e-12);
         assert!((at(RoadClass::D, 20.0) / base - 4.0).abs() < 1e-12);
@@ -250,24 +298,48 @@ mod tests {
     #[test]
     fn integral_is_grid_converged_and_banded() {
         let model = quarter_car_2dof();
-        let coarse = ride_comfort_of_model(&model, RoadClass::C, 80.0 / 3.6, &log_grid(0.5, 80.0, 800).unwrap()).unwrap();
-        let fine = ride_comfort_of_model(&model, RoadClass::C, 80.0 / 3.6, &log_grid(0.5, 80.0, 3200).unwrap()).unwrap();
+        let coarse = ride_comfort_of_model(
+            &model,
+            RoadClass::C,
+            80.0 / 3.6,
+            &log_grid(0.5, 80.0, 800).unwrap(),
+        )
+        .unwrap();
+        let fine = ride_comfort_of_model(
+            &model,
+            RoadClass::C,
+            80.0 / 3.6,
+            &log_grid(0.5, 80.0, 3200).unwrap(),
+        )
+        .unwrap();
         eprintln!(
             "class C, 80 km/h: a_w = {:.4} m/s² (unweighted {:.4}), bands {:?}",
             fine.weighted_rms_m_per_s2, fine.unweighted_rms_m_per_s2, fine.comfort_bands
         );
         assert!((coarse.weighted_rms_m_per_s2 / fine.weighted_rms_m_per_s2 - 1.0).abs() < 1e-3);
-        assert_eq!(fine.comfort_bands, comfort_bands(fine.weighted_rms_m_per_s2));
+        assert_eq!(
+            fine.comfort_bands,
+            comfort_bands(fine.weighted_rms_m_per_s2)
+        );
         assert!(fine.weighted_rms_m_per_s2 < fine.unweighted_rms_m_per_s2);
     }
 
     #[test]
     fn mismatched_inputs_are_refused() {
-        let err = ride_comfort(&[1.0, 2.0], &[Complex::new(1.0, 0.0)], RoadClass::A, 10.0).unwrap_err();
+        let err =
+            ride_comfort(&[1.0, 2.0], &[Complex::new(1.0, 0.0)], RoadClass::A, 10.0).unwrap_err();
         assert_eq!(
             err.to_string(),
             "body acceleration response versus frequency grid: expected size 2, found 1"
         );
-        assert!(ride_comfort(&[2.0, 1.0], &[Complex::new(1.0, 0.0); 2], RoadClass::A, 10.0).is_err());
+        assert!(
+            ride_comfort(
+                &[2.0, 1.0],
+                &[Complex::new(1.0, 0.0); 2],
+                RoadClass::A,
+                10.0
+            )
+            .is_err()
+        );
     }
 }

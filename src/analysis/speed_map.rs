@@ -66,7 +66,11 @@ pub fn exciting_speed_m_s(omega_rad_s: f64, wavelength_m: f64) -> f64 {
 }
 
 /// `points` speeds, km/h, evenly spaced from `min_km_h` to `max_km_h` inclusive.
-pub fn speed_grid_km_h(min_km_h: f64, max_km_h: f64, points: usize) -> Result<Vec<f64>, AnalysisError> {
+pub fn speed_grid_km_h(
+    min_km_h: f64,
+    max_km_h: f64,
+    points: usize,
+) -> Result<Vec<f64>, AnalysisError> {
     if !(min_km_h > 0.0 && max_km_h > min_km_h) {
         return Err(AnalysisError::InvalidParameter {
             name: "min_km_h",
@@ -75,7 +79,11 @@ pub fn speed_grid_km_h(min_km_h: f64, max_km_h: f64, points: usize) -> Result<Ve
         });
     }
     if points < 2 {
-        return Err(AnalysisError::InvalidParameter { name: "points", constraint: "points ≥ 2", value: points as f64 });
+        return Err(AnalysisError::InvalidParameter {
+            name: "points",
+            constraint: "points ≥ 2",
+            value: points as f64,
+        });
     }
     let step = (max_km_h - min_km_h) / (points - 1) as f64;
     Ok((0..points).map(|i| min_km_h + step * i as f64).collect())
@@ -112,8 +120,10 @@ pub fn speed_map(
         let h = quarter_car_response(model, omega)?;
         map.excitation_frequencies_rad_s.push(omega);
         map.body_displacement_m.push(h.body_displacement.norm() * y);
-        map.body_acceleration_m_per_s2.push(h.body_acceleration.norm() * y);
-        map.suspension_travel_m.push(h.suspension_deflection.norm() * y);
+        map.body_acceleration_m_per_s2
+            .push(h.body_acceleration.norm() * y);
+        map.suspension_travel_m
+            .push(h.suspension_deflection.norm() * y);
         map.tire_force_n.push(h.tire_force.norm() * y);
     }
     Ok(map)
@@ -136,11 +146,16 @@ pub fn mode_speeds(natural_frequencies_rad_s: &[f64], wavelength_m: f64) -> Vec<
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::frequency_response::{BODY_ACCELERATION, SUSPENSION_DEFLECTION, TIRE_FORCE, frequency_response};
+    use crate::analysis::frequency_response::{
+        BODY_ACCELERATION, SUSPENSION_DEFLECTION, TIRE_FORCE, frequency_response,
+    };
     use crate::analysis::generalized_eigen::natural_frequencies_rad_s;
     use crate::analysis::test_models::quarter_car_2dof;
 
-    const THESIS_ROAD: SinusoidalRoad = SinusoidalRoad { wavelength_m: 6.0, amplitude_m: 0.02 };
+    const THESIS_ROAD: SinusoidalRoad = SinusoidalRoad {
+        wavelength_m: 6.0,
+        amplitude_m: 0.02,
+    };
 
     /// Eq 3.34 inverted: 2π V_n / L_r = ω_n for every mode; the thesis' rigid
     /// model (ω = 9.101, 80.190 rad/s) is excited at 31.3 and 275.6 km/h.
@@ -164,7 +179,10 @@ mod tests {
     fn excitation_frequencies_match_the_thesis() {
         let w80 = excitation_frequency_rad_s(80.0 * M_PER_S_PER_KM_H, 6.0);
         let w120 = excitation_frequency_rad_s(120.0 * M_PER_S_PER_KM_H, 6.0);
-        assert!((w80 - 23.272).abs() < 1.5e-3 && (w120 - 34.908).abs() < 1.5e-3, "{w80} {w120}");
+        assert!(
+            (w80 - 23.272).abs() < 1.5e-3 && (w120 - 34.908).abs() < 1.5e-3,
+            "{w80} {w120}"
+        );
     }
 
     /// Speed map at 80 and 120 km/h equals the frequency response at ω_e
@@ -173,12 +191,18 @@ mod tests {
     fn amplitudes_equal_the_frequency_response_at_the_excitation() {
         let model = quarter_car_2dof();
         let map = speed_map(&model, THESIS_ROAD, &[80.0, 120.0], &[]).unwrap();
-        let freqs_hz: Vec<f64> = map.excitation_frequencies_rad_s.iter().map(|w| w / (2.0 * PI)).collect();
+        let freqs_hz: Vec<f64> = map
+            .excitation_frequencies_rad_s
+            .iter()
+            .map(|w| w / (2.0 * PI))
+            .collect();
         let fr = frequency_response(&model, &freqs_hz).unwrap();
         let y = THESIS_ROAD.amplitude_m;
         for j in 0..2 {
             let at = |name| fr.channel(name).unwrap().values[j].norm() * y;
-            assert!((map.body_acceleration_m_per_s2[j] / at(BODY_ACCELERATION) - 1.0).abs() < 1e-12);
+            assert!(
+                (map.body_acceleration_m_per_s2[j] / at(BODY_ACCELERATION) - 1.0).abs() < 1e-12
+            );
             assert!((map.suspension_travel_m[j] / at(SUSPENSION_DEFLECTION) - 1.0).abs() < 1e-12);
             assert!((map.tire_force_n[j] / at(TIRE_FORCE) - 1.0).abs() < 1e-12);
         }
@@ -187,7 +211,10 @@ mod tests {
         }
         eprintln!(
             "80/120 km/h: body {:?} m, acc {:?} m/s², travel {:?} m, tire {:?} N",
-            map.body_displacement_m, map.body_acceleration_m_per_s2, map.suspension_travel_m, map.tire_force_n
+            map.body_displacement_m,
+            map.body_acceleration_m_per_s2,
+            map.suspension_travel_m,
+            map.tire_force_n
         );
     }
 

@@ -13,7 +13,10 @@ pub const SPRING_N_PER_M: f64 = 340e3;
 /// Tire stiffness k_t, N/m (thesis Table 4.4, 235 N/mm).
 pub const TIRE_N_PER_M: f64 = 235e3;
 /// The Rayleigh coefficients the thesis' time responses used (Section 4.2.2).
-pub const THESIS_DAMPING: Rayleigh = Rayleigh { a1_per_s: 3.236, a2_s: 0.0045 };
+pub const THESIS_DAMPING: Rayleigh = Rayleigh {
+    a1_per_s: 3.236,
+    a2_s: 0.0045,
+};
 
 /// The thesis' rigid 2-DOF quarter car, eqs 3.30–3.33: coordinates
 /// (v1 body, v3 wheel), spring k/4 between them, tire k_t to the road.
@@ -66,18 +69,60 @@ pub mod column {
     fn element(l: f64) -> ([f64; 16], [f64; 16], [f64; 16]) {
         let k = E_PA * I_M4 / l.powi(3);
         let stiffness = [
-            12.0, 6.0 * l, -12.0, 6.0 * l, 6.0 * l, 4.0 * l * l, -6.0 * l, 2.0 * l * l, -12.0, -6.0 * l, 12.0,
-            -6.0 * l, 6.0 * l, 2.0 * l * l, -6.0 * l, 4.0 * l * l,
+            12.0,
+            6.0 * l,
+            -12.0,
+            6.0 * l,
+            6.0 * l,
+            4.0 * l * l,
+            -6.0 * l,
+            2.0 * l * l,
+            -12.0,
+            -6.0 * l,
+            12.0,
+            -6.0 * l,
+            6.0 * l,
+            2.0 * l * l,
+            -6.0 * l,
+            4.0 * l * l,
         ]
         .map(|v| v * k);
         let geometric = [
-            36.0, 3.0 * l, -36.0, 3.0 * l, 3.0 * l, 4.0 * l * l, -3.0 * l, -l * l, -36.0, -3.0 * l, 36.0,
-            -3.0 * l, 3.0 * l, -l * l, -3.0 * l, 4.0 * l * l,
+            36.0,
+            3.0 * l,
+            -36.0,
+            3.0 * l,
+            3.0 * l,
+            4.0 * l * l,
+            -3.0 * l,
+            -l * l,
+            -36.0,
+            -3.0 * l,
+            36.0,
+            -3.0 * l,
+            3.0 * l,
+            -l * l,
+            -3.0 * l,
+            4.0 * l * l,
         ]
         .map(|v| v / (30.0 * l));
         let mass = [
-            156.0, 22.0 * l, 54.0, -13.0 * l, 22.0 * l, 4.0 * l * l, 13.0 * l, -3.0 * l * l, 54.0, 13.0 * l,
-            156.0, -22.0 * l, -13.0 * l, -3.0 * l * l, -22.0 * l, 4.0 * l * l,
+            156.0,
+            22.0 * l,
+            54.0,
+            -13.0 * l,
+            22.0 * l,
+            4.0 * l * l,
+            13.0 * l,
+            -3.0 * l * l,
+            54.0,
+            13.0 * l,
+            156.0,
+            -22.0 * l,
+            -13.0 * l,
+            -3.0 * l * l,
+            -22.0 * l,
+            4.0 * l * l,
         ]
         .map(|v| v * RHO_A_KG_PER_M * l / 420.0);
         (stiffness, geometric, mass)
@@ -88,7 +133,11 @@ pub mod column {
     /// v = 0 removed at both ends: θ₀, (v₁, θ₁), …, θ_n.
     pub fn pinned_column(axial_force_n: f64) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
         let full = 2 * (ELEMENTS + 1);
-        let (mut k, mut s, mut m) = (DMatrix::zeros(full, full), DMatrix::zeros(full, full), DMatrix::zeros(full, full));
+        let (mut k, mut s, mut m) = (
+            DMatrix::zeros(full, full),
+            DMatrix::zeros(full, full),
+            DMatrix::zeros(full, full),
+        );
         let (ke, se, me) = element(LENGTH_M / ELEMENTS as f64);
         for e in 0..ELEMENTS {
             for a in 0..4 {
@@ -101,7 +150,9 @@ pub mod column {
             }
         }
         let kept: Vec<usize> = (0..full).filter(|&i| i != 0 && i != full - 2).collect();
-        let reduce = |x: &DMatrix<f64>| DMatrix::from_fn(kept.len(), kept.len(), |i, j| x[(kept[i], kept[j])]);
+        let reduce = |x: &DMatrix<f64>| {
+            DMatrix::from_fn(kept.len(), kept.len(), |i, j| x[(kept[i], kept[j])])
+        };
         (reduce(&k), reduce(&m), reduce(&s))
     }
 }
