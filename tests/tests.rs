@@ -1,1 +1,4 @@
+//! The integration tests, one binary, grouped by intent. Unit tests of the
+//! numerical kernels live next to the code (`cargo test --lib`).
 
+mod util;
