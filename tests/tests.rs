@@ -2,3 +2,5 @@
 //! numerical kernels live next to the code (`cargo test --lib`).
 
 mod util;
+mod reference_frames;
+mod thesis;
