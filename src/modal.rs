@@ -39,8 +39,6 @@ pub enum ModalError {
     },
     /// A mode has negative stiffness: the axial loads exceed buckling.
     Buckled {
-        /// ω² of the unstable mode, 1/s².
-        omega_squared: f64,
         /// The mode's largest-amplitude coordinate.
         coordinate: String,
     },
@@ -56,17 +54,16 @@ impl std::fmt::Display for ModalError {
                 f,
                 "the structure is a mechanism: a mode led by {coordinate} has no stiffness (add a support, tie or spring)"
             ),
-            ModalError::Buckled { omega_squared, coordinate } => write!(
-                f,
-                "the axial loads exceed buckling: a mode led by {coordinate} has ω² = {omega_squared:.4e} 1/s² < 0"
-            ),
+            ModalError::Buckled { coordinate } => {
+                write!(f, "the axial loads exceed buckling: K + S has negative stiffness in a mode led by {coordinate}")
+            }
         }
     }
 }
 
 impl std::error::Error for ModalError {}
 
-/// Relative size below which an eigenvalue counts as zero.
+/// Relative size (to the largest) below which an eigenvalue of K + S counts as zero.
 const ZERO_EIGENVALUE: f64 = 1e-10;
 
 /// Solves eq 3.41 for `model`.
@@ -74,11 +71,29 @@ pub fn solve(model: &Model) -> Result<Modes, ModalError> {
     solve_matrices(&model.mass, &model.total_stiffness(), &model.dof_labels)
 }
 
+/// Why a stiffness that is not positive definite fails: negative stiffness
+/// (buckled) or none (a mechanism), with the leading coordinate of the worst mode.
+fn classify_singular_stiffness(stiffness: &DMatrix<f64>, labels: &[String]) -> ModalError {
+    let eig = SymmetricEigen::new(stiffness.clone());
+    let (i, lambda) = eig.eigenvalues.iter().copied().enumerate().min_by(|a, b| a.1.total_cmp(&b.1)).expect("non-empty");
+    let lead = eig.eigenvectors.column(i).iamax();
+    let coordinate = labels.get(lead).cloned().unwrap_or_else(|| format!("coordinate {lead}"));
+    if lambda < -ZERO_EIGENVALUE * eig.eigenvalues.abs().max() {
+        ModalError::Buckled { coordinate }
+    } else {
+        ModalError::Mechanism { coordinate }
+    }
+}
+
 /// Solves `(K − ω² M) φ = 0` for symmetric `stiffness` and positive definite
-/// `mass`; `labels` name the coordinates in errors.
+/// `mass`; `labels` name the coordinates in errors. K must be positive
+/// definite: otherwise the structure is a mechanism or buckled.
 pub fn solve_matrices(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, labels: &[String]) -> Result<Modes, ModalError> {
     if mass.iter().any(|x| !x.is_finite()) || stiffness.iter().any(|x| !x.is_finite()) {
         return Err(ModalError::MassNotPositiveDefinite);
+    }
+    if stiffness.clone().cholesky().is_none() {
+        return Err(classify_singular_stiffness(stiffness, labels));
     }
     let chol = mass.clone().cholesky().ok_or(ModalError::MassNotPositiveDefinite)?;
     let l = chol.l();
@@ -88,7 +103,6 @@ pub fn solve_matrices(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, labels: &[S
     let eig = SymmetricEigen::new(a);
     let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
     order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
-    let scale = eig.eigenvalues.abs().max().max(f64::MIN_POSITIVE);
     let back = l_inv.transpose();
     let mut shapes = DMatrix::zeros(mass.nrows(), order.len());
     let mut omega = Vec::with_capacity(order.len());
@@ -99,14 +113,9 @@ pub fn solve_matrices(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, labels: &[S
         if phi[lead] < 0.0 {
             phi = -phi;
         }
-        let lambda = eig.eigenvalues[i];
-        let coordinate = labels.get(lead).cloned().unwrap_or_else(|| format!("coordinate {lead}"));
-        if lambda < -ZERO_EIGENVALUE * scale {
-            return Err(ModalError::Buckled { omega_squared: lambda, coordinate });
-        }
-        if lambda <= ZERO_EIGENVALUE * scale {
-            return Err(ModalError::Mechanism { coordinate });
-        }
+        // K + S is positive definite, so every ω² is positive; rounding can
+        // only touch eigenvalues far below the smallest physical one.
+        let lambda = eig.eigenvalues[i].max(0.0);
         shapes.set_column(col, &phi);
         omega.push(lambda.sqrt());
     }

@@ -4,3 +4,4 @@
 mod util;
 mod reference_frames;
 mod thesis;
+mod invariants;
