@@ -1,2 +1,32 @@
 //! Response to base excitation, thesis Sections 3.4 and 3.5.2: road profiles,
 //! integrators of M q̈ + C q̇ + (K + S) q = r · y_g(t), and the output channels.
+//!
+//! - [`road`], [`iso8608`]: what the tire rolls over.
+//! - [`system`]: the validated matrices shared by the integrators.
+//! - [`exact`] (default, with [`expm`]), [`dopri`], [`newmark`]: integrators.
+//! - [`observer`], [`channels`], [`steady_state`]: the streaming results.
+//! - [`simulate`](mod@simulate): the run loop.
+//! - [`reference_models`]: hand-built systems for tests and benchmarks.
+
+pub mod channels;
+pub mod dopri;
+pub mod exact;
+pub mod expm;
+pub mod iso8608;
+pub mod newmark;
+pub mod observer;
+pub mod reference_models;
+pub mod road;
+pub mod simulate;
+pub mod steady_state;
+pub mod system;
+
+#[cfg(test)]
+mod tests;
+
+pub use channels::{channel_names, ChannelSample, Channels};
+pub use iso8608::{Iso8608Class, Iso8608Road};
+pub use observer::{Observer, Sample};
+pub use road::{RoadInput, RoadProfile};
+pub use simulate::{simulate, IntegratorKind, RunStats, SimulationError, SimulationSpec};
+pub use steady_state::SteadyStateObserver;
