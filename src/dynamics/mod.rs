@@ -23,6 +23,8 @@ pub mod system;
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod fe_tests;
 
 pub use channels::{channel_names, ChannelSample, Channels};
 pub use iso8608::{Iso8608Class, Iso8608Road};

@@ -115,7 +115,7 @@ mod tests {
         let (u1, v1) = local_displacement(&d, l, 1.0);
         assert!((u1 + 0.4).abs() < 1e-15 && (v1 - 0.5).abs() < 1e-15);
         let h = 1e-6;
-        for (xi, slope) in [(0.0, d[2]), (1.0, d[5])] {
+        for (xi, slope) in [(0.0f64, d[2]), (1.0f64, d[5])] {
             let a = local_displacement(&d, l, (xi - h).max(0.0)).1;
             let b = local_displacement(&d, l, (xi + h).min(1.0)).1;
             let dv_dx = (b - a) / ((xi + h).min(1.0) - (xi - h).max(0.0)) / l;
