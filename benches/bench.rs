@@ -1,7 +1,7 @@
 //! Cost of the time-response integrators (issue 3, "Benchmark"): microseconds
 //! per output step of each integrator on the thesis rigid 2-DOF model and on
 //! a stiff 14-DOF chain (state eigenvalues near −3.6·10⁷ 1/s, like the FE
-//! model's axial link modes), and the one-time setup (modal decomposition and
+//! model's axial link modes) and on the thesis FE model `fe` (14 DOFs), and the one-time setup (modal decomposition and
 //! matrix exponentials of the exact method, factorisation of Newmark).
 //!
 //! Run with `cargo bench --no-default-features --bench bench`.
@@ -52,8 +52,10 @@ fn main() {
     let road = RoadInput::from_kmh(RoadProfile::Sine { wavelength_m: 6.0, amplitude_m: 0.02 }, 80.0);
     let rigid = thesis_rigid_2dof();
     let stiff = stiff_chain(12);
+    let scene = wishbone::scene::load::load_embedded_thesis(&[]).unwrap();
+    let fe = wishbone::scene::build::solve_scene(&scene).unwrap().into_iter().map(|m| m.model).find(|m| m.name == "fe").unwrap();
     println!("one-time setup (step 1 ms):");
-    for m in [&rigid, &stiff] {
+    for m in [&rigid, &stiff, &fe] {
         let (exact, newmark) = setup_us(m, 1e-3);
         println!("  {:>18}: exact (modal decomposition + expm per mode) {exact:.1} µs, newmark (factorisation) {newmark:.1} µs", m.name);
     }
@@ -61,9 +63,11 @@ fn main() {
     for kind in [IntegratorKind::Exact, IntegratorKind::Newmark, IntegratorKind::Rk45] {
         println!("  {}", per_step_us(&rigid, &road, kind, 10.0, 1000.0));
     }
-    for kind in [IntegratorKind::Exact, IntegratorKind::Newmark] {
-        println!("  {}", per_step_us(&stiff, &road, kind, 10.0, 1000.0));
+    for m in [&stiff, &fe] {
+        for kind in [IntegratorKind::Exact, IntegratorKind::Newmark] {
+            println!("  {}", per_step_us(m, &road, kind, 10.0, 1000.0));
+        }
+        // rk45 is stability-limited here (h ≈ 1e-7 s): a short window.
+        println!("  {}", per_step_us(m, &road, IntegratorKind::Rk45, 0.02, 1000.0));
     }
-    // rk45 is stability-limited on the stiff chain (h ≈ 1e-7 s): a short window.
-    println!("  {}", per_step_us(&stiff, &road, IntegratorKind::Rk45, 0.02, 1000.0));
 }
