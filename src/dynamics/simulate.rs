@@ -166,7 +166,7 @@ fn check_spec(model: &Model, spec: &SimulationSpec) -> Result<u64, SimulationErr
         return bad(format!("duration_s · output_hz = {steps:e} output steps exceeds the limit {MAX_OUTPUT_STEPS:e}"));
     }
     if spec.integrator == IntegratorKind::Rk45 {
-        if !(spec.rtol.is_finite() && spec.rtol > 0.0 && spec.rtol < 1.0) || !(spec.atol.is_finite() && spec.atol > 0.0) {
+        if !(spec.rtol.is_finite() && spec.rtol > 0.0 && spec.rtol < 1.0 && spec.atol.is_finite() && spec.atol > 0.0) {
             return bad(format!("rk45 needs 0 < rtol < 1 and atol > 0 (got rtol = {}, atol = {})", spec.rtol, spec.atol));
         }
         if spec.max_steps == 0 {

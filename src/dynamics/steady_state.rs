@@ -69,7 +69,7 @@ impl HarmonicFit {
 pub fn whole_period_window_start(omega_rad_s: f64, t_end_s: f64, max_window_s: f64) -> Option<f64> {
     let period = std::f64::consts::TAU / omega_rad_s;
     let periods = (max_window_s.min(t_end_s) / period + 1e-9).floor();
-    (periods >= 1.0).then(|| t_end_s - periods * period)
+    (periods >= 1.0).then_some(t_end_s - periods * period)
 }
 
 /// Fits every channel's steady-state amplitude and tracks its peak |value|.
