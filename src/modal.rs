@@ -2,6 +2,12 @@
 //! `(K + S − ω² M) φ = 0`, solved through the Cholesky factor `M = L Lᵀ` as
 //! the standard symmetric problem `L⁻¹ (K + S) L⁻ᵀ y = ω² y`, `φ = L⁻ᵀ y`.
 //! Frequencies come out ascending and modes mass-normalised (`φᵀ M φ = I`).
+//!
+//! Short, stiff link elements spread ω² over many decades (the thesis FE
+//! model: 81 to 10¹⁰ 1/s²), and a symmetric eigensolver is accurate to
+//! ε·λ_max, which would cost the low modes digits. So the low modes come from
+//! the same Cholesky factor applied to the inverse problem
+//! `Lᵀ (K + S)⁻¹ L y = ω⁻² y`, and the high modes from the direct one.
 
 use crate::model::Model;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
@@ -71,6 +77,28 @@ pub fn solve(model: &Model) -> Result<Modes, ModalError> {
     solve_matrices(&model.mass, &model.total_stiffness(), &model.dof_labels)
 }
 
+/// Eigenpairs (ω², y) of `L⁻¹ K L⁻ᵀ y = ω² y`, ascending in ω².
+fn direct_pairs(l: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Vec<(f64, DVector<f64>)> {
+    let x = l.solve_lower_triangular(stiffness).expect("L is regular");
+    let a = l.solve_lower_triangular(&x.transpose()).expect("L is regular");
+    sorted_pairs(&a, |mu| mu)
+}
+
+/// Eigenpairs (ω², y) of `Lᵀ K⁻¹ L y = (1/ω²) y`, ascending in ω².
+fn inverse_pairs(l: &DMatrix<f64>, stiffness: &nalgebra::Cholesky<f64, nalgebra::Dyn>) -> Vec<(f64, DVector<f64>)> {
+    let b = l.transpose() * stiffness.solve(l);
+    sorted_pairs(&b, |mu| 1.0 / mu)
+}
+
+/// Symmetric eigenpairs of `a` mapped to ω² by `to_omega2`, ascending.
+fn sorted_pairs(a: &DMatrix<f64>, to_omega2: impl Fn(f64) -> f64) -> Vec<(f64, DVector<f64>)> {
+    let eig = SymmetricEigen::new((a + a.transpose()) * 0.5);
+    let mut pairs: Vec<(f64, DVector<f64>)> =
+        eig.eigenvalues.iter().enumerate().map(|(i, &mu)| (to_omega2(mu), eig.eigenvectors.column(i).into_owned())).collect();
+    pairs.sort_by(|p, q| p.0.total_cmp(&q.0));
+    pairs
+}
+
 /// Why a stiffness that is not positive definite fails: negative stiffness
 /// (buckled) or none (a mechanism), with the leading coordinate of the worst mode.
 fn classify_singular_stiffness(stiffness: &DMatrix<f64>, labels: &[String]) -> ModalError {
@@ -97,27 +125,28 @@ pub fn solve_matrices(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, labels: &[S
     }
     let chol = mass.clone().cholesky().ok_or(ModalError::MassNotPositiveDefinite)?;
     let l = chol.l();
-    let l_inv = l.clone().try_inverse().ok_or(ModalError::MassNotPositiveDefinite)?;
-    let a = &l_inv * stiffness * l_inv.transpose();
-    let a = (&a + a.transpose()) * 0.5;
-    let eig = SymmetricEigen::new(a);
-    let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
-    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
-    let back = l_inv.transpose();
-    let mut shapes = DMatrix::zeros(mass.nrows(), order.len());
-    let mut omega = Vec::with_capacity(order.len());
-    for (col, &i) in order.iter().enumerate() {
-        let mut phi = &back * eig.eigenvectors.column(i);
+    let stiff_chol = stiffness.clone().cholesky().expect("checked positive definite above");
+    let direct = direct_pairs(&l, stiffness);
+    let inverse = inverse_pairs(&l, &stiff_chol);
+    let n = mass.nrows();
+    // Each form is accurate to ε·(its largest eigenvalue): the direct form for
+    // the high modes, the inverse form (eigenvalues 1/ω²) for the low ones.
+    // Take each mode from the form that resolves it better.
+    let (lo, hi) = (direct[0].0.max(f64::MIN_POSITIVE), direct[n - 1].0);
+    let split = (lo * hi).sqrt();
+    let mut shapes = DMatrix::zeros(n, n);
+    let mut omega = Vec::with_capacity(n);
+    for i in 0..n {
+        let (lambda, y) = if direct[i].0 < split { &inverse[i] } else { &direct[i] };
+        let mut phi = l.transpose().solve_upper_triangular(y).expect("L is regular");
+        phi /= (phi.dot(&(mass * &phi))).sqrt();
         // Sign convention: the largest component positive.
         let lead = phi.iamax();
         if phi[lead] < 0.0 {
             phi = -phi;
         }
-        // K + S is positive definite, so every ω² is positive; rounding can
-        // only touch eigenvalues far below the smallest physical one.
-        let lambda = eig.eigenvalues[i].max(0.0);
-        shapes.set_column(col, &phi);
-        omega.push(lambda.sqrt());
+        shapes.set_column(i, &phi);
+        omega.push(lambda.max(0.0).sqrt());
     }
     Ok(Modes { omega_rad_s: omega, shapes })
 }

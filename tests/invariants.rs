@@ -42,8 +42,9 @@ fn modes_solve_the_eigenproblem_are_mass_normalised_and_sorted() {
         for i in 0..w.len() {
             let p = m.modes.shape(i);
             let residual = (&k * &p - mass * &p * (w[i] * w[i])).norm();
-            let scale = (&k * &p).norm();
-            assert!(residual <= 1e-7 * scale, "{} mode {i}: residual {residual} vs {scale}", m.model.name);
+            // backward-error bound of a symmetric eigensolver
+            let scale = (k.norm() + w[i] * w[i] * mass.norm()) * p.norm();
+            assert!(residual <= 1e-12 * scale, "{} mode {i}: residual {residual} vs {scale}", m.model.name);
         }
     }
 }
@@ -83,7 +84,8 @@ fn lumped_arm_mass_is_not_needed_consistent_mass_changes_little() {
 #[test]
 fn more_elements_per_arm_converge() {
     let w = |n: usize| solve_scene(&load_embedded_thesis(&[format!("links.elements_per_arm={n}")]).unwrap()).unwrap()[2].modes.omega_rad_s[1];
-    let (w4, w8, w16) = (w(4), w(8), w(16));
-    assert!((w8 - w16).abs() < (w4 - w8).abs() + 1e-12);
-    assert!(rel(w8, w16) < 1e-4);
+    let (w2, w4, w8, w32) = (w(2), w(4), w(8), w(32));
+    // Cubic elements: the link bending converges fast; successive differences shrink.
+    assert!((w4 - w8).abs() < (w2 - w4).abs());
+    assert!(rel(w8, w32) < 1e-7, "{w8} vs {w32}");
 }
