@@ -8,6 +8,7 @@ mod loads;
 mod modes;
 mod output;
 mod scene_args;
+mod simulate;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -32,6 +33,9 @@ enum Command {
     /// Natural frequencies and mode shapes of every model (thesis §3.5.1, Ch. 4).
     #[command(after_help = "Example:\n  wishbone modes\n  wishbone modes --json --set links.elements_per_arm=8")]
     Modes(modes::ModesArgs),
+    /// Time response to the scene's road: body, wheel, suspension, tire (thesis §3.5.2, §4.2.2).
+    #[command(after_help = "Example:\n  wishbone simulate --json\n  wishbone simulate --model rigid --speed-kmh 80 --csv rigid80.csv\n  wishbone simulate --integrator rk45 --model rigid --duration-s 2")]
+    Simulate(simulate::SimulateArgs),
 }
 
 /// Parses the command line and runs the command.
@@ -40,5 +44,6 @@ pub fn main() -> anyhow::Result<ExitCode> {
     match cli.command {
         Command::Loads(args) => loads::run(&args),
         Command::Modes(args) => modes::run(&args),
+        Command::Simulate(args) => simulate::run(&args),
     }
 }

@@ -3,7 +3,7 @@
 
 use anyhow::Context;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Prints `value` as pretty JSON with a trailing newline.
 pub fn print_json(value: &serde_json::Value) -> anyhow::Result<()> {
@@ -13,31 +13,39 @@ pub fn print_json(value: &serde_json::Value) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Checks that `path` can be created: its directory exists and is writable.
-pub fn check_writable(path: &Path) -> anyhow::Result<()> {
-    let dir = parent_dir(path);
-    let probe = tempfile::NamedTempFile::new_in(dir).with_context(|| format!("cannot write {}: directory {} is not writable or does not exist", path.display(), dir.display()))?;
-    drop(probe);
-    Ok(())
+/// A file that appears at its path only when [`AtomicFile::commit`] is
+/// called: until then it is a temporary file in the same directory, removed
+/// if the program fails or is interrupted before.
+pub struct AtomicFile {
+    path: PathBuf,
+    writer: std::io::BufWriter<tempfile::NamedTempFile>,
 }
 
-fn parent_dir(path: &Path) -> &Path {
-    match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
+impl AtomicFile {
+    /// Starts writing `path`; fails at once if its directory is not writable.
+    pub fn create(path: &Path) -> anyhow::Result<Self> {
+        let dir = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        let tmp = tempfile::Builder::new()
+            .prefix(".wishbone-")
+            .suffix(".part")
+            .tempfile_in(dir)
+            .with_context(|| format!("cannot write {}: directory {} does not exist or is not writable", path.display(), dir.display()))?;
+        Ok(AtomicFile { path: path.to_path_buf(), writer: std::io::BufWriter::new(tmp) })
     }
-}
 
-/// Writes a file through `write`, atomically: a temporary file in the same
-/// directory, renamed over `path` once `write` succeeded.
-pub fn write_atomically(path: &Path, write: impl FnOnce(&mut dyn Write) -> anyhow::Result<()>) -> anyhow::Result<()> {
-    let dir = parent_dir(path);
-    let mut tmp = tempfile::NamedTempFile::new_in(dir).with_context(|| format!("cannot write {}: directory {} is not writable or does not exist", path.display(), dir.display()))?;
-    {
-        let mut buffered = std::io::BufWriter::new(tmp.as_file_mut());
-        write(&mut buffered)?;
-        buffered.flush()?;
+    /// Where the bytes go.
+    pub fn writer(&mut self) -> &mut dyn Write {
+        &mut self.writer
     }
-    tmp.persist(path).with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
+
+    /// Flushes and renames the file into place.
+    pub fn commit(self) -> anyhow::Result<()> {
+        let path = self.path;
+        let tmp = self.writer.into_inner().map_err(|e| e.into_error()).with_context(|| format!("cannot write {}", path.display()))?;
+        tmp.persist(&path).with_context(|| format!("cannot write {}", path.display()))?;
+        Ok(())
+    }
 }

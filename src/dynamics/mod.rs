@@ -16,6 +16,7 @@ pub mod iso8608;
 pub mod newmark;
 pub mod observer;
 pub mod reference_models;
+pub mod response;
 pub mod road;
 pub mod simulate;
 pub mod steady_state;

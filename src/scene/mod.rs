@@ -23,6 +23,7 @@ use crate::fe::element::Section;
 use crate::fe::frame::Frame;
 use crate::fe::wishbone::{Hardpoints, LinkForces};
 use crate::model::Rayleigh;
+use crate::dynamics::simulate::IntegratorKind;
 use crate::rigid::QuarterCar;
 use crate::vehicle::joint_forces::JointGeometry;
 use crate::vehicle::Vehicle;
@@ -102,41 +103,7 @@ pub enum RoadSpec {
         class: usize,
         /// Generator seed.
         seed: u64,
-        /// Road length generated, m.
-        length_m: f64,
     },
-}
-
-/// Integrator choice.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum IntegratorChoice {
-    /// Exact discretisation of the LTI system.
-    Exact,
-    /// Adaptive Dormand–Prince 5(4) (ode45).
-    Rk45,
-    /// Newmark average acceleration.
-    Newmark,
-}
-
-impl IntegratorChoice {
-    /// Parses `exact`, `rk45`, `newmark`.
-    pub fn parse(s: &str) -> Option<Self> {
-        match s {
-            "exact" => Some(Self::Exact),
-            "rk45" => Some(Self::Rk45),
-            "newmark" => Some(Self::Newmark),
-            _ => None,
-        }
-    }
-
-    /// The name used on the command line and in JSON.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Exact => "exact",
-            Self::Rk45 => "rk45",
-            Self::Newmark => "newmark",
-        }
-    }
 }
 
 /// Time-response settings.
@@ -147,7 +114,7 @@ pub struct SimulationSettings {
     /// Output samples per second, Hz.
     pub output_hz: f64,
     /// Integrator.
-    pub integrator: IntegratorChoice,
+    pub integrator: IntegratorKind,
     /// Relative tolerance of the adaptive integrator.
     pub relative_tolerance: f64,
     /// Absolute tolerance of the adaptive integrator.

@@ -152,7 +152,7 @@ pub enum RawRoad {
     Sine { wavelength_m: f64, amplitude_m: f64 },
     Bump { length_m: f64, height_m: f64, start_m: f64 },
     Step { height_m: f64, start_m: f64 },
-    Iso8608 { class: String, seed: u64, length_m: f64 },
+    Iso8608 { class: String, seed: u64 },
 }
 
 #[derive(Debug, Deserialize)]

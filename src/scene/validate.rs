@@ -183,13 +183,13 @@ fn road(c: &Checker, r: &raw::RawRoad) -> Result<RoadSpec, SceneError> {
             height_m: c.within("road.height_m", height_m, -1.0, 1.0)?,
             start_m: c.non_negative("road.start_m", start_m)?,
         },
-        raw::RawRoad::Iso8608 { ref class, seed, length_m } => {
+        raw::RawRoad::Iso8608 { ref class, seed } => {
             let classes = ["A", "B", "C", "D", "E", "F", "G", "H"];
             let index = classes
                 .iter()
                 .position(|k| k.eq_ignore_ascii_case(class))
                 .ok_or_else(|| c.error("road.class", format!("must be one of A–H, got `{class}`")))?;
-            RoadSpec::Iso8608 { class: index, seed, length_m: c.within("road.length_m", length_m, 1.0, 1.0e6)? }
+            RoadSpec::Iso8608 { class: index, seed }
         }
     })
 }
@@ -214,7 +214,7 @@ pub fn time_grid(c: &Checker, duration_key: &str, duration_s: f64, rate_key: &st
 
 fn simulation(c: &Checker, s: &raw::RawSimulation) -> Result<SimulationSettings, SceneError> {
     time_grid(c, "simulation.duration_s", s.duration_s, "simulation.output_hz", s.output_hz)?;
-    let integrator = IntegratorChoice::parse(&s.integrator)
+    let integrator = IntegratorKind::parse(&s.integrator)
         .ok_or_else(|| c.error("simulation.integrator", format!("must be `exact`, `rk45` or `newmark`, got `{}`", s.integrator)))?;
     Ok(SimulationSettings {
         duration_s: s.duration_s,

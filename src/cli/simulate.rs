@@ -1,0 +1,214 @@
+//! `wishbone simulate`: the time response of each model at each speed over
+//! the scene's road (thesis §3.5.2, §§4.2.2, 4.3.2, 4.4.2), with a summary
+//! table or JSON, and optionally every output step as CSV.
+
+use super::output::{print_json, AtomicFile};
+use super::SceneArgs;
+use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES};
+use crate::dynamics::observer::{Observer, Sample};
+use crate::dynamics::response::{run_response, ResponseSummary};
+use crate::dynamics::simulate::SimulationSpec;
+use crate::scene::build::{road_input, solve_scene, SolvedModel, WISHBONE_MODELS};
+use crate::scene::{SimulationSettings, WishboneScene};
+use anyhow::Context;
+use clap::Args;
+use serde_json::{json, Value};
+use std::io::Write;
+use std::ops::ControlFlow;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Arguments of `wishbone simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// Model to run (repeatable): rigid, fe, fe_loaded. Default: all.
+    #[arg(long = "model", value_name = "NAME")]
+    models: Vec<String>,
+    /// Vehicle speed, km/h (repeatable). Default: the scene's `vehicle.speeds_kmh`.
+    #[arg(long = "speed-kmh", value_name = "V")]
+    speeds_kmh: Vec<f64>,
+    /// Simulated time, s (the scene's `simulation.duration_s`).
+    #[arg(long)]
+    duration_s: Option<f64>,
+    /// Output samples per second (the scene's `simulation.output_hz`).
+    #[arg(long)]
+    output_hz: Option<f64>,
+    /// Integrator: exact, rk45 or newmark (the scene's `simulation.integrator`).
+    #[arg(long)]
+    integrator: Option<String>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+    /// Write every output step of every run to this CSV file.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+}
+
+/// The scene overrides the command-line flags stand for, so that they are
+/// validated exactly like the scene keys.
+fn overrides(args: &SimulateArgs) -> Vec<String> {
+    let mut set = args.scene.set.clone();
+    if let Some(d) = args.duration_s {
+        set.push(format!("simulation.duration_s={d:?}"));
+    }
+    if let Some(f) = args.output_hz {
+        set.push(format!("simulation.output_hz={f:?}"));
+    }
+    if let Some(i) = &args.integrator {
+        set.push(format!("simulation.integrator=\"{i}\""));
+    }
+    if !args.speeds_kmh.is_empty() {
+        let list: Vec<String> = args.speeds_kmh.iter().map(|v| format!("{v:?}")).collect();
+        set.push(format!("vehicle.speeds_kmh=[{}]", list.join(", ")));
+    }
+    set
+}
+
+/// The simulation spec of the scene settings.
+pub fn spec(s: &SimulationSettings) -> SimulationSpec {
+    SimulationSpec {
+        duration_s: s.duration_s,
+        output_hz: s.output_hz,
+        integrator: s.integrator,
+        rtol: s.relative_tolerance,
+        atol: s.absolute_tolerance,
+        max_steps: s.max_steps as u64,
+        initial: None,
+    }
+}
+
+/// The models named by `wanted` (all when empty), or an error naming the unknown one.
+pub fn select_models(models: Vec<SolvedModel>, wanted: &[String]) -> anyhow::Result<Vec<SolvedModel>> {
+    for w in wanted {
+        anyhow::ensure!(WISHBONE_MODELS.contains(&w.as_str()), "--model: unknown model `{w}`: expected one of {}", WISHBONE_MODELS.join(", "));
+    }
+    Ok(models.into_iter().filter(|m| wanted.is_empty() || wanted.contains(&m.model.name)).collect())
+}
+
+/// Runs the command.
+pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
+    let mut scene_args = args.scene.clone();
+    scene_args.set = overrides(args);
+    let scene = scene_args.load()?;
+    let s = super::loads::wishbone_scene(&scene, "simulate")?;
+    let models = select_models(solve_scene(&scene)?, &args.models)?;
+    let mut csv = args.csv.as_deref().map(AtomicFile::create).transpose()?;
+    if let Some(file) = csv.as_mut() {
+        write_csv_header(file.writer())?;
+    }
+    let spec = spec(&s.simulation);
+    let total = (models.len() * s.speeds_kmh.len()) as u64 * ((spec.duration_s * spec.output_hz) as u64 + 1);
+    let progress = indicatif::ProgressBar::new(total);
+    progress.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps {msg}").expect("valid template"));
+    let mut runs = Vec::new();
+    for m in &models {
+        for &speed in &s.speeds_kmh {
+            progress.set_message(format!("{} at {speed} km/h", m.model.name));
+            let road = road_input(&s.road, speed);
+            let mut sink = RunSink { csv: csv.as_mut().map(|f| f.writer()), model: m, speed_kmh: speed, progress: &progress, error: None };
+            let summary = run_response(&m.model, &road, &spec, &mut sink).with_context(|| format!("simulating `{}` at {speed} km/h", m.model.name))?;
+            if let Some(e) = sink.error {
+                return Err(e).context("writing the CSV file");
+            }
+            runs.push((m.model.name.clone(), speed, summary));
+        }
+    }
+    progress.finish_and_clear();
+    if let Some(file) = csv {
+        file.commit()?;
+    }
+    if args.json {
+        print_json(&json!({ "runs": runs.iter().map(|(m, v, r)| run_json(m, *v, spec.integrator.as_str(), r)).collect::<Vec<_>>() }))?;
+    } else {
+        print_table(&mut std::io::stdout().lock(), &s, &runs)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The summary keys of the JSON contract.
+const SUMMARY_KEYS: [&str; 6] = ["body_displacement_m", "body_velocity_m_s", "body_acceleration_m_s2", "wheel_displacement_m", "suspension_deflection_m", "tire_force_n"];
+
+fn run_json(model: &str, speed_kmh: f64, integrator: &str, r: &ResponseSummary) -> Value {
+    let pick = |f: &dyn Fn(&str) -> Option<f64>| SUMMARY_KEYS.iter().map(|k| (k.to_string(), json!(f(k)))).collect::<serde_json::Map<_, _>>();
+    json!({
+        "model": model,
+        "speed_kmh": speed_kmh,
+        "excitation_rad_s": r.excitation_rad_s,
+        "integrator": integrator,
+        "steps": r.stats.output_steps,
+        "integrator_steps": r.stats.integrator_steps,
+        "rhs_evaluations": r.stats.rhs_evaluations,
+        "steady_state_amplitude": pick(&|k| r.amplitude(k)),
+        "peak": pick(&|k| r.peak(k)),
+    })
+}
+
+/// The link columns of the CSV (empty for the rigid model).
+const LINK_COLUMNS: [&str; 2] = ["link_axial_force_upper_n", "link_axial_force_lower_n"];
+
+fn write_csv_header(w: &mut dyn Write) -> std::io::Result<()> {
+    let mut cols = vec!["model", "speed_kmh"];
+    cols.extend(FIXED_CHANNEL_NAMES);
+    cols.extend(LINK_COLUMNS);
+    writeln!(w, "{}", cols.join(","))
+}
+
+/// Writes CSV rows and advances the progress bar.
+struct RunSink<'a> {
+    csv: Option<&'a mut dyn Write>,
+    model: &'a SolvedModel,
+    speed_kmh: f64,
+    progress: &'a indicatif::ProgressBar,
+    error: Option<std::io::Error>,
+}
+
+impl Observer for RunSink<'_> {
+    fn observe(&mut self, sample: &Sample) -> ControlFlow<()> {
+        self.progress.inc(1);
+        if let (Some(w), Some(outputs)) = (self.csv.as_mut(), self.model.model.outputs.as_ref()) {
+            let c = ChannelSample::new(outputs, sample);
+            let mut row = format!("{},{}", self.model.model.name, self.speed_kmh);
+            for v in c.values() {
+                row.push_str(&format!(",{v:e}"));
+            }
+            for i in 0..LINK_COLUMNS.len() {
+                row.push(',');
+                if let Some(v) = c.link_axial_force_n.get(i) {
+                    row.push_str(&format!("{v:e}"));
+                }
+            }
+            if let Err(e) = writeln!(w, "{row}") {
+                self.error = Some(e);
+                return ControlFlow::Break(());
+            }
+        }
+        ControlFlow::Continue(())
+    }
+}
+
+fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[(String, f64, ResponseSummary)]) -> std::io::Result<()> {
+    writeln!(out, "Time response over {:?}, {} s at {} Hz ({})", s.road, s.simulation.duration_s, s.simulation.output_hz, s.simulation.integrator.as_str())?;
+    writeln!(out, "  {:<10} {:>7} {:>9} {:>7}   {:>11} {:>11} {:>11} {:>11}", "model", "km/h", "ω_e rad/s", "steps", "body mm", "wheel mm", "body m/s²", "tire N")?;
+    let mm = |v: Option<f64>| v.map(|x| format!("{:.4}", x * 1e3)).unwrap_or_else(|| "—".into());
+    let plain = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into());
+    for (m, v, r) in runs {
+        // amplitudes for a sinusoidal road, peaks otherwise
+        let get = |k: &str| r.amplitude(k).or(r.peak(k));
+        writeln!(
+            out,
+            "  {:<10} {:>7} {:>9} {:>7}   {:>11} {:>11} {:>11} {:>11}",
+            m,
+            v,
+            plain(r.excitation_rad_s),
+            r.stats.output_steps,
+            mm(get("body_displacement_m")),
+            mm(get("wheel_displacement_m")),
+            plain(get("body_acceleration_m_s2")),
+            plain(get("tire_force_n"))
+        )?;
+    }
+    writeln!(out, "  (steady-state amplitudes over the last whole periods for a sinusoidal road, peaks otherwise)")?;
+    Ok(())
+}
