@@ -3,5 +3,6 @@
 
 mod util;
 mod reference_frames;
+mod response;
 mod thesis;
 mod invariants;

@@ -170,7 +170,7 @@ impl Observer for RunSink<'_> {
         if let (Some(w), Some(outputs)) = (self.csv.as_mut(), self.model.model.outputs.as_ref()) {
             let c = ChannelSample::new(outputs, sample);
             let mut row = format!("{},{}", self.model.model.name, self.speed_kmh);
-            for v in c.values() {
+            for v in &c.values()[..FIXED_CHANNEL_NAMES.len()] {
                 row.push_str(&format!(",{v:e}"));
             }
             for i in 0..LINK_COLUMNS.len() {
