@@ -4,5 +4,6 @@
 mod util;
 mod reference_frames;
 mod response;
+mod scenes;
 mod thesis;
 mod invariants;
