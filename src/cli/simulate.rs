@@ -100,12 +100,12 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     }
     let spec = spec(&s.simulation);
     let total = (models.len() * s.speeds_kmh.len()) as u64 * ((spec.duration_s * spec.output_hz) as u64 + 1);
-    let progress = indicatif::ProgressBar::new(total);
-    progress.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps {msg}").expect("valid template"));
+    let progress = Progress::new(total);
+    progress.bar.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps {msg}").expect("valid template"));
     let mut runs = Vec::new();
     for m in &models {
         for &speed in &s.speeds_kmh {
-            progress.set_message(format!("{} at {speed} km/h", m.model.name));
+            progress.bar.set_message(format!("{} at {speed} km/h", m.model.name));
             let road = road_input(&s.road, speed);
             let mut sink = RunSink { csv: csv.as_mut().map(|f| f.writer()), model: m, speed_kmh: speed, progress: &progress, error: None };
             let summary = run_response(&m.model, &road, &spec, &mut sink).with_context(|| format!("simulating `{}` at {speed} km/h", m.model.name))?;
@@ -115,7 +115,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
             runs.push((m.model.name.clone(), speed, summary));
         }
     }
-    progress.finish_and_clear();
+    progress.bar.finish_and_clear();
     if let Some(file) = csv {
         file.commit()?;
     }
@@ -155,18 +155,45 @@ fn write_csv_header(w: &mut dyn Write) -> std::io::Result<()> {
     writeln!(w, "{}", cols.join(","))
 }
 
+/// A progress bar that appears only on a terminal and only once a run has
+/// taken longer than [`Progress::DELAY`].
+struct Progress {
+    bar: indicatif::ProgressBar,
+    started: std::time::Instant,
+    shown: std::cell::Cell<bool>,
+}
+
+impl Progress {
+    const DELAY: std::time::Duration = std::time::Duration::from_millis(500);
+
+    fn new(total: u64) -> Self {
+        let bar = indicatif::ProgressBar::with_draw_target(Some(total), indicatif::ProgressDrawTarget::hidden());
+        Progress { bar, started: std::time::Instant::now(), shown: std::cell::Cell::new(false) }
+    }
+
+    fn step(&self) {
+        self.bar.inc(1);
+        if !self.shown.get() && self.started.elapsed() > Self::DELAY {
+            self.shown.set(true);
+            if std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+                self.bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+            }
+        }
+    }
+}
+
 /// Writes CSV rows and advances the progress bar.
 struct RunSink<'a> {
     csv: Option<&'a mut dyn Write>,
     model: &'a SolvedModel,
     speed_kmh: f64,
-    progress: &'a indicatif::ProgressBar,
+    progress: &'a Progress,
     error: Option<std::io::Error>,
 }
 
 impl Observer for RunSink<'_> {
     fn observe(&mut self, sample: &Sample) -> ControlFlow<()> {
-        self.progress.inc(1);
+        self.progress.step();
         if let (Some(w), Some(outputs)) = (self.csv.as_mut(), self.model.model.outputs.as_ref()) {
             let c = ChannelSample::new(outputs, sample);
             let mut row = format!("{},{}", self.model.model.name, self.speed_kmh);
