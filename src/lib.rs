@@ -30,3 +30,5 @@ pub mod rigid;
 pub mod scene;
 pub mod vehicle;
 pub mod cli;
+#[cfg(feature = "viz")]
+pub mod viz;

@@ -1,0 +1,30 @@
+//! The Rerun visualisation: the only module that names `rerun` (built with
+//! the `viz` feature). It reads solved models, loads and simulation samples
+//! and never feeds anything back into the physics.
+//!
+//! - [`paths`]: every entity path and timeline name.
+//! - [`geometry`], [`pose`]: pure drawing geometry (helix, A-arms, bent
+//!   links, wheel, body, road) and the drawn state of a model.
+//! - [`scene3d`]: the 3-D suspension — static shapes moved by transforms.
+//! - [`modes`]: mode-shape animations, one timeline per mode.
+//! - [`series`]: time-series plots on `sim_time`.
+//! - [`table`]: the markdown frequency/loads/scene summary.
+//! - [`blueprint`]: the default layout.
+//! - [`recording`]: the entry — setup logging and the simulation observer.
+//!
+//! Frame: ISO 8855 vehicle axes, x forward, y left, z up
+//! (`ViewCoordinates::FLU`); the suspension plane is y–z, plane coordinate 0
+//! is lateral y and 1 is height z; the models stand side by side along x.
+
+pub mod blueprint;
+pub mod geometry;
+pub mod modes;
+pub mod paths;
+pub mod pose;
+pub mod recording;
+pub mod scene3d;
+pub mod series;
+pub mod table;
+
+pub use blueprint::blueprint;
+pub use recording::{log_setup, RerunObserver};

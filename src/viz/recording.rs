@@ -1,0 +1,126 @@
+//! The one entry to the viewer: [`log_setup`] logs what is known before the
+//! simulation (fixed shapes, series styles, the table, every mode
+//! animation), and a [`RerunObserver`] per model and speed plugs into
+//! [`crate::dynamics::simulate`] and logs the moving suspension step by step
+//! on `sim_time`. The viewer only reads results; nothing here feeds back.
+
+use super::paths::{self, SIM_TIME};
+use super::pose::{pose, Rig};
+use super::scene3d::{log_pose, log_rig, log_road, Lifetime};
+use super::{modes, series, table};
+use crate::dynamics::{ChannelSample, Channels, Observer, RoadInput, Sample};
+use crate::scene::build::SolvedModel;
+use crate::scene::WishboneScene;
+use crate::vehicle::report::LoadReport;
+use rerun::{RecordingStream, RecordingStreamError, RecordingStreamResult};
+use std::ops::ControlFlow;
+
+/// Fore–aft position of model `index` of `count`: side by side, centred, the
+/// first in front, `spacing_m` apart.
+pub fn model_x_m(index: usize, count: usize, spacing_m: f64) -> f64 {
+    ((count as f64 - 1.0) / 2.0 - index as f64) * spacing_m
+}
+
+/// The label drawn over a model.
+pub fn model_label(m: &SolvedModel) -> String {
+    match (m.model.name.as_str(), m.link_forces) {
+        ("rigid", _) => "rigid: rigid links, 2 DOF".into(),
+        (name, Some(f)) if f.upper_n != 0.0 || f.lower_n != 0.0 => format!("{name}: flexible links, axial {:+.0} N / {:+.0} N", f.upper_n, f.lower_n),
+        (name, _) => format!("{name}: flexible links, {} DOF", m.model.dof_count()),
+    }
+}
+
+/// Logs everything that does not depend on the simulation.
+pub fn log_setup(rec: &RecordingStream, title: &str, s: &WishboneScene, models: &[SolvedModel], loads: &LoadReport) -> RecordingStreamResult<()> {
+    let rig = Rig::new(s);
+    for &v in &s.speeds_kmh {
+        rec.log_static(paths::sim_speed(v), &rerun::ViewCoordinates::FLU())?;
+        for (i, m) in models.iter().enumerate() {
+            let x = model_x_m(i, models.len(), s.view.model_spacing_m);
+            log_rig(rec, &paths::sim_model(v, &m.model.name), &rig, x, &model_label(m), i == 0, Lifetime::Static)?;
+            series::log_styles(rec, v, &m.model.name, i)?;
+        }
+    }
+    table::log_table(rec, title, s, models, loads)?;
+    for m in models {
+        modes::log_modes(rec, m, &rig, &s.view, s.reference.natural_frequencies_rad_s.get(&m.model.name))?;
+    }
+    Ok(())
+}
+
+/// Logs one model's run over one road as it is simulated.
+pub struct RerunObserver<'a> {
+    rec: &'a RecordingStream,
+    model: &'a SolvedModel,
+    road: &'a RoadInput,
+    rig: Rig,
+    root: String,
+    speed_kmh: f64,
+    magnification: f64,
+    with_road_series: bool,
+    live: bool,
+    channels: Channels,
+    frames: usize,
+    error: Option<RecordingStreamError>,
+}
+
+impl<'a> RerunObserver<'a> {
+    /// An observer for model `index` of the scene at `speed_kmh` over `road`;
+    /// `live` logs the plots step by step, otherwise they are sent whole by
+    /// [`finish`](Self::finish).
+    pub fn new(rec: &'a RecordingStream, s: &WishboneScene, model: &'a SolvedModel, index: usize, speed_kmh: f64, road: &'a RoadInput, live: bool) -> Self {
+        let outputs = model.model.outputs.as_ref().expect("a quarter-car model has outputs");
+        RerunObserver {
+            rec,
+            model,
+            road,
+            rig: Rig::new(s),
+            root: paths::sim_model(speed_kmh, &model.model.name),
+            speed_kmh,
+            magnification: s.view.magnification,
+            with_road_series: index == 0,
+            live,
+            channels: Channels::new(outputs),
+            frames: 0,
+            error: None,
+        }
+    }
+
+    fn log(&mut self, s: &Sample) -> RecordingStreamResult<()> {
+        self.rec.set_duration_secs(SIM_TIME, s.t_s);
+        log_pose(self.rec, &self.root, &self.rig, &pose(self.model, &self.rig, s.q, 1.0, self.magnification))?;
+        log_road(self.rec, &self.root, &self.rig, self.road.speed_m_s * s.t_s, |x| self.road.profile.height_m(x))?;
+        let c = ChannelSample::new(self.model.model.outputs.as_ref().expect("outputs"), s);
+        if self.live {
+            series::log_step(self.rec, self.speed_kmh, &self.model.model.name, self.with_road_series, &c)?;
+        } else {
+            self.channels.push(c);
+        }
+        self.frames += 1;
+        Ok(())
+    }
+
+    /// Sends what was buffered and returns the number of frames logged.
+    pub fn finish(self) -> RecordingStreamResult<usize> {
+        if let Some(e) = self.error {
+            return Err(e);
+        }
+        if !self.live {
+            series::send_run(self.rec, self.speed_kmh, &self.model.model.name, self.with_road_series, &self.channels)?;
+        }
+        self.rec.reset_time();
+        Ok(self.frames)
+    }
+}
+
+impl Observer for RerunObserver<'_> {
+    fn observe(&mut self, sample: &Sample) -> ControlFlow<()> {
+        match self.log(sample) {
+            Ok(()) => ControlFlow::Continue(()),
+            Err(e) => {
+                self.error = Some(e);
+                ControlFlow::Break(())
+            }
+        }
+    }
+}
