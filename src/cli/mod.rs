@@ -7,6 +7,8 @@ mod json;
 mod loads;
 mod modes;
 mod output;
+#[cfg(feature = "viz")]
+mod run;
 mod scene_args;
 
 use clap::{Parser, Subcommand};
@@ -18,8 +20,9 @@ pub use scene_args::SceneArgs;
 #[derive(Debug, Parser)]
 #[command(name = "wishbone", version, about, long_about = None, after_help = EXAMPLES)]
 pub struct Cli {
+    /// The job; `run` when left out (with the `viz` feature).
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natural frequencies of the thesis scene\n  wishbone loads --json               # vehicle loads and link forces as JSON\n  wishbone modes scenes/reference/cantilever.toml --set elements.0.divisions=8";
@@ -32,13 +35,27 @@ enum Command {
     /// Natural frequencies and mode shapes of every model (thesis §3.5.1, Ch. 4).
     #[command(after_help = "Example:\n  wishbone modes\n  wishbone modes --json --set links.elements_per_arm=8")]
     Modes(modes::ModesArgs),
+    /// The main job: simulate every model and stream 3-D, modes and plots to Rerun.
+    #[cfg(feature = "viz")]
+    #[command(after_help = "Example:\n  wishbone run --save wishbone.rrd && rerun wishbone.rrd\n  wishbone run --connect rerun+http://127.0.0.1:9876/proxy --realtime")]
+    Run(run::RunArgs),
 }
 
 /// Parses the command line and runs the command.
 pub fn main() -> anyhow::Result<ExitCode> {
     let cli = Cli::parse();
     match cli.command {
-        Command::Loads(args) => loads::run(&args),
-        Command::Modes(args) => modes::run(&args),
+        Some(Command::Loads(args)) => loads::run(&args),
+        Some(Command::Modes(args)) => modes::run(&args),
+        #[cfg(feature = "viz")]
+        Some(Command::Run(args)) => run::run(&args),
+        #[cfg(feature = "viz")]
+        None => run::run(&run::RunArgs::defaults()),
+        #[cfg(not(feature = "viz"))]
+        None => {
+            use clap::CommandFactory;
+            Cli::command().print_help()?;
+            Ok(ExitCode::from(2))
+        }
     }
 }

@@ -4,7 +4,8 @@
 //! model, and a "Tables" tab with the markdown summary.
 
 use super::paths;
-use rerun::blueprint::{Blueprint, ContainerLike, Grid, Horizontal, Spatial3DView, Tabs, TextDocumentView, TimePanel, TimeSeriesView, Vertical};
+use rerun::blueprint::components::PanelState;
+use rerun::blueprint::{Blueprint, BlueprintPanel, SelectionPanel, ContainerLike, Grid, Horizontal, Spatial3DView, Tabs, TextDocumentView, TimePanel, TimeSeriesView, Vertical};
 
 /// The 3-D views of the time response, one tab per speed.
 fn sim_views(speeds_kmh: &[f64]) -> ContainerLike {
@@ -35,5 +36,7 @@ pub fn blueprint(speeds_kmh: &[f64], models: &[&str]) -> Blueprint {
     let table = TextDocumentView::new("Frequencies, loads, scene").with_origin(paths::TABLE).into();
     Blueprint::new(Tabs::new([time_response(speeds_kmh), mode_views(models), table]))
         .with_auto_views(false)
-        .with_time_panel(TimePanel::new().with_timeline(paths::SIM_TIME))
+        .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
+        .with_time_panel(TimePanel::new().with_timeline(paths::SIM_TIME).with_state(PanelState::Collapsed))
 }

@@ -37,7 +37,7 @@ pub fn log_setup(rec: &RecordingStream, title: &str, s: &WishboneScene, models: 
         rec.log_static(paths::sim_speed(v), &rerun::ViewCoordinates::FLU())?;
         for (i, m) in models.iter().enumerate() {
             let x = model_x_m(i, models.len(), s.view.model_spacing_m);
-            log_rig(rec, &paths::sim_model(v, &m.model.name), &rig, x, &model_label(m), i == 0, Lifetime::Static)?;
+            log_rig(rec, &paths::sim_model(v, &m.model.name), &rig, x, &model_label(m), i + 1 == models.len(), Lifetime::Static)?;
             series::log_styles(rec, v, &m.model.name, i)?;
         }
     }

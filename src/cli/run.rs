@@ -1,0 +1,142 @@
+//! `wishbone run`, the main job: build the models, compute modes and loads,
+//! simulate every model at every speed and stream it all to Rerun as it
+//! steps. Sinks come from `rerun::clap::RerunArgs` (`--spawn`, `--save`,
+//! `--connect`, `--stdout`); when none is given and no viewer is on PATH the
+//! recording goes to `wishbone.rrd` instead.
+
+use super::loads::wishbone_scene;
+use super::SceneArgs;
+use crate::dynamics::iso8608::{Iso8608Class, Iso8608Road};
+use crate::dynamics::observer::Fanout;
+use crate::dynamics::{simulate, IntegratorKind, Observer, RoadInput, RoadProfile, Sample, SimulationSpec};
+use crate::scene::build::solve_scene;
+use crate::scene::{IntegratorChoice, RoadSpec, SimulationSettings, WishboneScene};
+use crate::vehicle::report::load_report;
+use crate::viz::{self, RerunObserver};
+use clap::Args;
+use std::ops::ControlFlow;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+/// The recording written when no sink is given and no viewer is on PATH.
+pub const FALLBACK_RRD: &str = "wishbone.rrd";
+
+/// Arguments of `wishbone run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// Pace the simulation to wall-clock time (for live demos).
+    #[arg(long)]
+    realtime: bool,
+    /// Simulated seconds per wall-clock second with --realtime.
+    #[arg(long, value_name = "F", default_value_t = 1.0, requires = "realtime")]
+    speed_factor: f64,
+    #[command(flatten)]
+    rerun: Option<rerun::clap::RerunArgs>,
+}
+
+/// The dynamics road profile of a scene road.
+pub fn road_profile(road: &RoadSpec) -> RoadProfile {
+    match *road {
+        RoadSpec::Sine { wavelength_m, amplitude_m } => RoadProfile::Sine { wavelength_m, amplitude_m },
+        RoadSpec::Bump { length_m, height_m, start_m } => RoadProfile::Bump { length_m, height_m, start_m },
+        RoadSpec::Step { height_m, start_m } => RoadProfile::Step { height_m, start_m },
+        RoadSpec::Iso8608 { class, seed, length_m } => {
+            let class = Iso8608Class::ALL[class.min(7)];
+            RoadProfile::Random(Iso8608Road::with_band(class, seed, 0.011, 2.83, 1.0 / length_m.max(1.0 / 0.002)))
+        }
+    }
+}
+
+/// The dynamics spec of the scene's simulation settings.
+pub fn simulation_spec(s: &SimulationSettings) -> SimulationSpec {
+    let integrator = match s.integrator {
+        IntegratorChoice::Exact => IntegratorKind::Exact,
+        IntegratorChoice::Rk45 => IntegratorKind::Rk45,
+        IntegratorChoice::Newmark => IntegratorKind::Newmark,
+    };
+    SimulationSpec { duration_s: s.duration_s, output_hz: s.output_hz, integrator, rtol: s.relative_tolerance, atol: s.absolute_tolerance, max_steps: s.max_steps as u64, initial: None }
+}
+
+/// Sleeps until simulated time catches up with wall-clock time × factor.
+struct Pacer {
+    start: Instant,
+    speed_factor: f64,
+}
+
+impl Observer for Pacer {
+    fn observe(&mut self, s: &Sample) -> ControlFlow<()> {
+        let due = Duration::from_secs_f64((s.t_s / self.speed_factor).max(0.0));
+        if let Some(wait) = due.checked_sub(self.start.elapsed()) {
+            std::thread::sleep(wait);
+        }
+        ControlFlow::Continue(())
+    }
+}
+
+fn viewer_on_path() -> bool {
+    let exe = if cfg!(windows) { "rerun.exe" } else { "rerun" };
+    std::env::var_os("PATH").is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(exe).is_file()))
+}
+
+/// Opens the stream: the sink flags, else spawn, else save [`FALLBACK_RRD`].
+fn open(args: &RunArgs, blueprint: rerun::blueprint::Blueprint) -> anyhow::Result<(rerun::RecordingStream, rerun::clap::ServeGuard)> {
+    match &args.rerun {
+        Some(r) => r.init_with_blueprint("wishbone", blueprint),
+        None if viewer_on_path() => Ok((rerun::RecordingStreamBuilder::new("wishbone").with_blueprint(blueprint).spawn()?, Default::default())),
+        None => {
+            eprintln!("no `rerun` viewer on PATH: saving {FALLBACK_RRD}; view it with `pip install rerun-sdk==0.36.3` and `rerun {FALLBACK_RRD}`");
+            Ok((rerun::RecordingStreamBuilder::new("wishbone").with_blueprint(blueprint).save(PathBuf::from(FALLBACK_RRD))?, Default::default()))
+        }
+    }
+}
+
+/// Simulates every model at every speed, logging as it steps; returns frames logged.
+fn simulate_all(rec: &rerun::RecordingStream, s: &WishboneScene, models: &[crate::scene::build::SolvedModel], args: &RunArgs) -> anyhow::Result<usize> {
+    let spec = simulation_spec(&s.simulation);
+    let mut frames = 0;
+    for &v in &s.speeds_kmh {
+        let road = RoadInput::from_kmh(road_profile(&s.road), v);
+        for (i, m) in models.iter().enumerate() {
+            let mut logger = RerunObserver::new(rec, s, m, i, v, &road, args.realtime);
+            let mut pacer = Pacer { start: Instant::now(), speed_factor: args.speed_factor };
+            let mut observers: Vec<&mut dyn Observer> = vec![&mut logger];
+            if args.realtime {
+                observers.push(&mut pacer);
+            }
+            simulate(&m.model, &road, &spec, &mut Fanout(observers)).map_err(|e| anyhow::anyhow!("model `{}` at {v} km/h: {e}", m.model.name))?;
+            frames += logger.finish()?;
+        }
+    }
+    Ok(frames)
+}
+
+/// Runs the command.
+pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
+    let scene = args.scene.load()?;
+    let s = wishbone_scene(&scene, "run")?;
+    let models = solve_scene(&scene)?;
+    let loads = load_report(&s.vehicle, &s.joints, &s.speeds_kmh);
+    let names: Vec<&str> = models.iter().map(|m| m.model.name.as_str()).collect();
+    let (rec, _serve_guard) = open(args, viz::blueprint(&s.speeds_kmh, &names))?;
+    viz::log_setup(&rec, &scene.title, &s, &models, &loads)?;
+    let frames = simulate_all(&rec, &s, &models, args)?;
+    rec.flush_blocking()?;
+    eprintln!("logged {} models × {} speeds, {frames} frames on `{}`", models.len(), s.speeds_kmh.len(), viz::paths::SIM_TIME);
+    Ok(ExitCode::SUCCESS)
+}
+
+#[derive(clap::Parser)]
+struct Defaults {
+    #[command(flatten)]
+    args: RunArgs,
+}
+
+impl RunArgs {
+    /// The arguments of a bare `wishbone` (the embedded scene, default sinks).
+    pub fn defaults() -> RunArgs {
+        <Defaults as clap::Parser>::parse_from(["wishbone"]).args
+    }
+}
