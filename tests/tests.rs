@@ -2,3 +2,5 @@
 //! numerical kernels live next to the code (`cargo test --lib`).
 
 mod util;
+#[cfg(feature = "viz")]
+mod viewer;

@@ -1,0 +1,98 @@
+//! `wishbone run` against the real viewer CLI.
+
+use super::{rerun_cli, rerun_out, rows_of};
+use crate::util::run_in;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Entities every recording of the thesis scene holds.
+const ENTITIES: [&str; 12] = [
+    "/sim/80_kmh/rigid/body/box",
+    "/sim/80_kmh/fe/upper_arm",
+    "/sim/80_kmh/fe_loaded/lower_arm",
+    "/sim/120_kmh/fe/spring",
+    "/sim/120_kmh/rigid/wheel/tire",
+    "/sim/80_kmh/fe/road",
+    "/plots/80_kmh/displacement/road",
+    "/plots/80_kmh/displacement/fe/body",
+    "/plots/120_kmh/tire_force/fe_loaded",
+    "/modes/fe/mode_1/upper_arm",
+    "/modes/rigid/mode_2/body",
+    "/table",
+];
+
+fn check_recording(rerun: &std::path::Path, dir: &std::path::Path, rrd: &str) {
+    let (ok, stats) = rerun_out(rerun, &["rrd", "stats", rrd], dir);
+    assert!(ok, "rrd stats failed: {stats}");
+    for e in ENTITIES {
+        assert!(stats.contains(&format!("{e}:")), "{rrd} lacks {e}");
+    }
+    for t in ["sim_time:", "mode_rigid_1:", "mode_fe_1:", "mode_fe_loaded_1:"] {
+        assert!(stats.contains(t), "{rrd} lacks timeline {t}");
+    }
+    let (ok, print) = rerun_out(rerun, &["rrd", "print", rrd], dir);
+    assert!(ok, "rrd print failed");
+    // 5 s at 200 Hz: 1001 frames per model and speed; 3 cycles × 30 frames + 1 per mode.
+    assert_eq!(rows_of(&print, "/sim/80_kmh/fe/spring"), 1001);
+    assert_eq!(rows_of(&print, "/sim/120_kmh/rigid/upper_arm"), 1001);
+    // The series: its static style row plus one scalar per frame.
+    assert_eq!(rows_of(&print, "/plots/80_kmh/tire_force/fe"), 1 + 1001);
+    assert_eq!(rows_of(&print, "/modes/fe/mode_1/spring"), 91);
+}
+
+#[test]
+fn a_saved_recording_verifies_and_holds_every_entity_timeline_and_frame() {
+    let Some(rerun) = rerun_cli() else { return eprintln!("skipped: no rerun CLI (set WISHBONE_RERUN)") };
+    let dir = tempfile::tempdir().unwrap();
+    let out = run_in(dir.path(), &["run", "--save", "out.rrd"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (ok, text) = rerun_out(&rerun, &["rrd", "verify", "out.rrd"], dir.path());
+    assert!(ok, "rrd verify: {text}");
+    check_recording(&rerun, dir.path(), "out.rrd");
+}
+
+#[test]
+fn a_live_stream_reaches_a_grpc_server() {
+    let Some(rerun) = rerun_cli() else { return eprintln!("skipped: no rerun CLI (set WISHBONE_RERUN)") };
+    let dir = tempfile::tempdir().unwrap();
+    let port = 19000 + (std::process::id() % 1000) as u16;
+    let mut server = Command::new(&rerun)
+        .args(["--serve-grpc", "--port", &port.to_string(), "--save", "live.rrd"])
+        .current_dir(dir.path())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_secs(2));
+    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
+    let out = run_in(dir.path(), &["run", "--connect", &url]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    std::thread::sleep(Duration::from_secs(2));
+    // SIGINT lets the server finish writing live.rrd.
+    let _ = Command::new("kill").args(["-INT", &server.id().to_string()]).status();
+    let deadline = Instant::now() + Duration::from_secs(20);
+    while server.try_wait().unwrap().is_none() && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let _ = server.kill();
+    check_recording(&rerun, dir.path(), "live.rrd");
+}
+
+#[test]
+fn a_screenshot_of_the_default_layout_shows_geometry() {
+    let Some(rerun) = rerun_cli() else { return eprintln!("skipped: no rerun CLI (set WISHBONE_RERUN)") };
+    if Command::new("xvfb-run").arg("--help").output().is_err() {
+        return eprintln!("skipped: no xvfb-run");
+    }
+    let dir = tempfile::tempdir().unwrap();
+    assert!(run_in(dir.path(), &["run", "--save", "out.rrd"]).status.success());
+    // The viewer exits non-zero after saving the screenshot; judge the file.
+    let _ = Command::new("xvfb-run")
+        .args(["-a", rerun.to_str().unwrap(), "out.rrd", "--screenshot-to", "shot.png", "--window-size", "1600x900"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    let png = std::fs::read(dir.path().join("shot.png")).expect("a screenshot was written");
+    assert_eq!(&png[1..4], b"PNG");
+    assert!(png.len() > 100_000, "a {} byte screenshot is (nearly) one colour", png.len());
+}
