@@ -7,3 +7,5 @@ mod response;
 mod scenes;
 mod thesis;
 mod invariants;
+#[cfg(feature = "viz")]
+mod viewer;
