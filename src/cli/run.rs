@@ -6,11 +6,10 @@
 
 use super::loads::wishbone_scene;
 use super::SceneArgs;
-use crate::dynamics::iso8608::{Iso8608Class, Iso8608Road};
 use crate::dynamics::observer::Fanout;
-use crate::dynamics::{simulate, IntegratorKind, Observer, RoadInput, RoadProfile, Sample, SimulationSpec};
-use crate::scene::build::solve_scene;
-use crate::scene::{IntegratorChoice, RoadSpec, SimulationSettings, WishboneScene};
+use crate::dynamics::{simulate, Observer, Sample};
+use crate::scene::build::{road_input, solve_scene};
+use crate::scene::WishboneScene;
 use crate::vehicle::report::load_report;
 use crate::viz::{self, RerunObserver};
 use clap::Args;
@@ -35,29 +34,6 @@ pub struct RunArgs {
     speed_factor: f64,
     #[command(flatten)]
     rerun: Option<rerun::clap::RerunArgs>,
-}
-
-/// The dynamics road profile of a scene road.
-pub fn road_profile(road: &RoadSpec) -> RoadProfile {
-    match *road {
-        RoadSpec::Sine { wavelength_m, amplitude_m } => RoadProfile::Sine { wavelength_m, amplitude_m },
-        RoadSpec::Bump { length_m, height_m, start_m } => RoadProfile::Bump { length_m, height_m, start_m },
-        RoadSpec::Step { height_m, start_m } => RoadProfile::Step { height_m, start_m },
-        RoadSpec::Iso8608 { class, seed, length_m } => {
-            let class = Iso8608Class::ALL[class.min(7)];
-            RoadProfile::Random(Iso8608Road::with_band(class, seed, 0.011, 2.83, 1.0 / length_m.max(1.0 / 0.002)))
-        }
-    }
-}
-
-/// The dynamics spec of the scene's simulation settings.
-pub fn simulation_spec(s: &SimulationSettings) -> SimulationSpec {
-    let integrator = match s.integrator {
-        IntegratorChoice::Exact => IntegratorKind::Exact,
-        IntegratorChoice::Rk45 => IntegratorKind::Rk45,
-        IntegratorChoice::Newmark => IntegratorKind::Newmark,
-    };
-    SimulationSpec { duration_s: s.duration_s, output_hz: s.output_hz, integrator, rtol: s.relative_tolerance, atol: s.absolute_tolerance, max_steps: s.max_steps as u64, initial: None }
 }
 
 /// Sleeps until simulated time catches up with wall-clock time × factor.
@@ -95,10 +71,10 @@ fn open(args: &RunArgs, blueprint: rerun::blueprint::Blueprint) -> anyhow::Resul
 
 /// Simulates every model at every speed, logging as it steps; returns frames logged.
 fn simulate_all(rec: &rerun::RecordingStream, s: &WishboneScene, models: &[crate::scene::build::SolvedModel], args: &RunArgs) -> anyhow::Result<usize> {
-    let spec = simulation_spec(&s.simulation);
+    let spec = super::simulate::spec(&s.simulation);
     let mut frames = 0;
     for &v in &s.speeds_kmh {
-        let road = RoadInput::from_kmh(road_profile(&s.road), v);
+        let road = road_input(&s.road, v);
         for (i, m) in models.iter().enumerate() {
             let mut logger = RerunObserver::new(rec, s, m, i, v, &road, args.realtime);
             let mut pacer = Pacer { start: Instant::now(), speed_factor: args.speed_factor };

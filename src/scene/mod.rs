@@ -134,6 +134,8 @@ pub struct ViewSettings {
     pub mode_period_s: f64,
     /// Fore–aft offset between models drawn side by side, m.
     pub model_spacing_m: f64,
+    /// Rate of the 3-D frames on `sim_time`, Hz (plots get every output step).
+    pub frame_hz: f64,
 }
 
 /// Geometry used only for drawing.

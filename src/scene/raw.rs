@@ -215,11 +215,13 @@ pub struct RawView {
     pub mode_period_s: f64,
     #[serde(default = "model_spacing_m")]
     pub model_spacing_m: f64,
+    #[serde(default = "frame_hz")]
+    pub frame_hz: f64,
 }
 
 impl Default for RawView {
     fn default() -> Self {
-        RawView { magnification: magnification(), mode_cycles: mode_cycles(), mode_period_s: mode_period_s(), model_spacing_m: model_spacing_m() }
+        RawView { magnification: magnification(), mode_cycles: mode_cycles(), mode_period_s: mode_period_s(), model_spacing_m: model_spacing_m(), frame_hz: frame_hz() }
     }
 }
 
@@ -231,6 +233,9 @@ fn mode_cycles() -> f64 {
 }
 fn mode_period_s() -> f64 {
     1.0
+}
+fn frame_hz() -> f64 {
+    50.0
 }
 fn model_spacing_m() -> f64 {
     1.6

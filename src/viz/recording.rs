@@ -48,6 +48,9 @@ pub fn log_setup(rec: &RecordingStream, title: &str, s: &WishboneScene, models: 
     Ok(())
 }
 
+/// Output steps buffered before a plot chunk is sent with `send_columns`.
+pub const SERIES_CHUNK: usize = 65_536;
+
 /// Logs one model's run over one road as it is simulated.
 pub struct RerunObserver<'a> {
     rec: &'a RecordingStream,
@@ -60,6 +63,8 @@ pub struct RerunObserver<'a> {
     with_road_series: bool,
     live: bool,
     channels: Channels,
+    frame_every: u64,
+    samples: u64,
     frames: usize,
     error: Option<RecordingStreamError>,
 }
@@ -81,6 +86,8 @@ impl<'a> RerunObserver<'a> {
             with_road_series: index == 0,
             live,
             channels: Channels::new(outputs),
+            frame_every: (s.simulation.output_hz / s.view.frame_hz).round().max(1.0) as u64,
+            samples: 0,
             frames: 0,
             error: None,
         }
@@ -88,15 +95,25 @@ impl<'a> RerunObserver<'a> {
 
     fn log(&mut self, s: &Sample) -> RecordingStreamResult<()> {
         self.rec.set_duration_secs(SIM_TIME, s.t_s);
-        log_pose(self.rec, &self.root, &self.rig, &pose(self.model, &self.rig, s.q, 1.0, self.magnification))?;
-        log_road(self.rec, &self.root, &self.rig, self.road.speed_m_s * s.t_s, |x| self.road.profile.height_m(x))?;
-        let c = ChannelSample::new(self.model.model.outputs.as_ref().expect("outputs"), s);
+        // The 3-D view at `view.frame_hz`; the plots at every output step.
+        if self.samples % self.frame_every == 0 {
+            log_pose(self.rec, &self.root, &self.rig, &pose(self.model, &self.rig, s.q, 1.0, self.magnification))?;
+            log_road(self.rec, &self.root, &self.rig, self.road.speed_m_s * s.t_s, |x| self.road.profile.height_m(x))?;
+            self.frames += 1;
+        }
+        self.samples += 1;
+        let outputs = self.model.model.outputs.as_ref().expect("outputs");
+        let c = ChannelSample::new(outputs, s);
         if self.live {
             series::log_step(self.rec, self.speed_kmh, &self.model.model.name, self.with_road_series, &c)?;
         } else {
             self.channels.push(c);
+            // Bounded memory on long runs: send the series in chunks.
+            if self.channels.len() >= SERIES_CHUNK {
+                let full = std::mem::replace(&mut self.channels, Channels::new(outputs));
+                series::send_run(self.rec, self.speed_kmh, &self.model.model.name, self.with_road_series, &full)?;
+            }
         }
-        self.frames += 1;
         Ok(())
     }
 
