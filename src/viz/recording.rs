@@ -63,8 +63,8 @@ pub struct RerunObserver<'a> {
     with_road_series: bool,
     live: bool,
     channels: Channels,
-    frame_every: u64,
-    samples: u64,
+    frame_period_s: f64,
+    next_frame_s: f64,
     frames: usize,
     error: Option<RecordingStreamError>,
 }
@@ -86,8 +86,8 @@ impl<'a> RerunObserver<'a> {
             with_road_series: index == 0,
             live,
             channels: Channels::new(outputs),
-            frame_every: (s.simulation.output_hz / s.view.frame_hz).round().max(1.0) as u64,
-            samples: 0,
+            frame_period_s: 1.0 / s.view.frame_hz,
+            next_frame_s: 0.0,
             frames: 0,
             error: None,
         }
@@ -96,12 +96,12 @@ impl<'a> RerunObserver<'a> {
     fn log(&mut self, s: &Sample) -> RecordingStreamResult<()> {
         self.rec.set_duration_secs(SIM_TIME, s.t_s);
         // The 3-D view at `view.frame_hz`; the plots at every output step.
-        if self.samples % self.frame_every == 0 {
+        if s.t_s >= self.next_frame_s - 1e-9 * self.frame_period_s {
+            self.next_frame_s += self.frame_period_s;
             log_pose(self.rec, &self.root, &self.rig, &pose(self.model, &self.rig, s.q, 1.0, self.magnification))?;
             log_road(self.rec, &self.root, &self.rig, self.road.speed_m_s * s.t_s, |x| self.road.profile.height_m(x))?;
             self.frames += 1;
         }
-        self.samples += 1;
         let outputs = self.model.model.outputs.as_ref().expect("outputs");
         let c = ChannelSample::new(outputs, s);
         if self.live {

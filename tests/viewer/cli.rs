@@ -32,17 +32,18 @@ fn check_recording(rerun: &std::path::Path, dir: &std::path::Path, rrd: &str) {
     }
     let (ok, print) = rerun_out(rerun, &["rrd", "print", rrd], dir);
     assert!(ok, "rrd print failed");
-    // 5 s at 200 Hz: 1001 frames per model and speed; 3 cycles × 30 frames + 1 per mode.
-    assert_eq!(rows_of(&print, "/sim/80_kmh/fe/spring"), 1001);
-    assert_eq!(rows_of(&print, "/sim/120_kmh/rigid/upper_arm"), 1001);
-    // The series: its static style row plus one scalar per frame.
-    assert_eq!(rows_of(&print, "/plots/80_kmh/tire_force/fe"), 1 + 1001);
+    // 5 s of 3-D frames at view.frame_hz = 50 Hz: 251 per model and speed;
+    // 3 cycles × 30 frames + 1 per mode.
+    assert_eq!(rows_of(&print, "/sim/80_kmh/fe/spring"), 251);
+    assert_eq!(rows_of(&print, "/sim/120_kmh/rigid/upper_arm"), 251);
+    // The series: its static style row plus one scalar per output step (5 s at 1 kHz).
+    assert_eq!(rows_of(&print, "/plots/80_kmh/tire_force/fe"), 1 + 5001);
     assert_eq!(rows_of(&print, "/modes/fe/mode_1/spring"), 91);
 }
 
 #[test]
 fn a_saved_recording_verifies_and_holds_every_entity_timeline_and_frame() {
-    let Some(rerun) = rerun_cli() else { return eprintln!("skipped: no rerun CLI (set WISHBONE_RERUN)") };
+    let rerun = rerun_cli();
     let dir = tempfile::tempdir().unwrap();
     let out = run_in(dir.path(), &["run", "--save", "out.rrd"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -53,7 +54,7 @@ fn a_saved_recording_verifies_and_holds_every_entity_timeline_and_frame() {
 
 #[test]
 fn a_live_stream_reaches_a_grpc_server() {
-    let Some(rerun) = rerun_cli() else { return eprintln!("skipped: no rerun CLI (set WISHBONE_RERUN)") };
+    let rerun = rerun_cli();
     let dir = tempfile::tempdir().unwrap();
     let port = 19000 + (std::process::id() % 1000) as u16;
     let mut server = Command::new(&rerun)
@@ -80,7 +81,7 @@ fn a_live_stream_reaches_a_grpc_server() {
 
 #[test]
 fn a_screenshot_of_the_default_layout_shows_geometry() {
-    let Some(rerun) = rerun_cli() else { return eprintln!("skipped: no rerun CLI (set WISHBONE_RERUN)") };
+    let rerun = rerun_cli();
     if Command::new("xvfb-run").arg("--help").output().is_err() {
         return eprintln!("skipped: no xvfb-run");
     }

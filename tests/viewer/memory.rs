@@ -7,7 +7,7 @@ use wishbone::vehicle::report::load_report;
 use wishbone::viz::{log_setup, RerunObserver};
 
 #[test]
-fn the_thesis_scene_logs_into_memory_one_frame_per_output_step() {
+fn the_thesis_scene_logs_into_memory_at_the_frame_rate() {
     let scene = load_embedded_thesis(&[]).unwrap();
     let SceneKind::DoubleWishbone(s) = &scene.kind else { panic!("wishbone scene") };
     let models = solve_scene(&scene).unwrap();
@@ -22,7 +22,8 @@ fn the_thesis_scene_logs_into_memory_one_frame_per_output_step() {
         for live in [false, true] {
             let mut obs = RerunObserver::new(&rec, s, m, i, 80.0, &road, live);
             simulate(&m.model, &road, &spec, &mut obs).unwrap();
-            assert_eq!(obs.finish().unwrap(), 101, "model {}", m.model.name);
+            // 0.5 s of 3-D frames at view.frame_hz = 50 Hz
+            assert_eq!(obs.finish().unwrap(), 26, "model {}", m.model.name);
         }
     }
     rec.flush_blocking().unwrap();

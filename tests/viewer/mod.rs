@@ -2,8 +2,8 @@
 //! recording verifies and holds the expected entities, timelines and frame
 //! counts; a live stream to a gRPC server holds the same; a screenshot of
 //! the default layout shows geometry; and the logging layer alone, into
-//! memory. The viewer is found through `WISHBONE_RERUN` or `PATH`; the
-//! viewer tests are skipped (with a message) when it is missing.
+//! memory. The viewer is found through `WISHBONE_RERUN` or `PATH`; without
+//! it the viewer tests fail and say how to provision it (`bash .ci/run`).
 
 mod cli;
 mod memory;
@@ -11,13 +11,13 @@ mod memory;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The pinned viewer CLI, if installed.
-pub fn rerun_cli() -> Option<PathBuf> {
-    if let Some(p) = std::env::var_os("WISHBONE_RERUN") {
-        return Some(PathBuf::from(p));
-    }
-    let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path).map(|d| d.join("rerun")).find(|p| p.is_file())
+/// The pinned viewer CLI; panics with how to install it when it is missing.
+pub fn rerun_cli() -> PathBuf {
+    let found = std::env::var_os("WISHBONE_RERUN").map(PathBuf::from).or_else(|| {
+        let path = std::env::var_os("PATH")?;
+        std::env::split_paths(&path).map(|d| d.join("rerun")).find(|p| p.is_file())
+    });
+    found.expect("the viewer tests need the Rerun CLI 0.36.3: run `bash .ci/run`, or `pip install rerun-sdk==0.36.3` and put `rerun` on PATH (or set WISHBONE_RERUN)")
 }
 
 /// Runs `rerun args…` and returns stdout (stderr appended on failure).
