@@ -27,61 +27,15 @@ use super::frequency_response::{BODY_ACCELERATION, frequency_response};
 use super::iso2631::{ComfortBand, comfort_bands, wk_gain};
 use crate::model::Model;
 
-/// The reference spatial frequency n₀, cycles/m (ISO 8608).
-pub const REFERENCE_SPATIAL_FREQUENCY_CYCLES_PER_M: f64 = 0.1;
-/// The waviness w of the ISO 8608 classification.
-pub const WAVINESS: f64 = 2.0;
-/// G_d(n₀) of class A, m³ (ISO 8608, geometric mean of the class).
-pub const CLASS_A_REFERENCE_PSD_M3: f64 = 16e-6;
+pub use crate::dynamics::iso8608::{N0_CYCLES_PER_M, WAVINESS};
 
-/// ISO 8608 road roughness classes, A (very good) to H (very poor).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[allow(missing_docs)]
-pub enum RoadClass {
-    A,
-    B,
-    C,
-    D,
-    E,
-    F,
-    G,
-    H,
-}
-
-impl RoadClass {
-    /// All classes, A to H.
-    pub const ALL: [RoadClass; 8] = [
-        RoadClass::A,
-        RoadClass::B,
-        RoadClass::C,
-        RoadClass::D,
-        RoadClass::E,
-        RoadClass::F,
-        RoadClass::G,
-        RoadClass::H,
-    ];
-
-    /// k = 0 for A … 7 for H.
-    pub fn index(self) -> u32 {
-        self as u32
-    }
-
-    /// The class of letter `letter` (`'A'`–`'H'`, either case).
-    pub fn from_letter(letter: char) -> Option<RoadClass> {
-        let k = (letter.to_ascii_uppercase() as u32).checked_sub('A' as u32)?;
-        RoadClass::ALL.get(k as usize).copied()
-    }
-
-    /// G_d(n₀) = 16·10⁻⁶ · 4^k m³.
-    pub fn reference_psd_m3(self) -> f64 {
-        CLASS_A_REFERENCE_PSD_M3 * 4f64.powi(self.index() as i32)
-    }
-}
+/// The ISO 8608 road class: the one type of the project,
+/// [`crate::dynamics::iso8608::Iso8608Class`] (G_d(n₀) = 16·10⁻⁶ · 4^k m³).
+pub use crate::dynamics::iso8608::Iso8608Class as RoadClass;
 
 /// Spatial displacement PSD G_d(n), m³, at `n_cycles_per_m`.
 pub fn displacement_psd_m3(class: RoadClass, n_cycles_per_m: f64) -> f64 {
-    class.reference_psd_m3()
-        * (n_cycles_per_m / REFERENCE_SPATIAL_FREQUENCY_CYCLES_PER_M).powf(-WAVINESS)
+    class.psd_m3(n_cycles_per_m)
 }
 
 /// Temporal displacement PSD G(f) = G_d(f/V)/V, m²/Hz, seen at `speed_m_s`.
@@ -203,8 +157,8 @@ mod tests {
         for (class, e) in RoadClass::ALL.iter().zip(expected) {
             assert!((class.reference_psd_m3() / (e * 1e-6) - 1.0).abs() < 1e-12);
         }
-        assert_eq!(RoadClass::from_letter('c'), Some(RoadClass::C));
-        assert_eq!(RoadClass::from_letter('I'), None);
+        assert_eq!(RoadClass::from_letter("c"), Some(RoadClass::C));
+        assert_eq!(RoadClass::from_letter("I"), None);
         // Slope −2: a decade up in n is 100× down in G_d.
         assert!(
             (displacement_psd_m3(RoadClass::B, 1.0) / displacement_psd_m3(RoadClass::B, 0.1)
