@@ -47,6 +47,8 @@ pub struct SpeedMap {
     pub body_displacement_m: Vec<f64>,
     /// Body acceleration amplitude, m/s².
     pub body_acceleration_m_per_s2: Vec<f64>,
+    /// Wheel displacement amplitude, m.
+    pub wheel_displacement_m: Vec<f64>,
     /// Suspension travel (deflection) amplitude, m.
     pub suspension_travel_m: Vec<f64>,
     /// Dynamic tire force amplitude, N.
@@ -111,6 +113,7 @@ pub fn speed_map(
         excitation_frequencies_rad_s: Vec::with_capacity(speeds_km_h.len()),
         body_displacement_m: Vec::with_capacity(speeds_km_h.len()),
         body_acceleration_m_per_s2: Vec::with_capacity(speeds_km_h.len()),
+        wheel_displacement_m: Vec::with_capacity(speeds_km_h.len()),
         suspension_travel_m: Vec::with_capacity(speeds_km_h.len()),
         tire_force_n: Vec::with_capacity(speeds_km_h.len()),
         mode_speeds: mode_speeds(natural_frequencies_rad_s, road.wavelength_m),
@@ -122,6 +125,7 @@ pub fn speed_map(
         map.body_displacement_m.push(h.body_displacement.norm() * y);
         map.body_acceleration_m_per_s2
             .push(h.body_acceleration.norm() * y);
+        map.wheel_displacement_m.push(h.wheel_displacement.norm() * y);
         map.suspension_travel_m
             .push(h.suspension_deflection.norm() * y);
         map.tire_force_n.push(h.tire_force.norm() * y);

@@ -3,12 +3,17 @@
 //! `--set dotted.key=value` overrides, and prints a table or, with `--json`,
 //! the JSON documented in README.md.
 
+mod analysis_args;
+mod comfort;
+mod frf;
 mod json;
+mod load_sweep;
 mod loads;
 mod modes;
 mod output;
 mod scene_args;
 mod simulate;
+mod speed_map;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -23,7 +28,7 @@ pub struct Cli {
     command: Command,
 }
 
-const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natural frequencies of the thesis scene\n  wishbone loads --json               # vehicle loads and link forces as JSON\n  wishbone modes scenes/reference/cantilever.toml --set elements.0.divisions=8";
+const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natural frequencies of the thesis scene\n  wishbone loads --json               # vehicle loads and link forces as JSON\n  wishbone modes scenes/reference/cantilever.toml --set elements.0.divisions=8\n  wishbone frf --json                 # frequency response and damping curve\n  wishbone load-sweep                 # load factors to buckling per load case";
 
 #[derive(Debug, Subcommand)]
 enum Command {
@@ -36,6 +41,18 @@ enum Command {
     /// Time response to the scene's road: body, wheel, suspension, tire (thesis §3.5.2, §4.2.2).
     #[command(after_help = "Example:\n  wishbone simulate --json\n  wishbone simulate --model rigid --speed-kmh 80 --csv rigid80.csv\n  wishbone simulate --integrator rk45 --model rigid --duration-s 2")]
     Simulate(simulate::SimulateArgs),
+    /// Frequency response per unit road amplitude, natural frequencies marked, and the Rayleigh ξ(ω) curve (eqs 3.37, 3.40).
+    #[command(after_help = "Example:\n  wishbone frf --json --model rigid\n  wishbone frf --f-min-hz 0.5 --f-max-hz 50 --points 800 --csv frf.csv")]
+    Frf(frf::FrfArgs),
+    /// Steady-state amplitudes versus speed on the sine road, with the speed that excites each mode (eq 3.34).
+    #[command(name = "speed-map", after_help = "Example:\n  wishbone speed-map --json\n  wishbone speed-map --min-kmh 20 --max-kmh 160 --points 141 --csv map.csv\n  wishbone speed-map --speed-kmh 80 --speed-kmh 120 --model fe_loaded")]
+    SpeedMap(speed_map::SpeedMapArgs),
+    /// Natural frequencies of the FE model as each load case grows to linear buckling; λ_cr and each link's P/P_cr.
+    #[command(name = "load-sweep", after_help = "Example:\n  wishbone load-sweep\n  wishbone load-sweep --json --case combined --points 100\n  wishbone load-sweep scenes/reference/column.toml --json")]
+    LoadSweep(load_sweep::LoadSweepArgs),
+    /// Ride comfort on an ISO 8608 road: W_k-weighted RMS body acceleration a_w and its ISO 2631-1 comfort band.
+    #[command(after_help = "Example:\n  wishbone comfort --class C --speed-kmh 80\n  wishbone comfort --json --class D --speed-kmh 120 --model fe_loaded")]
+    Comfort(comfort::ComfortArgs),
 }
 
 /// Parses the command line and runs the command.
@@ -45,5 +62,9 @@ pub fn main() -> anyhow::Result<ExitCode> {
         Command::Loads(args) => loads::run(&args),
         Command::Modes(args) => modes::run(&args),
         Command::Simulate(args) => simulate::run(&args),
+        Command::Frf(args) => frf::run(&args),
+        Command::SpeedMap(args) => speed_map::run(&args),
+        Command::LoadSweep(args) => load_sweep::run(&args),
+        Command::Comfort(args) => comfort::run(&args),
     }
 }

@@ -1,0 +1,69 @@
+//! What the analysis commands (`frf`, `speed-map`, `load-sweep`, `comfort`)
+//! share: output flags, model selection, flag checks and CSV writing.
+
+use super::output::{print_json, AtomicFile};
+use anyhow::Context;
+use clap::Args;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// `--json` and `--csv FILE`.
+#[derive(Debug, Clone, Args)]
+pub struct OutputArgs {
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the curves to this CSV file (it appears whole or not at all).
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+}
+
+impl OutputArgs {
+    /// Writes the CSV (header + rows) if asked, then prints JSON or runs `table`.
+    pub fn emit(
+        &self,
+        csv: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+        json: impl FnOnce() -> serde_json::Value,
+        table: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+    ) -> anyhow::Result<()> {
+        if let Some(path) = &self.csv {
+            let mut file = AtomicFile::create(path)?;
+            csv(file.writer()).with_context(|| format!("cannot write {}", path.display()))?;
+            file.commit()?;
+        }
+        if self.json {
+            print_json(&json())
+        } else {
+            table(&mut std::io::stdout().lock())?;
+            Ok(())
+        }
+    }
+}
+
+/// `value` of `flag` must be finite and > 0.
+pub fn positive(flag: &str, value: f64) -> anyhow::Result<f64> {
+    anyhow::ensure!(value.is_finite() && value > 0.0, "{flag}: must be > 0, got {value}");
+    Ok(value)
+}
+
+/// `value` of `flag` must be a count in `[lo, hi]`.
+pub fn count(flag: &str, value: usize, lo: usize, hi: usize) -> anyhow::Result<usize> {
+    anyhow::ensure!((lo..=hi).contains(&value), "{flag}: must be a whole number in [{lo}, {hi}], got {value}");
+    Ok(value)
+}
+
+/// A frequency band `--f-min-hz` < `--f-max-hz`, both > 0.
+pub fn band(f_min_hz: f64, f_max_hz: f64) -> anyhow::Result<(f64, f64)> {
+    positive("--f-min-hz", f_min_hz)?;
+    positive("--f-max-hz", f_max_hz)?;
+    anyhow::ensure!(f_max_hz > f_min_hz, "--f-max-hz: must be greater than --f-min-hz = {f_min_hz}, got {f_max_hz}");
+    Ok((f_min_hz, f_max_hz))
+}
+
+/// The largest grid any analysis command accepts.
+pub const MAX_POINTS: usize = 100_000;
+
+/// Formats a number for CSV (shortest round-trip form).
+pub fn num(v: f64) -> String {
+    format!("{v:e}")
+}

@@ -1,0 +1,200 @@
+//! `wishbone frf`: the frequency response of each model per unit road
+//! amplitude, solved directly from (K + S − ω²M + iωC)X = r (thesis eq 3.40,
+//! [`crate::analysis::frequency_response`]), on a log grid, with the natural
+//! frequencies marked, and the Rayleigh damping curve ξ(ω) = a₁/(2ω) + a₂ω/2
+//! (eq 3.37, [`crate::analysis::rayleigh_curve`]) on the same grid.
+
+use super::analysis_args::{band, count, num, OutputArgs, MAX_POINTS};
+use super::simulate::select_models;
+use super::SceneArgs;
+use crate::analysis::frequency_response::{frequency_response, log_grid, quarter_car_response, FrequencyResponse, QuarterCarResponse};
+use crate::analysis::rayleigh_curve::{rayleigh_curve, RayleighCurve};
+use crate::scene::build::{solve_scene, SolvedModel};
+use clap::Args;
+use nalgebra::Complex;
+use serde_json::{json, Map, Value};
+use std::f64::consts::PI;
+use std::io::Write;
+use std::process::ExitCode;
+
+/// Arguments of `wishbone frf`.
+#[derive(Debug, Args)]
+pub struct FrfArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// Model (repeatable): rigid, fe, fe_loaded. Default: all.
+    #[arg(long = "model", value_name = "NAME")]
+    models: Vec<String>,
+    /// Lowest grid frequency, Hz.
+    #[arg(long, default_value_t = 0.1)]
+    f_min_hz: f64,
+    /// Highest grid frequency, Hz.
+    #[arg(long, default_value_t = 100.0)]
+    f_max_hz: f64,
+    /// Grid points, log-spaced, ends included.
+    #[arg(long, default_value_t = 400)]
+    points: usize,
+    #[command(flatten)]
+    out: OutputArgs,
+}
+
+/// The channels in output order, with their units.
+pub const CHANNELS: [(&str, &str); 5] = [
+    ("body_displacement", "m/m"),
+    ("wheel_displacement", "m/m"),
+    ("body_acceleration", "(m/s²)/m"),
+    ("suspension_deflection", "m/m"),
+    ("tire_force", "N/m"),
+];
+
+fn pick(r: &QuarterCarResponse, name: &str) -> Complex<f64> {
+    match name {
+        "body_displacement" => r.body_displacement,
+        "wheel_displacement" => r.wheel_displacement,
+        "body_acceleration" => r.body_acceleration,
+        "suspension_deflection" => r.suspension_deflection,
+        "tire_force" => r.tire_force,
+        _ => unreachable!("a channel of CHANNELS"),
+    }
+}
+
+/// One model's results.
+struct ModelFrf {
+    solved: SolvedModel,
+    response: FrequencyResponse,
+    /// Natural frequencies inside the grid: (mode number from 1, ω rad/s, response there).
+    resonances: Vec<(usize, f64, QuarterCarResponse)>,
+    curve: RayleighCurve,
+}
+
+/// Runs the command.
+pub fn run(args: &FrfArgs) -> anyhow::Result<ExitCode> {
+    let (f_min, f_max) = band(args.f_min_hz, args.f_max_hz)?;
+    let points = count("--points", args.points, 2, MAX_POINTS)?;
+    let scene = args.scene.load()?;
+    super::loads::wishbone_scene(&scene, "frf")?;
+    let grid = log_grid(f_min, f_max, points)?;
+    let omega_grid: Vec<f64> = grid.iter().map(|f| 2.0 * PI * f).collect();
+    let mut results = Vec::new();
+    for solved in select_models(solve_scene(&scene)?, &args.models)? {
+        let response = frequency_response(&solved.model, &grid)?;
+        let mut resonances = Vec::new();
+        for (i, &w) in solved.modes.omega_rad_s.iter().enumerate() {
+            let f = w / (2.0 * PI);
+            if (f_min..=f_max).contains(&f) {
+                resonances.push((i + 1, w, quarter_car_response(&solved.model, w)?));
+            }
+        }
+        let curve = rayleigh_curve(solved.model.damping, &omega_grid, &solved.modes.omega_rad_s);
+        results.push(ModelFrf { solved, response, resonances, curve });
+    }
+    args.out.emit(|w| write_csv(w, &results), || to_json(f_min, f_max, &results), |w| print_table(w, &results))?;
+    Ok(ExitCode::SUCCESS)
+}
+
+fn mag_phase(h: Complex<f64>) -> Value {
+    json!({ "magnitude": h.norm(), "phase_rad": h.arg() })
+}
+
+fn to_json(f_min: f64, f_max: f64, results: &[ModelFrf]) -> Value {
+    let models: Vec<Value> = results
+        .iter()
+        .map(|r| {
+            let m = &r.solved.model;
+            let mut channels = Map::new();
+            for (name, unit) in CHANNELS {
+                let c = r.response.channel(name).expect("frequency_response emits every channel");
+                channels.insert(name.into(), json!({ "unit": unit, "magnitude": c.magnitudes(), "phase_rad": c.phases_rad() }));
+            }
+            let resonances: Vec<Value> = r
+                .resonances
+                .iter()
+                .map(|(mode, w, h)| {
+                    let mut v = json!({ "mode": mode, "omega_rad_s": w, "frequency_hz": w / (2.0 * PI), "damping_ratio": m.damping.ratio_at(*w) });
+                    for (name, _) in CHANNELS {
+                        v[name] = mag_phase(pick(h, name));
+                    }
+                    v
+                })
+                .collect();
+            let c = &r.curve;
+            json!({
+                "name": m.name,
+                "kind": m.kind.as_str(),
+                "natural_frequencies_rad_s": r.solved.modes.omega_rad_s,
+                "natural_frequencies_hz": r.solved.modes.frequencies_hz(),
+                "frequencies_hz": r.response.frequencies_hz,
+                "channels": channels,
+                "resonances": resonances,
+                "damping_curve": {
+                    "a1_per_s": c.damping.a1_per_s,
+                    "a2_s": c.damping.a2_s,
+                    "frequencies_rad_s": c.frequencies_rad_s,
+                    "damping_ratios": c.damping_ratios,
+                    "minimum_rad_s": c.minimum_frequency_rad_s,
+                    "modes": c.modes.iter().map(|d| json!({ "mode": d.mode_index + 1, "omega_rad_s": d.natural_frequency_rad_s, "damping_ratio": d.damping_ratio })).collect::<Vec<_>>(),
+                },
+            })
+        })
+        .collect();
+    json!({ "grid": { "f_min_hz": f_min, "f_max_hz": f_max, "points": results.first().map_or(0, |r| r.response.frequencies_hz.len()) }, "models": models })
+}
+
+/// Rows `model,point,frequency_hz,<channel>_magnitude,<channel>_phase_rad…,damping_ratio`;
+/// `point` is `grid` or `mode_N` (a natural frequency inside the grid).
+fn write_csv(w: &mut dyn Write, results: &[ModelFrf]) -> std::io::Result<()> {
+    let mut header = vec!["model".to_string(), "point".into(), "frequency_hz".into()];
+    for (name, _) in CHANNELS {
+        header.push(format!("{name}_magnitude"));
+        header.push(format!("{name}_phase_rad"));
+    }
+    header.push("damping_ratio".into());
+    writeln!(w, "{}", header.join(","))?;
+    for r in results {
+        let m = &r.solved.model;
+        let row = |w: &mut dyn Write, point: &str, f: f64, values: &[Complex<f64>]| {
+            let mut line = format!("{},{point},{}", m.name, num(f));
+            for h in values {
+                line.push_str(&format!(",{},{}", num(h.norm()), num(h.arg())));
+            }
+            line.push_str(&format!(",{}", num(m.damping.ratio_at(2.0 * PI * f))));
+            writeln!(w, "{line}")
+        };
+        for (j, &f) in r.response.frequencies_hz.iter().enumerate() {
+            let values: Vec<Complex<f64>> = CHANNELS.iter().map(|(n, _)| r.response.channel(n).expect("channel").values[j]).collect();
+            row(w, "grid", f, &values)?;
+        }
+        for (mode, omega, h) in &r.resonances {
+            let values: Vec<Complex<f64>> = CHANNELS.iter().map(|(n, _)| pick(h, n)).collect();
+            row(w, &format!("mode_{mode}"), omega / (2.0 * PI), &values)?;
+        }
+    }
+    Ok(())
+}
+
+fn print_table(w: &mut dyn Write, results: &[ModelFrf]) -> std::io::Result<()> {
+    for r in results {
+        let m = &r.solved.model;
+        let g = &r.response.frequencies_hz;
+        writeln!(w, "\nmodel `{}`: frequency response per metre of road, {} points {:.3}–{:.3} Hz", m.name, g.len(), g[0], g[g.len() - 1])?;
+        writeln!(w, "  {:>6} {:>10} {:>7}  {:>10} {:>10} {:>12} {:>10} {:>12}", "mode", "f (Hz)", "ξ", "|X_body|", "|X_wheel|", "|a_body|", "|defl|", "|F_tire| N/m")?;
+        for (mode, omega, h) in &r.resonances {
+            writeln!(
+                w,
+                "  {:>6} {:>10.4} {:>7.4}  {:>10.4} {:>10.4} {:>12.4} {:>10.4} {:>12.1}",
+                mode,
+                omega / (2.0 * PI),
+                m.damping.ratio_at(*omega),
+                h.body_displacement.norm(),
+                h.wheel_displacement.norm(),
+                h.body_acceleration.norm(),
+                h.suspension_deflection.norm(),
+                h.tire_force.norm()
+            )?;
+        }
+        if let Some(w_min) = r.curve.minimum_frequency_rad_s {
+            writeln!(w, "  Rayleigh ξ(ω) = a₁/(2ω) + a₂ω/2 is least, {:.4}, at {:.3} Hz", m.damping.ratio_at(w_min), w_min / (2.0 * PI))?;
+        }
+    }
+    writeln!(w, "\n(the whole curves: --json or --csv FILE)")
+}

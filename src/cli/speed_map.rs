@@ -1,0 +1,143 @@
+//! `wishbone speed-map`: steady-state amplitudes on a sinusoidal road versus
+//! vehicle speed, excitation ω_e = 2πV/L_r (thesis eq 3.34,
+//! [`crate::analysis::speed_map`]), with the speed that excites each natural
+//! frequency.
+
+use super::analysis_args::{count, num, positive, OutputArgs, MAX_POINTS};
+use super::simulate::select_models;
+use super::SceneArgs;
+use crate::analysis::speed_map::{speed_grid_km_h, speed_map, SinusoidalRoad, SpeedMap};
+use crate::scene::build::solve_scene;
+use crate::scene::RoadSpec;
+use clap::Args;
+use serde_json::{json, Value};
+use std::io::Write;
+use std::process::ExitCode;
+
+/// Arguments of `wishbone speed-map`.
+#[derive(Debug, Args)]
+pub struct SpeedMapArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// Model (repeatable): rigid, fe, fe_loaded. Default: all.
+    #[arg(long = "model", value_name = "NAME")]
+    models: Vec<String>,
+    /// Lowest speed, km/h.
+    #[arg(long, default_value_t = 5.0)]
+    min_kmh: f64,
+    /// Highest speed, km/h.
+    #[arg(long, default_value_t = 200.0)]
+    max_kmh: f64,
+    /// Speeds, evenly spaced, ends included (196: every 1 km/h from 5 to 200).
+    #[arg(long, default_value_t = 196)]
+    points: usize,
+    /// Exact speeds instead of the grid, km/h (repeatable).
+    #[arg(long = "speed-kmh", value_name = "V")]
+    speeds_kmh: Vec<f64>,
+    /// Road wavelength L_r, m (default: the scene's sine road).
+    #[arg(long)]
+    wavelength_m: Option<f64>,
+    /// Road amplitude Y, m (default: the scene's sine road).
+    #[arg(long)]
+    amplitude_m: Option<f64>,
+    #[command(flatten)]
+    out: OutputArgs,
+}
+
+/// Amplitude columns: JSON/CSV key (the `simulate` summary names) and accessor.
+const COLUMNS: [(&str, fn(&SpeedMap) -> &Vec<f64>); 5] = [
+    ("body_displacement_m", |m| &m.body_displacement_m),
+    ("wheel_displacement_m", |m| &m.wheel_displacement_m),
+    ("body_acceleration_m_s2", |m| &m.body_acceleration_m_per_s2),
+    ("suspension_deflection_m", |m| &m.suspension_travel_m),
+    ("tire_force_n", |m| &m.tire_force_n),
+];
+
+/// Runs the command.
+pub fn run(args: &SpeedMapArgs) -> anyhow::Result<ExitCode> {
+    let scene = args.scene.load()?;
+    let s = super::loads::wishbone_scene(&scene, "speed-map")?;
+    let scene_sine = match s.road {
+        RoadSpec::Sine { wavelength_m, amplitude_m } => Some((wavelength_m, amplitude_m)),
+        _ => None,
+    };
+    let need = |flag: &str| anyhow::anyhow!("{}: road.profile: the scene's road is not a sine; give {flag}", scene.file);
+    let road = SinusoidalRoad {
+        wavelength_m: positive("--wavelength-m", args.wavelength_m.or(scene_sine.map(|r| r.0)).ok_or_else(|| need("--wavelength-m"))?)?,
+        amplitude_m: positive("--amplitude-m", args.amplitude_m.or(scene_sine.map(|r| r.1)).ok_or_else(|| need("--amplitude-m"))?)?,
+    };
+    let speeds = if args.speeds_kmh.is_empty() {
+        positive("--min-kmh", args.min_kmh)?;
+        anyhow::ensure!(args.max_kmh.is_finite() && args.max_kmh > args.min_kmh, "--max-kmh: must be greater than --min-kmh = {}, got {}", args.min_kmh, args.max_kmh);
+        speed_grid_km_h(args.min_kmh, args.max_kmh, count("--points", args.points, 2, MAX_POINTS)?)?
+    } else {
+        for v in &args.speeds_kmh {
+            positive("--speed-kmh", *v)?;
+        }
+        args.speeds_kmh.clone()
+    };
+    let mut maps = Vec::new();
+    for m in select_models(solve_scene(&scene)?, &args.models)? {
+        let map = speed_map(&m.model, road, &speeds, &m.modes.omega_rad_s)?;
+        maps.push((m.model.name.clone(), map));
+    }
+    args.out.emit(|w| write_csv(w, &maps), || to_json(road, &speeds, &maps), |w| print_table(w, &maps))?;
+    Ok(ExitCode::SUCCESS)
+}
+
+fn to_json(road: SinusoidalRoad, speeds: &[f64], maps: &[(String, SpeedMap)]) -> Value {
+    let (lo, hi) = (speeds.iter().copied().fold(f64::INFINITY, f64::min), speeds.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+    let models: Vec<Value> = maps
+        .iter()
+        .map(|(name, m)| {
+            let mut v = json!({
+                "name": name,
+                "speeds_kmh": m.speeds_km_h,
+                "excitation_rad_s": m.excitation_frequencies_rad_s,
+                "mode_speeds": m.mode_speeds.iter().map(|s| json!({
+                    "mode": s.mode_index + 1,
+                    "natural_frequency_rad_s": s.natural_frequency_rad_s,
+                    "speed_kmh": s.speed_km_h,
+                    "in_range": (lo..=hi).contains(&s.speed_km_h),
+                })).collect::<Vec<_>>(),
+            });
+            for (key, get) in COLUMNS {
+                v[key] = json!(get(m));
+            }
+            v
+        })
+        .collect();
+    json!({ "road": { "wavelength_m": road.wavelength_m, "amplitude_m": road.amplitude_m }, "models": models })
+}
+
+fn write_csv(w: &mut dyn Write, maps: &[(String, SpeedMap)]) -> std::io::Result<()> {
+    let keys: Vec<&str> = COLUMNS.iter().map(|c| c.0).collect();
+    writeln!(w, "model,speed_kmh,excitation_rad_s,{}", keys.join(","))?;
+    for (name, m) in maps {
+        for j in 0..m.speeds_km_h.len() {
+            let values: Vec<String> = COLUMNS.iter().map(|(_, get)| num(get(m)[j])).collect();
+            writeln!(w, "{name},{},{},{}", num(m.speeds_km_h[j]), num(m.excitation_frequencies_rad_s[j]), values.join(","))?;
+        }
+    }
+    Ok(())
+}
+
+fn print_table(w: &mut dyn Write, maps: &[(String, SpeedMap)]) -> std::io::Result<()> {
+    for (name, m) in maps {
+        let r = &m.road;
+        writeln!(w, "\nmodel `{name}` on a sine road L_r = {} m, Y = {} m", r.wavelength_m, r.amplitude_m)?;
+        let lo = m.speeds_km_h.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = m.speeds_km_h.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        for s in m.mode_speeds.iter().filter(|s| (lo..=hi).contains(&s.speed_km_h)) {
+            writeln!(w, "  mode {} (ω = {:.3} rad/s) is excited at {:.1} km/h", s.mode_index + 1, s.natural_frequency_rad_s, s.speed_km_h)?;
+        }
+        // The speeds where each amplitude peaks.
+        for (key, get) in COLUMNS {
+            let v = get(m);
+            if let Some(j) = (0..v.len()).max_by(|&a, &b| v[a].total_cmp(&v[b])) {
+                writeln!(w, "  {key:<24} largest {:>12.5e} at {:>6.1} km/h", v[j], m.speeds_km_h[j])?;
+            }
+        }
+    }
+    writeln!(w, "\n(the whole map: --json or --csv FILE)")
+}
