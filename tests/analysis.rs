@@ -1,0 +1,358 @@
+//! The analysis commands (`frf`, `speed-map`, `load-sweep`, `comfort`) of the
+//! real binary, each printed number checked against a source of its own: a
+//! closed form derived here, the time integrators of `wishbone simulate`, the
+//! `modes` command, Euler's column formula, or a time-domain W_k filter.
+
+use crate::util::{rel, run, run_json, scene_path};
+use nalgebra::Complex;
+use serde_json::Value;
+use std::f64::consts::PI;
+use std::sync::OnceLock;
+use wishbone::analysis::iso2631::weighted_rms_m_per_s2;
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap_or_else(|| panic!("not an array: {v}")).iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
+fn model<'a>(doc: &'a Value, name: &str) -> &'a Value {
+    doc["models"].as_array().unwrap().iter().find(|m| m["name"] == name).unwrap_or_else(|| panic!("no model {name}"))
+}
+
+/// Thesis Table 4.4 and Section 4.2 (the embedded scene's values).
+const MC_KG: f64 = 750.0;
+const MT_KG: f64 = 50.0;
+const K_N_M: f64 = 340e3;
+const KT_N_M: f64 = 235e3;
+const A1_PER_S: f64 = 3.236;
+const A2_S: f64 = 0.0045;
+/// The road of Section 4.2.2.
+const WAVELENGTH_M: f64 = 6.0;
+const AMPLITUDE_M: f64 = 0.02;
+
+/// The 2-DOF quarter car of eqs 3.30–3.33 by hand. The spring sits at the
+/// middle of the lower arm, so it sees (v₃ − v₁)/2 and acts on the body and
+/// the wheel with k/4. With z = K − ω²M + iω(a₁M + a₂K) and the road force
+/// k_t·Y on the wheel, Cramer's rule gives
+/// X_body = −z₁₂ k_t / det z, X_wheel = z₁₁ k_t / det z.
+/// Returns (body, wheel, body acceleration, deflection, tire force) per metre.
+fn closed_form(omega: f64) -> [Complex<f64>; 5] {
+    let k4 = K_N_M / 4.0;
+    let i = Complex::new(0.0, 1.0);
+    let z11 = k4 - omega * omega * MC_KG + i * omega * (A1_PER_S * MC_KG + A2_S * k4);
+    let z12 = Complex::new(-k4, 0.0) + i * omega * (-A2_S * k4);
+    let z22 = k4 + KT_N_M - omega * omega * MT_KG + i * omega * (A1_PER_S * MT_KG + A2_S * (k4 + KT_N_M));
+    let det = z11 * z22 - z12 * z12;
+    let body = -z12 * KT_N_M / det;
+    let wheel = z11 * KT_N_M / det;
+    [body, wheel, -body * omega * omega, (wheel - body) * 0.5, (Complex::new(1.0, 0.0) - wheel) * KT_N_M]
+}
+
+const CHANNELS: [&str; 5] = ["body_displacement", "wheel_displacement", "body_acceleration", "suspension_deflection", "tire_force"];
+
+fn complex_at(channel: &Value, j: usize) -> Complex<f64> {
+    Complex::from_polar(channel["magnitude"][j].as_f64().unwrap(), channel["phase_rad"][j].as_f64().unwrap())
+}
+
+/// Issue 6: the 2-DOF frequency response equals the closed form at every
+/// grid point (≤ 1e-9 relative, magnitude and phase together); the marked
+/// natural frequencies are the roots of m_c m_t ω⁴ − (m_c(k/4 + k_t) + m_t k/4) ω² + (k/4) k_t = 0;
+/// the damping curve is eq 3.37.
+#[test]
+fn frf_of_the_rigid_model_equals_the_closed_form() {
+    let doc = run_json(&["frf", "--json", "--model", "rigid", "--f-min-hz", "0.05", "--f-max-hz", "200", "--points", "500"]);
+    let m = model(&doc, "rigid");
+    let f = floats(&m["frequencies_hz"]);
+    assert_eq!(f.len(), 500);
+    assert!(rel(f[0], 0.05) < 1e-14 && rel(f[499], 200.0) < 1e-12);
+    let mut worst = 0.0f64;
+    for (j, &fj) in f.iter().enumerate() {
+        let expected = closed_form(2.0 * PI * fj);
+        for (name, e) in CHANNELS.iter().zip(expected) {
+            worst = worst.max((complex_at(&m["channels"][name], j) - e).norm() / e.norm());
+        }
+    }
+    eprintln!("rigid FRF vs closed form: worst relative error {worst:.2e}");
+    assert!(worst <= 1e-9, "{worst:e}");
+
+    let k4 = K_N_M / 4.0;
+    let (a, b, c) = (MC_KG * MT_KG, -(MC_KG * (k4 + KT_N_M) + MT_KG * k4), k4 * KT_N_M);
+    let disc = (b * b - 4.0 * a * c).sqrt();
+    let roots = [((-b - disc) / (2.0 * a)).sqrt(), ((-b + disc) / (2.0 * a)).sqrt()];
+    let marked = m["resonances"].as_array().unwrap();
+    assert_eq!(marked.len(), 2);
+    for (r, w) in marked.iter().zip(roots) {
+        assert!(rel(r["omega_rad_s"].as_f64().unwrap(), w) < 1e-9);
+        let e = closed_form(w);
+        let h = Complex::from_polar(r["body_displacement"]["magnitude"].as_f64().unwrap(), r["body_displacement"]["phase_rad"].as_f64().unwrap());
+        assert!((h - e[0]).norm() / e[0].norm() < 1e-9);
+    }
+    let curve = &m["damping_curve"];
+    for (w, xi) in floats(&curve["frequencies_rad_s"]).iter().zip(floats(&curve["damping_ratios"])) {
+        assert!(rel(xi, A1_PER_S / (2.0 * w) + A2_S * w / 2.0) < 1e-12);
+    }
+    assert!(rel(curve["minimum_rad_s"].as_f64().unwrap(), (A1_PER_S / A2_S).sqrt()) < 1e-12);
+}
+
+/// `wishbone simulate --json --output-hz 2000 --duration-s 10` at 80 and 120 km/h, once.
+fn simulated() -> &'static Value {
+    static DOC: OnceLock<Value> = OnceLock::new();
+    DOC.get_or_init(|| run_json(&["simulate", "--json", "--output-hz", "2000", "--duration-s", "10", "--speed-kmh", "80", "--speed-kmh", "120"]))
+}
+
+fn simulated_amplitude(model: &str, speed_kmh: f64, key: &str) -> f64 {
+    let runs = simulated()["runs"].as_array().unwrap();
+    let r = runs.iter().find(|r| r["model"] == model && r["speed_kmh"].as_f64() == Some(speed_kmh)).unwrap();
+    r["steady_state_amplitude"][key].as_f64().unwrap()
+}
+
+const AMPLITUDE_KEYS: [(&str, &str); 5] = [
+    ("body_displacement", "body_displacement_m"),
+    ("wheel_displacement", "wheel_displacement_m"),
+    ("body_acceleration", "body_acceleration_m_s2"),
+    ("suspension_deflection", "suspension_deflection_m"),
+    ("tire_force", "tire_force_n"),
+];
+
+/// Issue 6: the time-domain steady-state amplitudes lie on the frequency
+/// response curve at 80 and 120 km/h (≤ 0.05 %), for every model and channel.
+/// The grid is given its ends at the two excitation frequencies ω_e = 2πV/L_r.
+#[test]
+fn time_domain_amplitudes_lie_on_the_frf() {
+    let fe = |v: f64| v / 3.6 / WAVELENGTH_M;
+    let (f80, f120) = (format!("{:?}", fe(80.0)), format!("{:?}", fe(120.0)));
+    let doc = run_json(&["frf", "--json", "--f-min-hz", &f80, "--f-max-hz", &f120, "--points", "2"]);
+    let mut worst = 0.0f64;
+    for name in ["rigid", "fe", "fe_loaded"] {
+        let m = model(&doc, name);
+        for (j, speed) in [(0, 80.0), (1, 120.0)] {
+            for (channel, key) in AMPLITUDE_KEYS {
+                let curve = m["channels"][channel]["magnitude"][j].as_f64().unwrap() * AMPLITUDE_M;
+                let sim = simulated_amplitude(name, speed, key);
+                let e = rel(sim, curve);
+                assert!(e <= 5e-4, "{name} {speed} km/h {key}: simulate {sim} vs FRF {curve} ({e:.2e})");
+                worst = worst.max(e);
+            }
+        }
+    }
+    eprintln!("simulate vs FRF at 80/120 km/h: worst relative difference {worst:.2e}");
+}
+
+/// Issue 6: the speed map at 80 and 120 km/h equals `simulate`'s amplitudes
+/// (≤ 0.05 %); each mode's exciting speed is V = ω_n L_r/(2π) with ω_n from
+/// `wishbone modes`.
+#[test]
+fn speed_map_matches_simulate_and_marks_mode_speeds() {
+    let doc = run_json(&["speed-map", "--json"]);
+    assert_eq!(doc["road"]["wavelength_m"].as_f64(), Some(WAVELENGTH_M));
+    let modes = run_json(&["modes", "--json"]);
+    let mut worst = 0.0f64;
+    for name in ["rigid", "fe", "fe_loaded"] {
+        let m = model(&doc, name);
+        let speeds = floats(&m["speeds_kmh"]);
+        assert_eq!(speeds.len(), 196);
+        assert!(rel(speeds[0], 5.0) < 1e-15 && rel(speeds[195], 200.0) < 1e-15);
+        for speed in [80.0, 120.0] {
+            let j = speeds.iter().position(|&v| v == speed).expect("the 1 km/h grid holds 80 and 120");
+            assert!(rel(m["excitation_rad_s"][j].as_f64().unwrap(), 2.0 * PI * speed / 3.6 / WAVELENGTH_M) < 1e-14);
+            for (_, key) in AMPLITUDE_KEYS {
+                let e = rel(m[key][j].as_f64().unwrap(), simulated_amplitude(name, speed, key));
+                assert!(e <= 5e-4, "{name} {speed} {key}: {e:.2e}");
+                worst = worst.max(e);
+            }
+        }
+        let omega = floats(&model(&modes, name)["natural_frequencies_rad_s"]);
+        let marked = m["mode_speeds"].as_array().unwrap();
+        assert_eq!(marked.len(), omega.len());
+        for (s, w) in marked.iter().zip(&omega) {
+            let v = w * WAVELENGTH_M / (2.0 * PI) * 3.6;
+            assert!(rel(s["speed_kmh"].as_f64().unwrap(), v) < 1e-12);
+            assert_eq!(s["in_range"].as_bool(), Some((5.0..=200.0).contains(&v)));
+        }
+    }
+    eprintln!("speed map vs simulate at 80/120 km/h: worst relative difference {worst:.2e}");
+}
+
+/// Issue 6: the thesis' loaded case sits on the thesis scene's sweep at
+/// λ = 1. The `fe_loaded` case is swept along the Table 4.3 80 km/h forces
+/// (A_x = 2927 N, −B_x = −12009 N); at λ = 1 its frequencies are those of the
+/// `fe_loaded` model of `wishbone modes`, at λ = 0 those of `fe`.
+#[test]
+fn thesis_loaded_case_sits_on_the_sweep_at_unit_load() {
+    let doc = run_json(&["load-sweep", "--json", "--case", "fe_loaded"]);
+    let modes = run_json(&["modes", "--json"]);
+    let case = &doc["cases"][0];
+    assert_eq!(case["name"], "fe_loaded");
+    assert_eq!(case["link_axial_forces_n"]["upper"].as_f64(), Some(2927.0));
+    assert_eq!(case["link_axial_forces_n"]["lower"].as_f64(), Some(-12009.0));
+    let unit = case["unit_load_index"].as_u64().unwrap() as usize;
+    assert_eq!(case["load_factors"][unit].as_f64(), Some(1.0));
+    for (row, name) in [(unit, "fe_loaded"), (0, "fe")] {
+        let swept = floats(&case["natural_frequencies_rad_s"][row]);
+        let solved = floats(&model(&modes, name)["natural_frequencies_rad_s"]);
+        assert_eq!(swept.len(), solved.len());
+        for i in 0..4 {
+            assert!(rel(swept[i], solved[i]) < 1e-9, "{name} mode {}: {} vs {}", i + 1, swept[i], solved[i]);
+        }
+    }
+    let lambda = case["buckling_load_factor"].as_f64().unwrap();
+    assert!(lambda > 1.0, "the thesis car does not buckle under its own loads");
+    for l in case["links"].as_array().unwrap() {
+        assert!(rel(l["load_ratio"].as_f64().unwrap(), 1.0 / lambda) < 1e-12);
+        assert!(rel(l["critical_axial_force_n"].as_f64().unwrap(), lambda * l["axial_force_n"].as_f64().unwrap()) < 1e-12);
+    }
+    eprintln!("thesis fe_loaded case: λ_cr = {lambda:.4}");
+}
+
+/// Issue 6: on the pinned–pinned column (scenes/reference/column.toml,
+/// E = 210 GPa, I = 1.2e-7 m⁴, L = 2 m, P = −31 089.25 N) λ_cr = π²EI/(P L²)
+/// within 0.5 %; the link's Euler load is π²EI/L²; ω₁² falls linearly with λ
+/// to zero at λ_cr (ω₁²(λ) = ω₁²(0)(1 − λ/λ_cr), within 0.5 % of ω₁²(0)),
+/// from ω₁(0) = π²√(EI/(ρA L⁴)).
+#[test]
+fn column_buckles_at_the_euler_load_and_omega_squared_is_linear() {
+    let path = scene_path("reference/column.toml");
+    let doc = run_json(&["load-sweep", path.to_str().unwrap(), "--json", "--points", "40"]);
+    let case = &doc["cases"][0];
+    let (e, i, l, p) = (2.1e11, 1.2e-7, 2.0, 31089.25);
+    let euler = PI * PI * e * i / (l * l);
+    let lambda = case["buckling_load_factor"].as_f64().unwrap();
+    eprintln!("column λ_cr = {lambda:.6}, Euler {:.6} ({:.2e})", euler / p, rel(lambda, euler / p));
+    assert!(rel(lambda, euler / p) < 5e-3);
+    let link = &case["links"][0];
+    assert!(rel(link["euler_load_n"].as_f64().unwrap(), euler) < 1e-12);
+    assert!(rel(link["euler_ratio"].as_f64().unwrap(), p / euler) < 1e-12);
+    assert!(rel(link["length_m"].as_f64().unwrap(), l) < 1e-12);
+    let w2: Vec<f64> = case["omega_squared_rad2_s2"].as_array().unwrap().iter().map(|r| r[0].as_f64().unwrap()).collect();
+    let w1_exact = PI * PI * (e * i / (7830.0 * 6.0e-4 * l.powi(4))).sqrt();
+    assert!(rel(w2[0].sqrt(), w1_exact) < 5e-3);
+    let mut worst = 0.0f64;
+    for (lf, w) in floats(&case["load_factors"]).iter().zip(&w2) {
+        assert!(*lf < lambda);
+        worst = worst.max((w - w2[0] * (1.0 - lf / lambda)).abs() / w2[0]);
+    }
+    eprintln!("column ω₁² vs linear: worst {worst:.2e} of ω₁²(0)");
+    assert!(worst < 5e-3);
+}
+
+/// The thesis road of the scene with an ISO 8608 road in its place.
+fn iso_scene(dir: &std::path::Path, class: &str, seed: u64) -> std::path::PathBuf {
+    let text = wishbone::scene::THESIS_SCENE;
+    let start = text.find("[road]").unwrap();
+    let end = start + text[start..].find("\n\n").unwrap();
+    let scene = format!("{}[road]\nprofile = \"iso8608\"\nclass = \"{class}\"\nseed = {seed}{}", &text[..start], &text[end..]);
+    let path = dir.join("iso.toml");
+    std::fs::write(&path, scene).unwrap();
+    path
+}
+
+/// A second method for ride comfort: `wishbone simulate` over a seeded ISO
+/// 8608 class C road at 80 km/h, its body acceleration through the digital
+/// W_k filter (ISO 2631-1 Annex A, bilinear), RMS over one whole period of the
+/// generated road (500 m = 22.5 s, after 8 s of settling). The spectral a_w
+/// of `wishbone comfort` over the road's band (0.011–2.83 cycles/m at V)
+/// must agree within 0.5 % (measured: 0.01 %; the road is a finite sum of
+/// harmonics, the integral a trapezoidal rule, the integrator holds the road
+/// first-order, the digital W_k is a bilinear approximation).
+/// The band `comfort` names must be ISO 2631-1 Annex C's for that a_w.
+#[test]
+fn comfort_agrees_with_a_time_domain_w_k_filter_on_a_seeded_road() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = iso_scene(dir.path(), "C", 8608);
+    let v = 80.0 / 3.6;
+    let (f_lo, f_hi) = (format!("{:?}", 0.011 * v), format!("{:?}", 2.83 * v));
+    let spectral = run_json(&["comfort", scene.to_str().unwrap(), "--json", "--speed-kmh", "80", "--f-min-hz", &f_lo, "--f-max-hz", &f_hi, "--points", "4000"]);
+    assert_eq!(spectral["road_class"], "C");
+    let (settle_s, period_s, fs) = (8.0, 500.0 / v, 1000.0);
+    let csv = dir.path().join("iso.csv");
+    let duration = format!("{:?}", settle_s + period_s);
+    for name in ["rigid", "fe_loaded"] {
+        let (out, _d) = run(&["simulate", scene.to_str().unwrap(), "--model", name, "--speed-kmh", "80", "--duration-s", &duration, "--output-hz", "1000", "--csv", csv.to_str().unwrap()]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = header.iter().position(|h| *h == "body_acceleration_m_s2").unwrap();
+        let acc: Vec<f64> = lines.map(|l| l.split(',').nth(col).unwrap().parse().unwrap()).collect();
+        // One whole road period after the settling time: drop the last sample (t = T).
+        let time_domain = weighted_rms_m_per_s2(&acc[..acc.len() - 1], fs, settle_s).unwrap();
+        let m = model(&spectral, name);
+        let a_w = m["weighted_rms_m_s2"].as_f64().unwrap();
+        eprintln!("{name}: a_w spectral {a_w:.5} m/s², time domain {time_domain:.5} m/s² ({:+.2} %)", (time_domain / a_w - 1.0) * 100.0);
+        assert!(rel(time_domain, a_w) < 5e-3);
+        // ISO 2631-1 Annex C (C.2.3).
+        let annex_c = [
+            ("not uncomfortable", 0.0, 0.315),
+            ("a little uncomfortable", 0.315, 0.63),
+            ("fairly uncomfortable", 0.5, 1.0),
+            ("uncomfortable", 0.8, 1.6),
+            ("very uncomfortable", 1.25, 2.5),
+            ("extremely uncomfortable", 2.0, f64::INFINITY),
+        ];
+        let expected: Vec<&str> = annex_c.iter().filter(|(_, lo, hi)| a_w >= *lo && a_w < *hi).map(|b| b.0).collect();
+        let named: Vec<&str> = m["comfort_bands"].as_array().unwrap().iter().map(|b| b.as_str().unwrap()).collect();
+        assert_eq!(named, expected);
+    }
+}
+
+/// Bad input exits 2 with a message naming the flag or the scene key; a CSV
+/// into a missing directory is refused before any work and leaves nothing.
+#[test]
+fn bad_input_is_refused_with_the_flag_or_key_named() {
+    for (args, needle) in [
+        (vec!["frf", "--f-min-hz", "0"], "--f-min-hz"),
+        (vec!["frf", "--f-min-hz", "10", "--f-max-hz", "5"], "--f-max-hz"),
+        (vec!["frf", "--points", "1"], "--points"),
+        (vec!["speed-map", "--min-kmh=-5"], "--min-kmh"),
+        (vec!["speed-map", "--set", "road.wavelength_m=0"], "road.wavelength_m"),
+        (vec!["load-sweep", "--case", "parking"], "--case"),
+        (vec!["load-sweep", "--set", "links.section.second_moment_m4=-1"], "links.section.second_moment_m4"),
+        (vec!["load-sweep", "--stable-max-load-factor", "0"], "--stable-max-load-factor"),
+        (vec!["comfort", "--class", "Z"], "--class"),
+        (vec!["comfort", "--speed-kmh=-80"], "--speed-kmh"),
+        (vec!["frf", "--csv", "no/such/dir/frf.csv"], "no/such/dir"),
+    ] {
+        let (out, dir) = run(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: `{err}` should name {needle}");
+        assert!(!dir.path().join("no").exists());
+    }
+    let (out, _d) = run(&["frf", scene_path("reference/column.toml").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("double_wishbone"));
+}
+
+/// The CSV files hold the same numbers as the JSON: one row per grid point
+/// (and, for `frf`, one per marked natural frequency).
+#[test]
+fn csv_files_carry_the_json_numbers() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("frf.csv");
+    let doc = run_json(&["frf", "--json", "--model", "rigid", "--points", "50", "--csv", csv.to_str().unwrap()]);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<Vec<&str>> = text.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 50 + 2);
+    let m = model(&doc, "rigid");
+    let mag = floats(&m["channels"]["body_acceleration"]["magnitude"]);
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == "body_acceleration_magnitude").unwrap();
+    for (row, expected) in rows.iter().zip(&mag) {
+        assert_eq!(row[1], "grid");
+        // serde_json's default float parser may be one ulp off; the CSV's is exact.
+        assert!(rel(row[col].parse::<f64>().unwrap(), *expected) < 1e-15);
+    }
+    assert_eq!(rows[50][1], "mode_1");
+
+    for (args, expected_rows) in [
+        (vec!["speed-map", "--model", "rigid"], 196),
+        (vec!["comfort", "--model", "rigid", "--points", "100"], 100),
+        (vec!["load-sweep", "--case", "fe_loaded", "--points", "10"], 11 * 14),
+    ] {
+        let path = dir.path().join("out.csv");
+        let mut full = args.clone();
+        full.extend(["--csv", path.to_str().unwrap()]);
+        let (out, _d) = run(&full);
+        assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+        assert_eq!(std::fs::read_to_string(&path).unwrap().lines().count(), expected_rows + 1, "{args:?}");
+    }
+}
