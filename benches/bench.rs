@@ -4,6 +4,10 @@
 //! model's axial link modes) and on the thesis FE model `fe` (14 DOFs), and the one-time setup (modal decomposition and
 //! matrix exponentials of the exact method, factorisation of Newmark).
 //!
+//! The second part times the full analysis set of issue 6 on the thesis
+//! scene (frequency response, Rayleigh curve, speed map, load sweeps of every
+//! load case, ride comfort), which should take milliseconds.
+//!
 //! Run with `cargo bench --no-default-features --bench bench`.
 
 use std::hint::black_box;
@@ -48,7 +52,60 @@ fn per_step_us(model: &Model, road: &RoadInput, integrator: IntegratorKind, dura
     )
 }
 
+/// Mean wall time of `f` over `reps` runs, ms.
+fn mean_ms<T>(reps: usize, mut f: impl FnMut() -> T) -> f64 {
+    let start = Instant::now();
+    for _ in 0..reps {
+        black_box(f());
+    }
+    start.elapsed().as_secs_f64() * 1e3 / reps as f64
+}
+
+fn analyses() {
+    use wishbone::analysis::frequency_response::{frequency_response, log_grid};
+    use wishbone::analysis::load_cases::{sweep_case, wishbone_load_cases, wishbone_unit_load_model, SweepSettings};
+    use wishbone::analysis::rayleigh_curve::rayleigh_curve;
+    use wishbone::analysis::ride_comfort::{ride_comfort_of_model, RoadClass};
+    use wishbone::analysis::speed_map::{speed_grid_km_h, speed_map, SinusoidalRoad};
+    use wishbone::scene::{build::solve_scene, load::load_embedded_thesis, SceneKind};
+    let scene = load_embedded_thesis(&[]).unwrap();
+    let SceneKind::DoubleWishbone(s) = &scene.kind else { unreachable!("the thesis scene is a double wishbone") };
+    let reps = 20;
+    let solve = mean_ms(reps, || solve_scene(&scene).unwrap());
+    let models = solve_scene(&scene).unwrap();
+    let grid = log_grid(0.1, 100.0, 400).unwrap();
+    let omega: Vec<f64> = grid.iter().map(|f| 2.0 * std::f64::consts::PI * f).collect();
+    let speeds = speed_grid_km_h(5.0, 200.0, 196).unwrap();
+    let road = SinusoidalRoad { wavelength_m: 6.0, amplitude_m: 0.02 };
+    let comfort_grid = log_grid(0.5, 80.0, 800).unwrap();
+    println!("analyses of the thesis scene (3 models; mean of {reps} runs):");
+    println!("  {:<58} {solve:>8.3} ms", "solve_scene (3 models, modes)");
+    let mut total = solve;
+    for m in &models {
+        let n = &m.model.name;
+        let frf = mean_ms(reps, || frequency_response(&m.model, &grid).unwrap());
+        let curve = mean_ms(reps, || rayleigh_curve(m.model.damping, &omega, &m.modes.omega_rad_s));
+        let map = mean_ms(reps, || speed_map(&m.model, road, &speeds, &m.modes.omega_rad_s).unwrap());
+        let comfort = mean_ms(reps, || ride_comfort_of_model(&m.model, RoadClass::C, 80.0 / 3.6, &comfort_grid).unwrap());
+        println!("  {:<58} {frf:>8.3} ms", format!("{n}: frequency response, 400 points"));
+        println!("  {:<58} {curve:>8.3} ms", format!("{n}: Rayleigh curve, 400 points"));
+        println!("  {:<58} {map:>8.3} ms", format!("{n}: speed map, 196 speeds"));
+        println!("  {:<58} {comfort:>8.3} ms", format!("{n}: ride comfort, 800 points"));
+        total += frf + curve + map + comfort;
+    }
+    let cases = wishbone_load_cases(s);
+    let settings = SweepSettings { points: 50, stable_max_load_factor: 10.0 };
+    let sweep = mean_ms(reps, || {
+        let unit = wishbone_unit_load_model(s).unwrap();
+        cases.iter().map(|c| sweep_case(&unit, c, settings).unwrap()).count()
+    });
+    println!("  {:<58} {sweep:>8.3} ms", format!("fe: load sweeps, {} cases × 51 load factors + buckling", cases.len()));
+    total += sweep;
+    println!("  {:<58} {total:>8.3} ms", "all of the above");
+}
+
 fn main() {
+    analyses();
     let road = RoadInput::from_kmh(RoadProfile::Sine { wavelength_m: 6.0, amplitude_m: 0.02 }, 80.0);
     let rigid = thesis_rigid_2dof();
     let stiff = stiff_chain(12);
