@@ -97,7 +97,7 @@ fn analyses() {
     let settings = SweepSettings { points: 50, stable_max_load_factor: 10.0 };
     let sweep = mean_ms(reps, || {
         let unit = wishbone_unit_load_model(s).unwrap();
-        cases.iter().map(|c| sweep_case(&unit, c, settings).unwrap()).count()
+        cases.iter().map(|c| sweep_case(&unit, c, settings).unwrap()).collect::<Vec<_>>()
     });
     println!("  {:<58} {sweep:>8.3} ms", format!("fe: load sweeps, {} cases × 51 load factors + buckling", cases.len()));
     total += sweep;

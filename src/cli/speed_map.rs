@@ -44,8 +44,11 @@ pub struct SpeedMapArgs {
     out: OutputArgs,
 }
 
+/// Reads one amplitude series off a map.
+type Column = fn(&SpeedMap) -> &Vec<f64>;
+
 /// Amplitude columns: JSON/CSV key (the `simulate` summary names) and accessor.
-const COLUMNS: [(&str, fn(&SpeedMap) -> &Vec<f64>); 5] = [
+const COLUMNS: [(&str, Column); 5] = [
     ("body_displacement_m", |m| &m.body_displacement_m),
     ("wheel_displacement_m", |m| &m.wheel_displacement_m),
     ("body_acceleration_m_s2", |m| &m.body_acceleration_m_per_s2),
