@@ -9,3 +9,4 @@ mod thesis;
 mod invariants;
 #[cfg(feature = "viz")]
 mod viewer;
+mod analysis;

@@ -3,7 +3,11 @@
 //! `--set dotted.key=value` overrides, and prints a table or, with `--json`,
 //! the JSON documented in README.md.
 
+mod analysis_args;
+mod comfort;
+mod frf;
 mod json;
+mod load_sweep;
 mod loads;
 mod modes;
 mod output;
@@ -11,6 +15,7 @@ mod output;
 mod run;
 mod scene_args;
 mod simulate;
+mod speed_map;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -26,7 +31,7 @@ pub struct Cli {
     command: Option<Command>,
 }
 
-const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natural frequencies of the thesis scene\n  wishbone loads --json               # vehicle loads and link forces as JSON\n  wishbone modes scenes/reference/cantilever.toml --set elements.0.divisions=8";
+const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natural frequencies of the thesis scene\n  wishbone loads --json               # vehicle loads and link forces as JSON\n  wishbone modes scenes/reference/cantilever.toml --set elements.0.divisions=8\n  wishbone frf --json                 # frequency response and damping curve\n  wishbone load-sweep                 # load factors to buckling per load case";
 
 #[derive(Debug, Subcommand)]
 enum Command {
@@ -43,6 +48,18 @@ enum Command {
     #[cfg(feature = "viz")]
     #[command(after_help = "Example:\n  wishbone run --save wishbone.rrd && rerun wishbone.rrd\n  wishbone run --connect rerun+http://127.0.0.1:9876/proxy --realtime")]
     Run(run::RunArgs),
+    /// Frequency response per unit road amplitude, natural frequencies marked, and the Rayleigh ξ(ω) curve (eqs 3.37, 3.40).
+    #[command(after_help = "Example:\n  wishbone frf --json --model rigid\n  wishbone frf --f-min-hz 0.5 --f-max-hz 50 --points 800 --csv frf.csv")]
+    Frf(frf::FrfArgs),
+    /// Steady-state amplitudes versus speed on the sine road, with the speed that excites each mode (eq 3.34).
+    #[command(name = "speed-map", after_help = "Example:\n  wishbone speed-map --json\n  wishbone speed-map --min-kmh 20 --max-kmh 160 --points 141 --csv map.csv\n  wishbone speed-map --speed-kmh 80 --speed-kmh 120 --model fe_loaded")]
+    SpeedMap(speed_map::SpeedMapArgs),
+    /// Natural frequencies of the FE model as each load case grows to linear buckling; λ_cr and each link's P/P_cr.
+    #[command(name = "load-sweep", after_help = "Example:\n  wishbone load-sweep\n  wishbone load-sweep --json --case combined --points 100\n  wishbone load-sweep scenes/reference/column.toml --json")]
+    LoadSweep(load_sweep::LoadSweepArgs),
+    /// Ride comfort on an ISO 8608 road: W_k-weighted RMS body acceleration a_w and its ISO 2631-1 comfort band.
+    #[command(after_help = "Example:\n  wishbone comfort --class C --speed-kmh 80\n  wishbone comfort --json --class D --speed-kmh 120 --model fe_loaded")]
+    Comfort(comfort::ComfortArgs),
 }
 
 /// Parses the command line and runs the command.
@@ -52,6 +69,10 @@ pub fn main() -> anyhow::Result<ExitCode> {
         Some(Command::Loads(args)) => loads::run(&args),
         Some(Command::Modes(args)) => modes::run(&args),
         Some(Command::Simulate(args)) => simulate::run(&args),
+        Some(Command::Frf(args)) => frf::run(&args),
+        Some(Command::SpeedMap(args)) => speed_map::run(&args),
+        Some(Command::LoadSweep(args)) => load_sweep::run(&args),
+        Some(Command::Comfort(args)) => comfort::run(&args),
         #[cfg(feature = "viz")]
         Some(Command::Run(args)) => run::run(&args),
         #[cfg(feature = "viz")]
