@@ -31,6 +31,5 @@ pub mod speed_map;
 #[cfg(test)]
 mod test_models;
 #[cfg(test)]
-mod timing;
 
 pub use error::AnalysisError;
