@@ -30,6 +30,5 @@ pub mod speed_map;
 
 #[cfg(test)]
 mod test_models;
-#[cfg(test)]
 
 pub use error::AnalysisError;
