@@ -7,6 +7,7 @@ mod response;
 mod scenes;
 mod thesis;
 mod invariants;
+mod loads;
 #[cfg(feature = "viz")]
 mod viewer;
 mod analysis;
