@@ -36,6 +36,13 @@ impl Modes {
 /// Why the eigenproblem has no physical answer.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModalError {
+    /// The model has no coordinate that carries mass.
+    NoMass,
+    /// A matrix has a NaN or infinite entry (a scene value too large for f64).
+    NonFinite {
+        /// `mass` or `stiffness`.
+        matrix: &'static str,
+    },
     /// M is not positive definite.
     MassNotPositiveDefinite,
     /// A mode has (numerically) zero stiffness: a mechanism.
@@ -53,6 +60,10 @@ pub enum ModalError {
 impl std::fmt::Display for ModalError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
+            ModalError::NoMass => write!(f, "no coordinate carries mass: give the sections a density or add point masses"),
+            ModalError::NonFinite { matrix } => {
+                write!(f, "the {matrix} matrix has entries that are not finite numbers (a value too large to compute with)")
+            }
             ModalError::MassNotPositiveDefinite => {
                 write!(f, "the mass matrix is not positive definite: every free coordinate needs positive mass")
             }
@@ -117,8 +128,14 @@ fn classify_singular_stiffness(stiffness: &DMatrix<f64>, labels: &[String]) -> M
 /// `mass`; `labels` name the coordinates in errors. K must be positive
 /// definite: otherwise the structure is a mechanism or buckled.
 pub fn solve_matrices(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, labels: &[String]) -> Result<Modes, ModalError> {
-    if mass.iter().any(|x| !x.is_finite()) || stiffness.iter().any(|x| !x.is_finite()) {
-        return Err(ModalError::MassNotPositiveDefinite);
+    if mass.nrows() == 0 {
+        return Err(ModalError::NoMass);
+    }
+    if mass.iter().any(|x| !x.is_finite()) {
+        return Err(ModalError::NonFinite { matrix: "mass" });
+    }
+    if stiffness.iter().any(|x| !x.is_finite()) {
+        return Err(ModalError::NonFinite { matrix: "stiffness" });
     }
     if stiffness.clone().cholesky().is_none() {
         return Err(classify_singular_stiffness(stiffness, labels));

@@ -36,6 +36,21 @@ fn speed(s: &SpeedLoads) -> Value {
     })
 }
 
+/// The path of the first `null` in `v` (where `json!` put a NaN or an
+/// infinity), e.g. `speeds[1].g_dyn_n`.
+pub fn first_non_finite(v: &Value) -> Option<String> {
+    match v {
+        Value::Null => Some(String::new()),
+        Value::Array(a) => a.iter().enumerate().find_map(|(i, x)| first_non_finite(x).map(|p| format!("[{i}]{}", dotted(&p)))),
+        Value::Object(o) => o.iter().find_map(|(k, x)| first_non_finite(x).map(|p| format!("{k}{}", dotted(&p)))),
+        _ => None,
+    }
+}
+
+fn dotted(rest: &str) -> String {
+    if rest.is_empty() || rest.starts_with('[') { rest.to_string() } else { format!(".{rest}") }
+}
+
 /// One model of `wishbone modes --json`.
 pub fn model(m: &SolvedModel, reference: Option<&Vec<f64>>) -> Value {
     let w = &m.modes.omega_rad_s;

@@ -30,8 +30,12 @@ pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
     let scene = args.scene.load()?;
     let s = wishbone_scene(&scene, "loads")?;
     let report = load_report(&s.vehicle, &s.joints, &s.speeds_kmh);
+    let doc = json::loads(&report);
+    if let Some(at) = json::first_non_finite(&doc) {
+        anyhow::bail!("{}: vehicle: the load analysis overflows: `{at}` is not a finite number (a vehicle or joint_geometry value is out of range)", scene.file);
+    }
     if args.json {
-        output::print_json(&json::loads(&report))?;
+        output::print_json(&doc)?;
     } else {
         print_table(&mut std::io::stdout().lock(), &report)?;
     }

@@ -27,13 +27,13 @@ pub struct SimulateArgs {
     #[arg(long = "model", value_name = "NAME")]
     models: Vec<String>,
     /// Vehicle speed, km/h (repeatable). Default: the scene's `vehicle.speeds_kmh`.
-    #[arg(long = "speed-kmh", value_name = "V")]
+    #[arg(long = "speed-kmh", value_name = "V", allow_negative_numbers = true)]
     speeds_kmh: Vec<f64>,
     /// Simulated time, s (the scene's `simulation.duration_s`).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     duration_s: Option<f64>,
     /// Output samples per second (the scene's `simulation.output_hz`).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     output_hz: Option<f64>,
     /// Integrator: exact, rk45 or newmark (the scene's `simulation.integrator`).
     #[arg(long)]
@@ -51,19 +51,29 @@ pub struct SimulateArgs {
 fn overrides(args: &SimulateArgs) -> Vec<String> {
     let mut set = args.scene.set.clone();
     if let Some(d) = args.duration_s {
-        set.push(format!("simulation.duration_s={d:?}"));
+        set.push(format!("simulation.duration_s={}", toml_float(d)));
     }
     if let Some(f) = args.output_hz {
-        set.push(format!("simulation.output_hz={f:?}"));
+        set.push(format!("simulation.output_hz={}", toml_float(f)));
     }
     if let Some(i) = &args.integrator {
-        set.push(format!("simulation.integrator=\"{i}\""));
+        set.push(format!("simulation.integrator={}", toml::Value::String(i.clone())));
     }
     if !args.speeds_kmh.is_empty() {
-        let list: Vec<String> = args.speeds_kmh.iter().map(|v| format!("{v:?}")).collect();
+        let list: Vec<String> = args.speeds_kmh.iter().map(|&v| toml_float(v)).collect();
         set.push(format!("vehicle.speeds_kmh=[{}]", list.join(", ")));
     }
     set
+}
+
+/// `v` as a TOML float (`nan`, `inf` and `-inf` included), so that a flag
+/// reaches validation with its value rather than failing as a string.
+fn toml_float(v: f64) -> String {
+    match v {
+        v if v.is_nan() => "nan".into(),
+        v if v.is_infinite() => if v > 0.0 { "inf".into() } else { "-inf".into() },
+        v => format!("{v:?}"),
+    }
 }
 
 /// The simulation spec of the scene settings.

@@ -83,7 +83,8 @@ pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
             let (built, _) = wishbone::frame_model(&s.model_name, &s.frame, Rayleigh::NONE).map_err(|e| error("supports", &e))?;
             let solved = finish(built.model, Some(built.layout), None, s.damping).map_err(|e| {
                 let key = match e {
-                    ModalError::MassNotPositiveDefinite => "masses",
+                    ModalError::MassNotPositiveDefinite | ModalError::NoMass => "masses",
+                    ModalError::NonFinite { .. } => "sections",
                     ModalError::Mechanism { .. } => "supports",
                     ModalError::Buckled { .. } => "elements.axial_force_n",
                 };

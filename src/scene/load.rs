@@ -50,8 +50,15 @@ pub fn parse(file: &str, text: &str, overrides: &[String]) -> Result<Scene, Scen
 
 fn deserialize<T: DeserializeOwned>(file: &str, value: toml::Value) -> Result<T, SceneError> {
     serde_path_to_error::deserialize(value).map_err(|e| {
-        let key = e.path().to_string();
-        SceneError { file: file.into(), key: if key == "." { String::new() } else { key }, problem: e.into_inner().to_string() }
+        let path = e.path().to_string();
+        let mut key = if path == "." { String::new() } else { path };
+        // toml's own message, without the "in `path`" it appends (the key says where)
+        let problem = e.into_inner().message().trim().to_string();
+        // `missing field `x`` is reported at the parent; name the missing key itself
+        if let Some(field) = problem.strip_prefix("missing field `").and_then(|r| r.strip_suffix('`')) {
+            key = if key.is_empty() { field.to_string() } else { format!("{key}.{field}") };
+        }
+        SceneError { file: file.into(), key, problem }
     })
 }
 
