@@ -5,3 +5,4 @@ mod util;
 mod reference_frames;
 mod thesis;
 mod invariants;
+mod bad_input;

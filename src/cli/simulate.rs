@@ -90,9 +90,9 @@ pub fn spec(s: &SimulationSettings) -> SimulationSpec {
 }
 
 /// The models named by `wanted` (all when empty), or an error naming the unknown one.
-pub fn select_models(models: Vec<SolvedModel>, wanted: &[String]) -> anyhow::Result<Vec<SolvedModel>> {
+pub fn select_models(file: &str, models: Vec<SolvedModel>, wanted: &[String]) -> anyhow::Result<Vec<SolvedModel>> {
     for w in wanted {
-        anyhow::ensure!(WISHBONE_MODELS.contains(&w.as_str()), "--model: unknown model `{w}`: expected one of {}", WISHBONE_MODELS.join(", "));
+        anyhow::ensure!(WISHBONE_MODELS.contains(&w.as_str()), "{file}: --model: unknown model `{w}`: expected one of {}", WISHBONE_MODELS.join(", "));
     }
     Ok(models.into_iter().filter(|m| wanted.is_empty() || wanted.contains(&m.model.name)).collect())
 }
@@ -103,7 +103,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     scene_args.set = overrides(args);
     let scene = scene_args.load()?;
     let s = super::loads::wishbone_scene(&scene, "simulate")?;
-    let models = select_models(solve_scene(&scene)?, &args.models)?;
+    let models = select_models(&scene.file, solve_scene(&scene)?, &args.models)?;
     let mut csv = args.csv.as_deref().map(AtomicFile::create).transpose()?;
     if let Some(file) = csv.as_mut() {
         write_csv_header(file.writer())?;
@@ -118,7 +118,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
             progress.set_message(format!("{} at {speed} km/h", m.model.name));
             let road = road_input(&s.road, speed);
             let mut sink = RunSink { csv: csv.as_mut().map(|f| f.writer()), model: m, speed_kmh: speed, progress: &progress, error: None };
-            let summary = run_response(&m.model, &road, &spec, &mut sink).with_context(|| format!("simulating `{}` at {speed} km/h", m.model.name))?;
+            let summary = run_response(&m.model, &road, &spec, &mut sink).with_context(|| format!("{}: simulation: simulating `{}` at {speed} km/h", scene.file, m.model.name))?;
             if let Some(e) = sink.error {
                 return Err(e).context("writing the CSV file");
             }

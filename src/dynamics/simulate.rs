@@ -140,7 +140,7 @@ impl fmt::Display for SimulationError {
             SimulationError::NonFinite { model, t_s, channel } => write!(f, "model `{model}`: {channel} is not finite at t = {t_s} s"),
             SimulationError::StepBudgetExceeded { model, t_s, max_steps } => write!(
                 f,
-                "model `{model}`: rk45 exceeded its budget of {max_steps} steps at t = {t_s} s (the system is probably stiff; use the exact integrator or raise max_steps)"
+                "model `{model}`: rk45 exceeded its budget of {max_steps} steps at t = {t_s} s (the system is probably stiff; use the exact integrator or raise simulation.max_steps)"
             ),
             SimulationError::StepSizeTooSmall { model, t_s, h_s } => write!(f, "model `{model}`: rk45 step size {h_s:e} s too small at t = {t_s} s"),
         }
