@@ -6,3 +6,4 @@ mod reference_frames;
 mod thesis;
 mod invariants;
 mod bad_input;
+mod fuzz;
