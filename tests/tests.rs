@@ -7,3 +7,5 @@ mod thesis;
 mod invariants;
 mod bad_input;
 mod fuzz;
+mod numerical_guards;
+mod determinism;
