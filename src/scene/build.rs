@@ -72,7 +72,7 @@ pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
             for (name, forces, key) in [("fe", LinkForces::default(), "links"), ("fe_loaded", loaded_link_forces(s), "link_loads")] {
                 let built = wishbone::wishbone_model(name, &spec, forces, Rayleigh::NONE).map_err(|e| error("hardpoints", &e))?;
                 let solved = finish(built.model, Some(built.layout), Some(forces), Some(s.damping)).map_err(|e| match e {
-                    ModalError::Buckled { .. } => error(key, &format!("{e} (model `{name}`, upper {} N, lower {} N)", forces.upper_n, forces.lower_n)),
+                    ModalError::Buckled { .. } => error(key, &format!("{e} (model `{name}`, upper {} N, lower {} N)", newtons(forces.upper_n), newtons(forces.lower_n))),
                     _ => error(key, &format!("{e} (model `{name}`)")),
                 })?;
                 out.push(solved);
@@ -93,6 +93,11 @@ pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
             Ok(vec![solved])
         }
     }
+}
+
+/// A force for a message: plain up to 1e9 N, in exponent form beyond.
+fn newtons(v: f64) -> String {
+    if v.abs() < 1e9 { format!("{v}") } else { format!("{v:e}") }
 }
 
 /// Solves the modes and sets the damping.

@@ -12,6 +12,10 @@ fn dof(c: &Checker, key: &str, name: &str) -> Result<Dof, SceneError> {
     Dof::ALL.into_iter().find(|d| d.as_str() == name).ok_or_else(|| c.error(key, format!("must be `u`, `v` or `rot`, got `{name}`")))
 }
 
+/// The most finite elements a frame may have, all divisions together: about
+/// 750 coordinates, a few seconds of dense eigensolving (400 took 13 s).
+pub const MAX_FRAME_ELEMENTS: usize = 250;
+
 /// Validates a parsed `frame` scene from `file`.
 pub fn frame(file: &str, raw: RawFrame) -> Result<Scene, SceneError> {
     let c = Checker { file: file.into() };
@@ -35,6 +39,7 @@ pub fn frame(file: &str, raw: RawFrame) -> Result<Scene, SceneError> {
         return Err(c.error("elements", "must list at least one element"));
     }
     let mut used = vec![false; raw.nodes.len()];
+    let mut total_elements = 0;
     for (i, e) in raw.elements.iter().enumerate() {
         let key = |k: &str| format!("elements[{i}].{k}");
         let start = node(&key("from"), &e.from, &f)?;
@@ -45,7 +50,14 @@ pub fn frame(file: &str, raw: RawFrame) -> Result<Scene, SceneError> {
             return Err(c.error(&key("to"), format!("the element from `{}` to `{}` has zero length", e.from, e.to)));
         }
         let section = *sections.get(&e.section).ok_or_else(|| c.error(&key("section"), format!("no section is named `{}`", e.section)))?;
-        let divisions = c.count(&key("divisions"), e.divisions, 1, 1000)?;
+        let divisions = c.count(&key("divisions"), e.divisions, 1, MAX_FRAME_ELEMENTS as i64)?;
+        total_elements += divisions;
+        if total_elements > MAX_FRAME_ELEMENTS {
+            return Err(c.error(
+                &key("divisions"),
+                format!("the frame would have {total_elements} elements in all, more than {MAX_FRAME_ELEMENTS} (the dense eigensolver's time grows as the cube)"),
+            ));
+        }
         let member = Member {
             name: e.name.clone().unwrap_or_else(|| format!("e{i}")),
             start,
