@@ -96,7 +96,7 @@ const CASES: &[Case] = &[
     bad("negative_density", "sections.steel.density_kg_m3", "must be ≥ 0, got -7830"),
     bad("negative_point_mass", "masses[0].mass_kg", "must be > 0, got -5"),
     bad("zero_spring", "springs[0].stiffness_n_per_m", "must be > 0, got 0"),
-    bad("zero_divisions", "elements[0].divisions", "must be a whole number in [1, 250], got 0"),
+    bad("zero_divisions", "elements[0].divisions", "must be a whole number in [1, 200], got 0"),
     bad("half_rayleigh", "damping.a2_s", "give both a1_per_s and a2_s, or neither"),
     bad("damping_ratio_too_large", "damping.ratio", "must lie in [0, 0.999], got 1.5"),
     // --- topology ---------------------------------------------------------
@@ -123,9 +123,9 @@ const CASES: &[Case] = &[
         scene: Scene::Good("reference/simply_supported.toml"),
         args: &["--set", "elements.0.divisions=1000000"],
         key: "elements[0].divisions",
-        problem: "must be a whole number in [1, 250], got 1000000",
+        problem: "must be a whole number in [1, 200], got 1000000",
     },
-    bad("too_many_elements", "elements[1].divisions", "the frame would have 300 elements in all, more than 250"),
+    bad("too_many_elements", "elements[1].divisions", "the frame would have 300 elements in all, more than 200"),
     // --- unreadable files -------------------------------------------------
     Case { command: "modes", scene: Scene::Missing, args: &[], key: "", problem: "cannot read the scene file: No such file or directory" },
     Case { command: "loads", scene: Scene::Directory, args: &[], key: "", problem: "cannot read the scene file: Is a directory" },

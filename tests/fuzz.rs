@@ -1,7 +1,7 @@
 //! A seeded mutation fuzzer over scene text: `scenes/thesis.toml`, the
 //! reference frames and the bad-scene corpus, mutated (lines deleted,
 //! duplicated or swapped; numbers flipped to 0, −1, nan, ±inf, 1e308, …;
-//! random bytes; truncation), then read with `wishbone::scene::parse` and, when
+//! random bytes; truncation) or given random `--set` overrides, then read with `wishbone::scene::parse` and, when
 //! valid, solved with `scene::build::solve_scene`. Every case must return
 //! (`Ok` or a `SceneError` naming the file) without panicking, within a time
 //! limit per case.
@@ -36,6 +36,10 @@ fn seeds() -> Vec<(String, String)> {
     }
     paths
         .into_iter()
+        // This one sits at the size limit: delete one element and it is a valid
+        // 150-element frame, under a second to solve in a release build but
+        // ~40 s unoptimised. The limit itself is tested in bad_input.rs.
+        .filter(|p| !p.ends_with("too_many_elements.toml"))
         .filter_map(|p| std::fs::read(&p).ok().map(|b| (p.file_name().unwrap().to_string_lossy().into_owned(), String::from_utf8_lossy(&b).into_owned())))
         .collect::<Vec<_>>()
 }
@@ -121,8 +125,42 @@ enum Outcome {
     Rejected,
 }
 
-fn run_case(text: &str) -> Result<Outcome, String> {
-    let result = catch_unwind(AssertUnwindSafe(|| match parse("fuzz.toml", text, &[]) {
+/// Dotted paths of every value in `v` (`elements.0.divisions`), for `--set`.
+fn leaf_paths(prefix: &str, v: &toml::Value, out: &mut Vec<String>) {
+    let join = |k: &str| if prefix.is_empty() { k.to_string() } else { format!("{prefix}.{k}") };
+    match v {
+        toml::Value::Table(t) => t.iter().for_each(|(k, x)| leaf_paths(&join(k), x, out)),
+        toml::Value::Array(a) => a.iter().enumerate().for_each(|(i, x)| leaf_paths(&join(&i.to_string()), x, out)),
+        _ => out.push(prefix.to_string()),
+    }
+}
+
+/// A random `--set` for `text`: a real key path (sometimes extended, cut or
+/// indexed out of range) and a value from [`NUMBERS`] or garbage.
+fn random_override(rng: &mut ChaCha8Rng, text: &str) -> String {
+    let mut paths = Vec::new();
+    if let Ok(t) = text.parse::<toml::Table>() {
+        leaf_paths("", &toml::Value::Table(t), &mut paths);
+    }
+    let mut path = if paths.is_empty() { "x".to_string() } else { paths[rng.random_range(0..paths.len())].clone() };
+    match rng.random_range(0..6) {
+        0 => path.push_str(".deeper"),
+        1 => path.push_str(".99"),
+        2 => path = path.rsplit_once('.').map(|(a, _)| a.to_string()).unwrap_or_default(),
+        3 => path.push('.'),
+        _ => {}
+    }
+    let value = match rng.random_range(0..4) {
+        0 => "\"text\"".to_string(),
+        1 => "[1, 2, 3]".to_string(),
+        2 => "{ a = 1 }".to_string(),
+        _ => NUMBERS[rng.random_range(0..NUMBERS.len())].to_string(),
+    };
+    if rng.random_bool(0.05) { path } else { format!("{path}={value}") }
+}
+
+fn run_case(text: &str, overrides: &[String]) -> Result<Outcome, String> {
+    let result = catch_unwind(AssertUnwindSafe(|| match parse("fuzz.toml", text, overrides) {
         Err(e) => Err(e),
         Ok(scene) => solve_scene(&scene).map(|_| ()),
     }));
@@ -151,11 +189,19 @@ fn mutated_scenes_never_panic_or_hang() {
         let pick = if rng.random_bool(0.75) { rng.random_range(0..GOOD_SEEDS) } else { rng.random_range(0..seeds.len()) };
         let (name, base) = &seeds[pick];
         let mut text = base.clone();
-        for _ in 0..rng.random_range(1..4) {
-            text = mutate(&mut rng, &text);
+        let mut overrides = Vec::new();
+        if rng.random_bool(0.2) {
+            // a valid text with `--set` overrides
+            for _ in 0..rng.random_range(1..3) {
+                overrides.push(random_override(&mut rng, &text));
+            }
+        } else {
+            for _ in 0..rng.random_range(1..4) {
+                text = mutate(&mut rng, &text);
+            }
         }
         let t = Instant::now();
-        let outcome = run_case(&text);
+        let outcome = run_case(&text, &overrides);
         let took = t.elapsed();
         slowest = slowest.max(took);
         cases += 1;
@@ -163,12 +209,12 @@ fn mutated_scenes_never_panic_or_hang() {
             Ok(Outcome::Valid) => valid += 1,
             Ok(Outcome::Rejected) => {}
             Err(why) => {
-                failure = Some(format!("case {cases} (seed {seed}, from {name}): {why}\n--- text ---\n{text}"));
+                failure = Some(format!("case {cases} (seed {seed}, from {name}, --set {overrides:?}): {why}\n--- text ---\n{text}"));
                 break;
             }
         }
         if took > case_limit {
-            failure = Some(format!("case {cases} (seed {seed}, from {name}) took {took:?} > {case_limit:?}\n--- text ---\n{text}"));
+            failure = Some(format!("case {cases} (seed {seed}, from {name}, --set {overrides:?}) took {took:?} > {case_limit:?}\n--- text ---\n{text}"));
             break;
         }
     }

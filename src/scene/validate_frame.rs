@@ -13,8 +13,9 @@ fn dof(c: &Checker, key: &str, name: &str) -> Result<Dof, SceneError> {
 }
 
 /// The most finite elements a frame may have, all divisions together: about
-/// 750 coordinates, a few seconds of dense eigensolving (400 took 13 s).
-pub const MAX_FRAME_ELEMENTS: usize = 250;
+/// 600 coordinates, under a second of dense eigensolving in a release build
+/// (200 took 0.8 s, 400 took 13 s).
+pub const MAX_FRAME_ELEMENTS: usize = 200;
 
 /// Validates a parsed `frame` scene from `file`.
 pub fn frame(file: &str, raw: RawFrame) -> Result<Scene, SceneError> {
