@@ -11,3 +11,7 @@ mod loads;
 #[cfg(feature = "viz")]
 mod viewer;
 mod analysis;
+mod bad_input;
+mod fuzz;
+mod numerical_guards;
+mod determinism;

@@ -27,13 +27,13 @@ pub struct SimulateArgs {
     #[arg(long = "model", value_name = "NAME")]
     models: Vec<String>,
     /// Vehicle speed, km/h (repeatable). Default: the scene's `vehicle.speeds_kmh`.
-    #[arg(long = "speed-kmh", value_name = "V")]
+    #[arg(long = "speed-kmh", value_name = "V", allow_negative_numbers = true)]
     speeds_kmh: Vec<f64>,
     /// Simulated time, s (the scene's `simulation.duration_s`).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     duration_s: Option<f64>,
     /// Output samples per second (the scene's `simulation.output_hz`).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     output_hz: Option<f64>,
     /// Integrator: exact, rk45 or newmark (the scene's `simulation.integrator`).
     #[arg(long)]
@@ -51,19 +51,29 @@ pub struct SimulateArgs {
 fn overrides(args: &SimulateArgs) -> Vec<String> {
     let mut set = args.scene.set.clone();
     if let Some(d) = args.duration_s {
-        set.push(format!("simulation.duration_s={d:?}"));
+        set.push(format!("simulation.duration_s={}", toml_float(d)));
     }
     if let Some(f) = args.output_hz {
-        set.push(format!("simulation.output_hz={f:?}"));
+        set.push(format!("simulation.output_hz={}", toml_float(f)));
     }
     if let Some(i) = &args.integrator {
-        set.push(format!("simulation.integrator=\"{i}\""));
+        set.push(format!("simulation.integrator={}", toml::Value::String(i.clone())));
     }
     if !args.speeds_kmh.is_empty() {
-        let list: Vec<String> = args.speeds_kmh.iter().map(|v| format!("{v:?}")).collect();
+        let list: Vec<String> = args.speeds_kmh.iter().map(|&v| toml_float(v)).collect();
         set.push(format!("vehicle.speeds_kmh=[{}]", list.join(", ")));
     }
     set
+}
+
+/// `v` as a TOML float (`nan`, `inf` and `-inf` included), so that a flag
+/// reaches validation with its value rather than failing as a string.
+fn toml_float(v: f64) -> String {
+    match v {
+        v if v.is_nan() => "nan".into(),
+        v if v.is_infinite() => if v > 0.0 { "inf".into() } else { "-inf".into() },
+        v => format!("{v:?}"),
+    }
 }
 
 /// The simulation spec of the scene settings.
@@ -80,9 +90,9 @@ pub fn spec(s: &SimulationSettings) -> SimulationSpec {
 }
 
 /// The models named by `wanted` (all when empty), or an error naming the unknown one.
-pub fn select_models(models: Vec<SolvedModel>, wanted: &[String]) -> anyhow::Result<Vec<SolvedModel>> {
+pub fn select_models(file: &str, models: Vec<SolvedModel>, wanted: &[String]) -> anyhow::Result<Vec<SolvedModel>> {
     for w in wanted {
-        anyhow::ensure!(WISHBONE_MODELS.contains(&w.as_str()), "--model: unknown model `{w}`: expected one of {}", WISHBONE_MODELS.join(", "));
+        anyhow::ensure!(WISHBONE_MODELS.contains(&w.as_str()), "{file}: --model: unknown model `{w}`: expected one of {}", WISHBONE_MODELS.join(", "));
     }
     Ok(models.into_iter().filter(|m| wanted.is_empty() || wanted.contains(&m.model.name)).collect())
 }
@@ -93,7 +103,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     scene_args.set = overrides(args);
     let scene = scene_args.load()?;
     let s = super::loads::wishbone_scene(&scene, "simulate")?;
-    let models = select_models(solve_scene(&scene)?, &args.models)?;
+    let models = select_models(&scene.file, solve_scene(&scene)?, &args.models)?;
     let mut csv = args.csv.as_deref().map(AtomicFile::create).transpose()?;
     if let Some(file) = csv.as_mut() {
         write_csv_header(file.writer())?;
@@ -108,7 +118,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
             progress.bar.set_message(format!("{} at {speed} km/h", m.model.name));
             let road = road_input(&s.road, speed);
             let mut sink = RunSink { csv: csv.as_mut().map(|f| f.writer()), model: m, speed_kmh: speed, progress: &progress, error: None };
-            let summary = run_response(&m.model, &road, &spec, &mut sink).with_context(|| format!("simulating `{}` at {speed} km/h", m.model.name))?;
+            let summary = run_response(&m.model, &road, &spec, &mut sink).with_context(|| format!("{}: simulation: simulating `{}` at {speed} km/h", scene.file, m.model.name))?;
             if let Some(e) = sink.error {
                 return Err(e).context("writing the CSV file");
             }
