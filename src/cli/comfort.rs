@@ -59,7 +59,7 @@ pub fn run(args: &ComfortArgs) -> anyhow::Result<ExitCode> {
     };
     let grid = log_grid(f_min, f_max, points)?;
     let mut results = Vec::new();
-    for m in select_models(solve_scene(&scene)?, &args.models)? {
+    for m in select_models(&scene.file, solve_scene(&scene)?, &args.models)? {
         results.push((m.model.name.clone(), ride_comfort_of_model(&m.model, class, speed_kmh / 3.6, &grid)?));
     }
     args.out.emit(|w| write_csv(w, &results), || to_json(class, speed_kmh, f_min, f_max, &results), |w| print_table(w, class, speed_kmh, &results))?;

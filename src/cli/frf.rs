@@ -76,7 +76,7 @@ pub fn run(args: &FrfArgs) -> anyhow::Result<ExitCode> {
     let grid = log_grid(f_min, f_max, points)?;
     let omega_grid: Vec<f64> = grid.iter().map(|f| 2.0 * PI * f).collect();
     let mut results = Vec::new();
-    for solved in select_models(solve_scene(&scene)?, &args.models)? {
+    for solved in select_models(&scene.file, solve_scene(&scene)?, &args.models)? {
         let response = frequency_response(&solved.model, &grid)?;
         let mut resonances = Vec::new();
         for (i, &w) in solved.modes.omega_rad_s.iter().enumerate() {

@@ -80,7 +80,7 @@ pub fn run(args: &SpeedMapArgs) -> anyhow::Result<ExitCode> {
         args.speeds_kmh.clone()
     };
     let mut maps = Vec::new();
-    for m in select_models(solve_scene(&scene)?, &args.models)? {
+    for m in select_models(&scene.file, solve_scene(&scene)?, &args.models)? {
         let map = speed_map(&m.model, road, &speeds, &m.modes.omega_rad_s)?;
         maps.push((m.model.name.clone(), map));
     }
