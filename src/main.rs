@@ -1,6 +1,7 @@
 //! The `wishbone` command line: parse, run, print any error with its whole
-//! chain, and exit 2 on error (0 on success, 130 when interrupted). A closed
-//! stdout (`wishbone modes | head`) ends the program quietly.
+//! chain, and exit 2 on error (0 on success, 130 when interrupted, 3 when
+//! `run` lost its viewer). A closed stdout (`wishbone modes | head`) ends the
+//! program quietly.
 
 use std::process::ExitCode;
 
@@ -8,6 +9,11 @@ fn main() -> ExitCode {
     match wishbone::cli::main() {
         Ok(code) => code,
         Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
+        #[cfg(feature = "viz")]
+        Err(e) if e.is::<wishbone::cli::Interrupted>() => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(130)
+        }
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::from(2)

@@ -15,12 +15,16 @@ mod output;
 mod run;
 mod scene_args;
 mod simulate;
+#[cfg(feature = "viz")]
+mod sinks;
 mod speed_map;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 pub use scene_args::SceneArgs;
+#[cfg(feature = "viz")]
+pub use sinks::Interrupted;
 
 /// Quarter-car double wishbone suspension: loads, modes, road response, live 3-D view.
 #[derive(Debug, Parser)]

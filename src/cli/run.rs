@@ -1,10 +1,16 @@
 //! `wishbone run`, the main job: build the models, compute modes and loads,
 //! simulate every model at every speed and stream it all to Rerun as it
-//! steps. Sinks come from `rerun::clap::RerunArgs` (`--spawn`, `--save`,
-//! `--connect`, `--stdout`); when none is given and no viewer is on PATH the
+//! steps. Sinks ([`super::sinks`]): `--spawn`, `--save`, `--connect`,
+//! `--stdout`, combinable; when none is given and no viewer is on PATH the
 //! recording goes to `wishbone.rrd` instead.
+//!
+//! The sinks are checked before any simulation work. A run ends with exit
+//! 0 when complete, 2 on an error (no `--save` file is left), 130 on Ctrl-C
+//! and 3 when the viewer went away; in the last two the `--save` file is
+//! finalised and holds everything simulated until then.
 
 use super::loads::wishbone_scene;
+use super::sinks::{self, SinkArgs, StopCheck, StopReason};
 use super::SceneArgs;
 use crate::dynamics::observer::Fanout;
 use crate::dynamics::{simulate, Observer, Sample};
@@ -14,12 +20,13 @@ use crate::vehicle::report::load_report;
 use crate::viz::{self, RerunObserver};
 use clap::Args;
 use std::ops::ControlFlow;
-use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
-/// The recording written when no sink is given and no viewer is on PATH.
-pub const FALLBACK_RRD: &str = "wishbone.rrd";
+/// Exit status of a run stopped because the viewer or server went away.
+pub const EXIT_VIEWER_LOST: u8 = 3;
+/// Exit status of a run stopped by Ctrl-C.
+pub const EXIT_INTERRUPTED: u8 = 130;
 
 /// Arguments of `wishbone run`.
 #[derive(Debug, Args)]
@@ -33,7 +40,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "F", default_value_t = 1.0, requires = "realtime")]
     speed_factor: f64,
     #[command(flatten)]
-    rerun: Option<rerun::clap::RerunArgs>,
+    sinks: SinkArgs,
 }
 
 /// Sleeps until simulated time catches up with wall-clock time × factor.
@@ -52,37 +59,25 @@ impl Observer for Pacer {
     }
 }
 
-fn viewer_on_path() -> bool {
-    let exe = if cfg!(windows) { "rerun.exe" } else { "rerun" };
-    std::env::var_os("PATH").is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(exe).is_file()))
-}
-
-/// Opens the stream: the sink flags, else spawn, else save [`FALLBACK_RRD`].
-fn open(args: &RunArgs, blueprint: rerun::blueprint::Blueprint) -> anyhow::Result<(rerun::RecordingStream, rerun::clap::ServeGuard)> {
-    match &args.rerun {
-        Some(r) => r.init_with_blueprint("wishbone", blueprint),
-        None if viewer_on_path() => Ok((rerun::RecordingStreamBuilder::new("wishbone").with_blueprint(blueprint).spawn()?, Default::default())),
-        None => {
-            eprintln!("no `rerun` viewer on PATH: saving {FALLBACK_RRD}; view it with `pip install rerun-sdk==0.36.3` and `rerun {FALLBACK_RRD}`");
-            Ok((rerun::RecordingStreamBuilder::new("wishbone").with_blueprint(blueprint).save(PathBuf::from(FALLBACK_RRD))?, Default::default()))
-        }
-    }
-}
-
-/// Simulates every model at every speed, logging as it steps; returns frames logged.
-fn simulate_all(rec: &rerun::RecordingStream, s: &WishboneScene, models: &[crate::scene::build::SolvedModel], args: &RunArgs) -> anyhow::Result<usize> {
+/// Simulates every model at every speed, logging as it steps, until done or
+/// `stop` says so; returns the frames logged.
+fn simulate_all(rec: &rerun::RecordingStream, s: &WishboneScene, models: &[crate::scene::build::SolvedModel], args: &RunArgs, stop: &mut StopCheck) -> anyhow::Result<usize> {
     let spec = super::simulate::spec(&s.simulation);
     let mut frames = 0;
     for &v in &s.speeds_kmh {
         let road = road_input(&s.road, v);
         for (i, m) in models.iter().enumerate() {
+            if stop.reason().is_some() {
+                return Ok(frames);
+            }
             let mut logger = RerunObserver::new(rec, s, m, i, v, &road, args.realtime);
             let mut pacer = Pacer { start: Instant::now(), speed_factor: args.speed_factor };
-            let mut observers: Vec<&mut dyn Observer> = vec![&mut logger];
+            let mut observers: Vec<&mut dyn Observer> = vec![&mut *stop, &mut logger];
             if args.realtime {
                 observers.push(&mut pacer);
             }
             simulate(&m.model, &road, &spec, &mut Fanout(observers)).map_err(|e| anyhow::anyhow!("model `{}` at {v} km/h: {e}", m.model.name))?;
+            // What was simulated is sent even when stopped early.
             frames += logger.finish()?;
         }
     }
@@ -91,17 +86,43 @@ fn simulate_all(rec: &rerun::RecordingStream, s: &WishboneScene, models: &[crate
 
 /// Runs the command.
 pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
+    sinks::install_ctrlc();
     let scene = args.scene.load()?;
     let s = wishbone_scene(&scene, "run")?;
+    // Before any simulation work: a bad --save path or an absent viewer fails here.
+    let mut sinks = args.sinks.open()?;
     let models = solve_scene(&scene)?;
     let loads = load_report(&s.vehicle, &s.joints, &s.speeds_kmh);
     let names: Vec<&str> = models.iter().map(|m| m.model.name.as_str()).collect();
-    let (rec, _serve_guard) = open(args, viz::blueprint(&s.speeds_kmh, &names))?;
-    viz::log_setup(&rec, &scene.title, &s, &models, &loads)?;
-    let frames = simulate_all(&rec, &s, &models, args)?;
-    rec.flush_blocking()?;
-    eprintln!("logged {} models × {} speeds, {frames} frames on `{}`", models.len(), s.speeds_kmh.len(), viz::paths::SIM_TIME);
-    Ok(ExitCode::SUCCESS)
+    let rec = sinks.stream("wishbone", viz::blueprint(&s.speeds_kmh, &names))?;
+    let mut stop = sinks.stop_check();
+    let result = viz::log_setup(&rec, &scene.title, &s, &models, &loads).map_err(anyhow::Error::from).and_then(|()| simulate_all(&rec, &s, &models, args, &mut stop));
+    let flushed = rec.flush_blocking();
+    // Dropping the last handle finalises the file sink (writes the footer).
+    drop(rec);
+    let reason = stop.reason();
+    // On an error the pending --save file is dropped, which removes it.
+    let frames = result?;
+    if reason != Some(StopReason::ViewerLost) {
+        flushed?;
+    }
+    let saved = sinks.save.take().map(|f| f.commit()).transpose()?;
+    let saved = saved.map(|p| format!("; saved {}", p.display())).unwrap_or_default();
+    let logged = format!("{frames} frames on `{}`{saved}", viz::paths::SIM_TIME);
+    Ok(match reason {
+        None => {
+            eprintln!("logged {} models × {} speeds, {logged}", models.len(), s.speeds_kmh.len());
+            ExitCode::SUCCESS
+        }
+        Some(StopReason::Interrupted) => {
+            eprintln!("interrupted: stopped after {logged}");
+            ExitCode::from(EXIT_INTERRUPTED)
+        }
+        Some(StopReason::ViewerLost) => {
+            eprintln!("the viewer at {} went away: stopped after {logged}", sinks.live.as_deref().unwrap_or("?"));
+            ExitCode::from(EXIT_VIEWER_LOST)
+        }
+    })
 }
 
 #[derive(clap::Parser)]
