@@ -153,10 +153,11 @@ fn sigint_during_a_long_save_finalises_the_recording_and_exits_130() {
     let mut child = start(dir.path(), &["run", "--save", "long.rrd", "--realtime", "--set", "simulation.duration_s=600"]);
     std::thread::sleep(Duration::from_secs(3));
     assert!(child.try_wait().unwrap().is_none(), "the run ended before the signal");
-    assert!(!dir.path().join("long.rrd").exists(), "long.rrd appears only when complete");
+    let early = dir.path().join("long.rrd").exists();
     kill("INT", i64::from(child.id()));
     let (status, err) = wait_for(&mut child, Duration::from_secs(30), "the run after SIGINT");
     assert_eq!(status.code(), Some(130), "{err}");
+    assert!(!early, "long.rrd appears only when complete");
     assert!(err.contains("interrupted: stopped after"), "{err}");
     assert_eq!(entries(dir.path()), ["long.rrd"], "no temporary file left");
     let (ok, text) = rerun_out(&rerun, &["rrd", "verify", "long.rrd"], dir.path());
