@@ -268,6 +268,8 @@ impl SinkArgs {
             sinks.push(Box::new(sink));
         }
         if self.stdout {
+            use std::io::IsTerminal;
+            anyhow::ensure!(!std::io::stdout().is_terminal(), "--stdout writes a binary stream: pipe it into a viewer (`wishbone run --stdout | rerun -`)");
             sinks.push(Box::new(FileSink::stdout().context("cannot log to standard output")?));
         }
         let live = if spawn {
