@@ -14,6 +14,7 @@
 //! | [`rayleigh_curve`] | damping ratio versus frequency | thesis eq 3.37 |
 //! | [`iso2631`] | the W_k weighting, weighted RMS, comfort bands | ISO 2631-1:1997 Annex A, Annex C |
 //! | [`ride_comfort`] | a_w on an ISO 8608 random road, spectrally | ISO 8608, ISO 2631-1 |
+//! | [`suite`] | all of the above for one scene at the commands' defaults | what `wishbone run` shows |
 
 // Parameter checks are written `!(x > 0.0)` on purpose: they reject NaN too.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -27,6 +28,7 @@ pub mod load_sweep;
 pub mod rayleigh_curve;
 pub mod ride_comfort;
 pub mod speed_map;
+pub mod suite;
 
 #[cfg(test)]
 mod test_models;

@@ -30,13 +30,13 @@ pub struct ComfortArgs {
     #[arg(long)]
     speed_kmh: Option<f64>,
     /// Lowest frequency of the integral, Hz (ISO 2631-1: 0.5).
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = crate::analysis::suite::COMFORT_F_MIN_HZ)]
     f_min_hz: f64,
     /// Highest frequency of the integral, Hz (ISO 2631-1: 80).
-    #[arg(long, default_value_t = 80.0)]
+    #[arg(long, default_value_t = crate::analysis::suite::COMFORT_F_MAX_HZ)]
     f_max_hz: f64,
     /// Log-spaced points of the integral.
-    #[arg(long, default_value_t = 800)]
+    #[arg(long, default_value_t = crate::analysis::suite::COMFORT_POINTS)]
     points: usize,
     #[command(flatten)]
     out: OutputArgs,

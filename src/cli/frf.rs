@@ -26,13 +26,13 @@ pub struct FrfArgs {
     #[arg(long = "model", value_name = "NAME")]
     models: Vec<String>,
     /// Lowest grid frequency, Hz.
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = crate::analysis::suite::FRF_F_MIN_HZ)]
     f_min_hz: f64,
     /// Highest grid frequency, Hz.
-    #[arg(long, default_value_t = 100.0)]
+    #[arg(long, default_value_t = crate::analysis::suite::FRF_F_MAX_HZ)]
     f_max_hz: f64,
     /// Grid points, log-spaced, ends included.
-    #[arg(long, default_value_t = 400)]
+    #[arg(long, default_value_t = crate::analysis::suite::FRF_POINTS)]
     points: usize,
     #[command(flatten)]
     out: OutputArgs,

@@ -23,10 +23,10 @@ pub struct LoadSweepArgs {
     #[arg(long = "case", value_name = "NAME")]
     cases: Vec<String>,
     /// Load factors per case, evenly spaced in [0, λ_cr) (λ = 1 is added).
-    #[arg(long, default_value_t = 50)]
+    #[arg(long, default_value_t = crate::analysis::suite::SWEEP.points)]
     points: usize,
     /// Where to stop a case whose links are all in tension (it never buckles).
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = crate::analysis::suite::SWEEP.stable_max_load_factor)]
     stable_max_load_factor: f64,
     #[command(flatten)]
     out: OutputArgs,

@@ -1,11 +1,13 @@
 //! `wishbone run`, the main job: build the models, compute modes and loads,
-//! simulate every model at every speed and stream it all to Rerun as it
-//! steps. Sinks come from `rerun::clap::RerunArgs` (`--spawn`, `--save`,
+//! run the analyses (frequency response, speed map, load sweep, damping,
+//! comfort), simulate every model at every speed and stream it all to Rerun
+//! as it steps. Sinks come from `rerun::clap::RerunArgs` (`--spawn`, `--save`,
 //! `--connect`, `--stdout`); when none is given and no viewer is on PATH the
 //! recording goes to `wishbone.rrd` instead.
 
 use super::loads::wishbone_scene;
 use super::SceneArgs;
+use crate::analysis::suite::scene_analyses;
 use crate::dynamics::observer::Fanout;
 use crate::dynamics::{simulate, Observer, Sample};
 use crate::scene::build::{road_input, solve_scene};
@@ -98,6 +100,8 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     let names: Vec<&str> = models.iter().map(|m| m.model.name.as_str()).collect();
     let (rec, _serve_guard) = open(args, viz::blueprint(&s.speeds_kmh, &names))?;
     viz::log_setup(&rec, &scene.title, &s, &models, &loads)?;
+    let analyses = scene_analyses(&s, &models).map_err(|e| anyhow::anyhow!("{}: analyses: {e}", scene.file))?;
+    viz::log_analyses(&rec, &s, &models, &analyses)?;
     let frames = simulate_all(&rec, &s, &models, args)?;
     rec.flush_blocking()?;
     eprintln!("logged {} models × {} speeds, {frames} frames on `{}`", models.len(), s.speeds_kmh.len(), viz::paths::SIM_TIME);

@@ -23,13 +23,13 @@ pub struct SpeedMapArgs {
     #[arg(long = "model", value_name = "NAME")]
     models: Vec<String>,
     /// Lowest speed, km/h.
-    #[arg(long, default_value_t = 5.0)]
+    #[arg(long, default_value_t = crate::analysis::suite::SPEED_MIN_KMH)]
     min_kmh: f64,
     /// Highest speed, km/h.
-    #[arg(long, default_value_t = 200.0)]
+    #[arg(long, default_value_t = crate::analysis::suite::SPEED_MAX_KMH)]
     max_kmh: f64,
     /// Speeds, evenly spaced, ends included (196: every 1 km/h from 5 to 200).
-    #[arg(long, default_value_t = 196)]
+    #[arg(long, default_value_t = crate::analysis::suite::SPEED_POINTS)]
     points: usize,
     /// Exact speeds instead of the grid, km/h (repeatable).
     #[arg(long = "speed-kmh", value_name = "V")]

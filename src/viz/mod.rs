@@ -9,6 +9,8 @@
 //! - [`modes`]: mode-shape animations, one timeline per mode.
 //! - [`series`]: time-series plots on `sim_time`.
 //! - [`table`]: the markdown frequency/loads/scene summary.
+//! - [`analyses`]: frequency response, speed map, load sweep, damping curve,
+//!   ride comfort and the buckling mode, each on its own abscissa timeline.
 //! - [`blueprint`]: the default layout.
 //! - [`recording`]: the entry — setup logging and the simulation observer.
 //!
@@ -16,6 +18,7 @@
 //! (`ViewCoordinates::FLU`); the suspension plane is y–z, plane coordinate 0
 //! is lateral y and 1 is height z; the models stand side by side along x.
 
+pub mod analyses;
 pub mod blueprint;
 pub mod geometry;
 pub mod modes;
@@ -26,5 +29,6 @@ pub mod scene3d;
 pub mod series;
 pub mod table;
 
+pub use analyses::log_analyses;
 pub use blueprint::blueprint;
 pub use recording::{log_setup, RerunObserver};

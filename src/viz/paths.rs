@@ -6,8 +6,24 @@
 //! /sim/<speed>/<model>/…           3-D time response (timeline `sim_time`)
 //! /plots/<speed>/<quantity>/…      time series (timeline `sim_time`)
 //! /modes/<model>/mode_<n>/…        mode animations (timeline `mode_<model>_<n>`)
+//! /modes/fe_loaded/buckling/…      the buckling mode (timeline `buckling_fe_loaded`)
 //! /table                           the markdown summary (static)
+//! /analyses/frf/<channel>/{magnitude,phase}/<model>[/modes]   timeline `frequency_hz`
+//! /analyses/rayleigh/<model>[/modes]                          timeline `frequency_hz`
+//! /analyses/comfort/psd/<model>, /analyses/comfort/table      timeline `frequency_hz`
+//! /analyses/speed_map/<quantity>/<model>[/mode_speeds]        timeline `speed_kmh`
+//! /analyses/load_sweep/mode_<n>/<case>[/service|/buckling]    timeline `load_factor`
+//! /analyses/load_sweep/table                                  margins (static)
 //! ```
+//!
+//! The analyses' abscissae are duration timelines whose seconds stand for
+//! the abscissa's unit: 1 s on `frequency_hz` is 1 Hz, on `speed_kmh`
+//! 1 km/h, on `load_factor` λ = 1. Rerun timelines are integer sequences or
+//! nanosecond durations, so a duration keeps fractional abscissae exact to
+//! 1e-9 (a log-spaced frequency grid, a mode-exciting speed of 31.3 km/h,
+//! λ_cr = 3.676) where a sequence would round them; the plot's axis then
+//! reads in the abscissa's unit with an `s` after it. Each series is sent
+//! whole with `send_columns`.
 
 /// The time-response timeline, seconds of simulated time.
 pub const SIM_TIME: &str = "sim_time";
@@ -104,7 +120,108 @@ pub mod part {
     pub const LABEL: &str = "label";
 }
 
+/// The buckling mode drawn on `model`: `/modes/fe_loaded/buckling`.
+pub fn buckling(model: &str) -> String {
+    format!("{}/buckling", modes_model(model))
+}
+
+/// The timeline the buckling mode animates on: `buckling_fe_loaded`.
+pub fn buckling_timeline(model: &str) -> String {
+    format!("buckling_{model}")
+}
+
 /// `root/part`.
 pub fn join(root: &str, part: &str) -> String {
     format!("{root}/{part}")
+}
+
+/// The analyses' paths, timelines and plot titles (see the layout above).
+pub mod analysis {
+    /// Frequency abscissa: a duration timeline, 1 s ≡ 1 Hz.
+    pub const FREQUENCY_HZ: &str = "frequency_hz";
+    /// Speed abscissa: a duration timeline, 1 s ≡ 1 km/h.
+    pub const SPEED_KMH: &str = "speed_kmh";
+    /// Load factor abscissa: a duration timeline, 1 s ≡ λ = 1.
+    pub const LOAD_FACTOR: &str = "load_factor";
+    /// Root of the analyses.
+    pub const ANALYSES: &str = "analyses";
+
+    /// Frequency response channels: key (as in `analysis::frequency_response`)
+    /// and the quantity with its unit per metre of road amplitude.
+    pub const FRF_CHANNELS: [(&str, &str); 5] = [
+        ("body_displacement", "Body displacement transmissibility |X_body| (m/m)"),
+        ("wheel_displacement", "Wheel displacement transmissibility |X_wheel| (m/m)"),
+        ("body_acceleration", "Body acceleration |a_body| ((m/s²)/m)"),
+        ("suspension_deflection", "Suspension deflection |Δ| (m/m)"),
+        ("tire_force", "Dynamic tire force |F_t| (N/m)"),
+    ];
+
+    /// Magnitude or phase of a frequency response channel.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub enum Part {
+        /// |H|, in the channel's unit.
+        Magnitude,
+        /// arg H, degrees.
+        Phase,
+    }
+
+    impl Part {
+        /// The path segment.
+        pub fn segment(self) -> &'static str {
+            match self {
+                Part::Magnitude => "magnitude",
+                Part::Phase => "phase",
+            }
+        }
+    }
+
+    /// One frequency response plot: `/analyses/frf/body_displacement/magnitude`.
+    pub fn frf(channel: &str, part: Part) -> String {
+        format!("{ANALYSES}/frf/{channel}/{}", part.segment())
+    }
+
+    /// The Rayleigh ξ(ω) plot.
+    pub const RAYLEIGH: &str = "analyses/rayleigh";
+    /// The W_k-weighted body acceleration PSD plot.
+    pub const COMFORT_PSD: &str = "analyses/comfort/psd";
+    /// The ride comfort table (markdown).
+    pub const COMFORT_TABLE: &str = "analyses/comfort/table";
+
+    /// Speed map quantities: path segment and the amplitude with its unit.
+    pub const SPEED_QUANTITIES: [(&str, &str); 5] = [
+        ("body_displacement", "Body displacement amplitude (m)"),
+        ("wheel_displacement", "Wheel displacement amplitude (m)"),
+        ("body_acceleration", "Body acceleration amplitude (m/s²)"),
+        ("suspension_travel", "Suspension travel amplitude (m)"),
+        ("tire_force", "Dynamic tire force amplitude (N)"),
+    ];
+
+    /// One speed map plot: `/analyses/speed_map/tire_force`.
+    pub fn speed_map(quantity: &str) -> String {
+        format!("{ANALYSES}/speed_map/{quantity}")
+    }
+
+    /// Natural frequencies followed through the load sweep (sorted ascending).
+    pub const SWEEP_MODES: usize = 3;
+
+    /// One load sweep plot, mode `number` from 1: `/analyses/load_sweep/mode_1`.
+    pub fn load_sweep(number: usize) -> String {
+        format!("{ANALYSES}/load_sweep/mode_{number}")
+    }
+
+    /// The load sweep margins table (markdown).
+    pub const SWEEP_TABLE: &str = "analyses/load_sweep/table";
+
+    /// A load case as a path segment: `fe_loaded`, `cornering_80_kmh`.
+    pub fn case(name: &str, speed_kmh: Option<f64>) -> String {
+        match speed_kmh {
+            Some(v) => format!("{name}_{}", super::speed(v)),
+            None => name.to_string(),
+        }
+    }
+
+    /// A series under its plot: `plot/model`.
+    pub fn series(plot: &str, leaf: &str) -> String {
+        format!("{plot}/{leaf}")
+    }
 }
