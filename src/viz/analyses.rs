@@ -22,18 +22,12 @@ use rerun::{RecordingStream, RecordingStreamResult};
 
 /// Logs every analysis of `a` (computed for scene `s` and its solved `models`).
 pub fn log_analyses(rec: &RecordingStream, s: &WishboneScene, models: &[SolvedModel], a: &SceneAnalyses) -> RecordingStreamResult<()> {
-    for (i, m) in a.models.iter().enumerate() {
-        frf::log_frf(rec, i, m)?;
-        rayleigh::log_rayleigh(rec, i, m)?;
-        comfort::log_psd(rec, i, m)?;
-        if let Some(map) = &m.speed_map {
-            speed_map::log_speed_map(rec, i, &m.name, map)?;
-        }
-    }
+    frf::log_frf(rec, &a.models)?;
+    rayleigh::log_rayleigh(rec, &a.models)?;
+    comfort::log_psd(rec, &a.models)?;
     comfort::log_table(rec, a)?;
-    for (i, sweep) in a.sweeps.iter().enumerate() {
-        load_sweep::log_sweep(rec, i, sweep)?;
-    }
+    speed_map::log_speed_map(rec, &a.models)?;
+    load_sweep::log_sweeps(rec, &a.sweeps)?;
     load_sweep::log_table(rec, &a.sweeps)?;
     if let Some(b) = &a.buckling {
         buckling::log_buckling(rec, s, models, b)?;

@@ -45,7 +45,7 @@ fn plot(title: &str, x: &str, origin: String) -> ContainerLike {
 }
 
 /// Frequency response: magnitudes beside phases, one row per channel.
-fn frequency_response() -> ContainerLike {
+pub fn frequency_response() -> ContainerLike {
     let column = |part: an::Part| {
         let views = an::FRF_CHANNELS.iter().map(move |(key, title)| match part {
             an::Part::Magnitude => plot(title, "f (Hz)", an::frf(key, part)),
@@ -57,24 +57,24 @@ fn frequency_response() -> ContainerLike {
 }
 
 /// Speed map: one plot per amplitude.
-fn speed_map() -> ContainerLike {
+pub fn speed_map() -> ContainerLike {
     let views = an::SPEED_QUANTITIES.iter().map(|(q, title)| plot(title, "speed (km/h)", an::speed_map(q)));
     Grid::new(views).with_name(format!("Speed map (timeline {})", an::SPEED_KMH)).into()
 }
 
 /// Load sweep: one plot per followed mode, the buckling mode and the margins.
-fn load_sweep(models: &[&str]) -> ContainerLike {
-    let views = (1..=an::SWEEP_MODES).map(|n| plot(&format!("Natural frequency ω{n} (rad/s)"), "load factor λ (–)", an::load_sweep(n)));
+pub fn load_sweep(models: &[&str]) -> ContainerLike {
+    let views = (1..=an::SWEEP_MODES).map(|n| plot(&format!("Natural frequency ω{n} (rad/s)"), "load factor λ (–) or % of λ_cr", an::load_sweep(n)));
     let mut side = vec![TextDocumentView::new("Buckling margins").with_origin(an::SWEEP_TABLE).into()];
     if models.contains(&BUCKLING_MODEL) {
         let title = format!("Buckling mode of {BUCKLING_MODEL} (timeline {})", paths::buckling_timeline(BUCKLING_MODEL));
         side.insert(0, Spatial3DView::new(title).with_origin(paths::buckling(BUCKLING_MODEL)).into());
     }
-    Horizontal::new([Vertical::new(views).into(), Vertical::new(side).into()]).with_name(format!("Load sweep (timeline {})", an::LOAD_FACTOR)).into()
+    Horizontal::new([Vertical::new(views).into(), Vertical::new(side).into()]).with_name(format!("Load sweep (timeline {} or {})", an::LOAD_FACTOR, an::LOAD_PERCENT)).into()
 }
 
 /// Damping curve and ride comfort.
-fn damping_and_comfort() -> ContainerLike {
+pub fn damping_and_comfort() -> ContainerLike {
     let plots = [plot("Rayleigh damping ratio ξ (–)", "f (Hz)", an::RAYLEIGH.into()), plot("W_k-weighted body acceleration PSD ((m/s²)²/Hz)", "f (Hz)", an::COMFORT_PSD.into())];
     let table = TextDocumentView::new("Ride comfort a_w").with_origin(an::COMFORT_TABLE).into();
     Horizontal::new([Vertical::new(plots).into(), table]).with_name(format!("Damping and comfort (timeline {})", an::FREQUENCY_HZ)).into()

@@ -8,22 +8,24 @@
 //! /modes/<model>/mode_<n>/…        mode animations (timeline `mode_<model>_<n>`)
 //! /modes/fe_loaded/buckling/…      the buckling mode (timeline `buckling_fe_loaded`)
 //! /table                           the markdown summary (static)
-//! /analyses/frf/<channel>/{magnitude,phase}/<model>[/modes]   timeline `frequency_hz`
-//! /analyses/rayleigh/<model>[/modes]                          timeline `frequency_hz`
-//! /analyses/comfort/psd/<model>, /analyses/comfort/table      timeline `frequency_hz`
-//! /analyses/speed_map/<quantity>/<model>[/mode_speeds]        timeline `speed_kmh`
-//! /analyses/load_sweep/mode_<n>/<case>[/service|/buckling]    timeline `load_factor`
-//! /analyses/load_sweep/table                                  margins (static)
+//! /analyses/frf/<channel>/{magnitude,phase}/<model>, …/magnitude/marks   timeline `frequency_hz`
+//! /analyses/rayleigh/<model>, /analyses/rayleigh/marks                   timeline `frequency_hz`
+//! /analyses/comfort/psd/<model>, /analyses/comfort/table                 timeline `frequency_hz`
+//! /analyses/speed_map/<quantity>/<model>, …/<quantity>/marks             timeline `speed_kmh`
+//! /analyses/load_sweep/mode_<n>/<case>, …/mode_<n>/{marks,buckling}      timelines `load_factor`, `buckling_load_percent`
+//! /analyses/load_sweep/table                                             margins (static)
 //! ```
 //!
-//! The analyses' abscissae are duration timelines whose seconds stand for
-//! the abscissa's unit: 1 s on `frequency_hz` is 1 Hz, on `speed_kmh`
-//! 1 km/h, on `load_factor` λ = 1. Rerun timelines are integer sequences or
-//! nanosecond durations, so a duration keeps fractional abscissae exact to
-//! 1e-9 (a log-spaced frequency grid, a mode-exciting speed of 31.3 km/h,
-//! λ_cr = 3.676) where a sequence would round them; the plot's axis then
-//! reads in the abscissa's unit with an `s` after it. Each series is sent
-//! whole with `send_columns`.
+//! The analyses' abscissae are duration timelines whose milliseconds stand
+//! for the abscissa's unit: 1 ms on `frequency_hz` is 1 Hz, on `speed_kmh`
+//! 1 km/h, on `load_factor` λ = 1, on `buckling_load_percent` 1 % of λ_cr. Rerun
+//! timelines are integer sequences or nanosecond durations: a duration keeps
+//! fractional abscissae (a log-spaced frequency grid, a mode-exciting speed
+//! of 31.3 km/h, λ_cr = 3.676) to 1e-6 where a sequence would round them,
+//! and the viewer shows a time series' whole range only while it spans at
+//! most 60 s (2 000 steps of a sequence), so one unit is a millisecond, not
+//! a second. The plot axis then reads "+20 ms" for 20 Hz. Each series is
+//! sent whole with `send_columns`.
 
 /// The time-response timeline, seconds of simulated time.
 pub const SIM_TIME: &str = "sim_time";
@@ -137,12 +139,17 @@ pub fn join(root: &str, part: &str) -> String {
 
 /// The analyses' paths, timelines and plot titles (see the layout above).
 pub mod analysis {
-    /// Frequency abscissa: a duration timeline, 1 s ≡ 1 Hz.
+    /// Duration-timeline seconds per abscissa unit (1 ms ≡ 1 Hz, 1 km/h, λ = 1).
+    pub const SECONDS_PER_UNIT: f64 = 1e-3;
+    /// Frequency abscissa: a duration timeline, 1 ms ≡ 1 Hz.
     pub const FREQUENCY_HZ: &str = "frequency_hz";
-    /// Speed abscissa: a duration timeline, 1 s ≡ 1 km/h.
+    /// Speed abscissa: a duration timeline, 1 ms ≡ 1 km/h.
     pub const SPEED_KMH: &str = "speed_kmh";
-    /// Load factor abscissa: a duration timeline, 1 s ≡ λ = 1.
+    /// Load factor abscissa: a duration timeline, 1 ms ≡ λ = 1.
     pub const LOAD_FACTOR: &str = "load_factor";
+    /// Load as a percentage of the buckling load, 100 λ/λ_cr (cases that
+    /// buckle): a duration timeline, 1 ms ≡ 1 %, every case's curve on 0–100.
+    pub const LOAD_PERCENT: &str = "buckling_load_percent";
     /// Root of the analyses.
     pub const ANALYSES: &str = "analyses";
 
@@ -219,6 +226,11 @@ pub mod analysis {
             None => name.to_string(),
         }
     }
+
+    /// The leaf of a plot's marks (resonances, mode speeds, service loads).
+    pub const MARKS: &str = "marks";
+    /// The leaf of the load sweep's buckling marks.
+    pub const BUCKLING_MARKS: &str = "buckling";
 
     /// A series under its plot: `plot/model`.
     pub fn series(plot: &str, leaf: &str) -> String {

@@ -21,13 +21,29 @@ const ENTITIES: [&str; 12] = [
     "/table",
 ];
 
+/// Entities of the analyses (issue 6).
+const ANALYSIS_ENTITIES: [&str; 12] = [
+    "/analyses/frf/body_displacement/magnitude/rigid",
+    "/analyses/frf/tire_force/phase/fe_loaded",
+    "/analyses/frf/body_acceleration/magnitude/marks",
+    "/analyses/rayleigh/fe",
+    "/analyses/rayleigh/marks",
+    "/analyses/comfort/psd/fe_loaded",
+    "/analyses/comfort/table",
+    "/analyses/speed_map/tire_force/fe",
+    "/analyses/speed_map/body_acceleration/marks",
+    "/analyses/load_sweep/mode_1/combined_120_kmh",
+    "/analyses/load_sweep/mode_1/buckling",
+    "/modes/fe_loaded/buckling/upper_arm",
+];
+
 fn check_recording(rerun: &std::path::Path, dir: &std::path::Path, rrd: &str) {
     let (ok, stats) = rerun_out(rerun, &["rrd", "stats", rrd], dir);
     assert!(ok, "rrd stats failed: {stats}");
-    for e in ENTITIES {
+    for e in ENTITIES.iter().chain(&ANALYSIS_ENTITIES) {
         assert!(stats.contains(&format!("{e}:")), "{rrd} lacks {e}");
     }
-    for t in ["sim_time:", "mode_rigid_1:", "mode_fe_1:", "mode_fe_loaded_1:"] {
+    for t in ["sim_time:", "mode_rigid_1:", "mode_fe_1:", "mode_fe_loaded_1:", "frequency_hz:", "speed_kmh:", "load_factor:", "buckling_load_percent:", "buckling_fe_loaded:"] {
         assert!(stats.contains(t), "{rrd} lacks timeline {t}");
     }
     let (ok, print) = rerun_out(rerun, &["rrd", "print", rrd], dir);
@@ -39,6 +55,12 @@ fn check_recording(rerun: &std::path::Path, dir: &std::path::Path, rrd: &str) {
     // The series: its static style row plus one scalar per output step (5 s at 1 kHz).
     assert_eq!(rows_of(&print, "/plots/80_kmh/tire_force/fe"), 1 + 5001);
     assert_eq!(rows_of(&print, "/modes/fe/mode_1/spring"), 91);
+    assert_eq!(rows_of(&print, "/modes/fe_loaded/buckling/spring"), 91);
+    // A whole curve: its static style row plus one scalar per grid point
+    // (400 frequencies, 196 speeds, 50 load factors and λ = 1).
+    assert_eq!(rows_of(&print, "/analyses/frf/tire_force/magnitude/fe"), 1 + 400);
+    assert_eq!(rows_of(&print, "/analyses/speed_map/tire_force/fe"), 1 + 196);
+    assert_eq!(rows_of(&print, "/analyses/load_sweep/mode_1/fe_loaded"), 1 + 51);
 }
 
 #[test]

@@ -5,6 +5,7 @@
 //! memory. The viewer is found through `WISHBONE_RERUN` or `PATH`; without
 //! it the viewer tests fail and say how to provision it (`bash .ci/run`).
 
+mod analyses;
 mod cli;
 mod memory;
 

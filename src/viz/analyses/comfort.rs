@@ -9,11 +9,14 @@ use crate::viz::series::model_colour;
 use rerun::{RecordingStream, RecordingStreamResult};
 use std::fmt::Write;
 
-/// Logs the weighted PSD of model number `index`.
-pub fn log_psd(rec: &RecordingStream, index: usize, m: &ModelAnalyses) -> RecordingStreamResult<()> {
-    let r = &m.comfort;
-    let label = format!("{} |W_k|²|H_acc|²G ((m/s²)²/Hz), a_w = {:.3} m/s²", m.name, r.weighted_rms_m_per_s2);
-    curves::line(rec, &series(COMFORT_PSD, &m.name), &label, model_colour(index), FREQUENCY_HZ, &r.frequencies_hz, r.weighted_psd_m2_per_s4_per_hz.iter().copied())
+/// Logs the weighted PSD of every model (colours by position).
+pub fn log_psd(rec: &RecordingStream, models: &[ModelAnalyses]) -> RecordingStreamResult<()> {
+    for (i, m) in models.iter().enumerate() {
+        let r = &m.comfort;
+        let label = format!("{}: a_w = {:.3} m/s²", m.name, r.weighted_rms_m_per_s2);
+        curves::line(rec, &series(COMFORT_PSD, &m.name), &label, model_colour(i), FREQUENCY_HZ, &r.frequencies_hz, r.weighted_psd_m2_per_s4_per_hz.iter().copied())?;
+    }
+    Ok(())
 }
 
 /// The comfort table (pure).

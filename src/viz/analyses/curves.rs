@@ -1,7 +1,9 @@
 //! Whole curves on an abscissa timeline: a static style (name, colour) and
 //! one `send_columns` call per series. Lines join a curve's points; markers
-//! stand alone (resonances, mode speeds, wrapped phases).
+//! stand alone (wrapped phases; and the marks — resonances, mode speeds,
+//! service and buckling loads — one series per plot, in [`MARK`] colour).
 
+use crate::viz::paths::analysis::SECONDS_PER_UNIT;
 use rerun::{Color, RecordingStream, RecordingStreamResult};
 
 /// Logs the static style of a line series at `path`.
@@ -15,11 +17,20 @@ pub fn marker_style(rec: &RecordingStream, path: &str, name: &str, colour: Color
     rec.log_static(path, &points)
 }
 
-/// Sends the series `y(x)` to `path`, `x` on the duration timeline
-/// `timeline` (1 s ≡ one unit of the abscissa).
+/// Abscissa values `x` on the duration timeline `timeline`
+/// ([`SECONDS_PER_UNIT`] per unit of the abscissa).
+pub fn abscissa(timeline: &'static str, x: &[f64]) -> rerun::TimeColumn {
+    rerun::TimeColumn::new_duration_secs(timeline, x.iter().map(|v| v * SECONDS_PER_UNIT))
+}
+
+/// Sends the series `y` to `path` indexed by `columns` (one value each).
+pub fn send_indexed(rec: &RecordingStream, path: &str, columns: Vec<rerun::TimeColumn>, y: impl IntoIterator<Item = f64>) -> RecordingStreamResult<()> {
+    rec.send_columns(path, columns, rerun::Scalars::new(y).columns_of_unit_batches()?)
+}
+
+/// Sends the series `y(x)` to `path`, `x` on the abscissa `timeline`.
 pub fn send(rec: &RecordingStream, path: &str, timeline: &'static str, x: &[f64], y: impl IntoIterator<Item = f64>) -> RecordingStreamResult<()> {
-    let time = rerun::TimeColumn::new_duration_secs(timeline, x.iter().copied());
-    rec.send_columns(path, [time], rerun::Scalars::new(y).columns_of_unit_batches()?)
+    send_indexed(rec, path, vec![abscissa(timeline, x)], y)
 }
 
 /// A line: style and values.
@@ -28,8 +39,14 @@ pub fn line(rec: &RecordingStream, path: &str, name: &str, colour: Color, timeli
     send(rec, path, timeline, x, y)
 }
 
-/// Markers: style and values.
-pub fn markers(rec: &RecordingStream, path: &str, name: &str, colour: Color, timeline: &'static str, x: &[f64], y: impl IntoIterator<Item = f64>) -> RecordingStreamResult<()> {
-    marker_style(rec, path, name, colour, 5.0)?;
-    send(rec, path, timeline, x, y)
+/// Colour of the marks shared by all series of a plot.
+pub const MARK: Color = Color(rerun::datatypes::Rgba32::from_rgb(235, 235, 235));
+
+/// Marks `(x, y)` of every series of a plot in one marker series (one
+/// legend entry), sorted by x.
+pub fn marks(rec: &RecordingStream, path: &str, name: &str, timeline: &'static str, mut points: Vec<(f64, f64)>) -> RecordingStreamResult<()> {
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let x: Vec<f64> = points.iter().map(|p| p.0).collect();
+    marker_style(rec, path, name, MARK, 5.0)?;
+    send(rec, path, timeline, &x, points.into_iter().map(|p| p.1))
 }

@@ -1,12 +1,14 @@
 //! The load sweep against `load_factor`: the lowest [`SWEEP_MODES`] natural
 //! frequencies of the FE model as each load case's link forces grow by λ,
 //! one plot per mode and one line per case, with the service load λ = 1
-//! marked and, on the first mode, the buckling point (λ_cr, ω = 0) where
-//! the sweep ends; and a markdown table of each case's margin.
+//! marked and, on the first mode, the buckling points (λ_cr, ω = 0) where
+//! the sweeps end; and a markdown table of each case's margin. The curves
+//! and marks are also on `buckling_load_percent` (100 λ/λ_cr), where every case that
+//! buckles ends at 100 % and its service mark sits at 100 P/P_cr.
 
 use super::curves;
 use crate::analysis::load_cases::CaseSweep;
-use crate::viz::paths::analysis::{case, load_sweep, series, LOAD_FACTOR, SWEEP_MODES, SWEEP_TABLE};
+use crate::viz::paths::analysis::{case, load_sweep, series, BUCKLING_MARKS, LOAD_FACTOR, LOAD_PERCENT, MARKS, SWEEP_MODES, SWEEP_TABLE};
 use rerun::{Color, RecordingStream, RecordingStreamResult};
 use std::fmt::Write;
 
@@ -25,28 +27,53 @@ pub fn case_label(s: &CaseSweep) -> String {
     }
 }
 
-/// Logs the sweep of case number `index`.
-pub fn log_sweep(rec: &RecordingStream, index: usize, s: &CaseSweep) -> RecordingStreamResult<()> {
-    let (colour, label, leaf) = (case_colour(index), case_label(s), case(&s.case.name, s.case.speed_kmh));
-    let lambda_cr = s.buckling.as_ref().map(|b| b.load_factor);
-    let limit = lambda_cr.map_or_else(|| format!("no buckling up to λ = {}", s.load_factors.last().copied().unwrap_or(0.0)), |l| format!("λ_cr = {l:.3}"));
-    let modes = s.natural_frequencies_rad_s.first().map_or(0, Vec::len).min(SWEEP_MODES);
-    for n in 1..=modes {
+/// Load factors on `load_factor`, and on `buckling_load_percent` when the case buckles.
+fn abscissae(lambda: &[f64], lambda_cr: Option<f64>) -> Vec<rerun::TimeColumn> {
+    let mut columns = vec![curves::abscissa(LOAD_FACTOR, lambda)];
+    if let Some(l) = lambda_cr {
+        let percent: Vec<f64> = lambda.iter().map(|x| 100.0 * x / l).collect();
+        columns.push(curves::abscissa(LOAD_PERCENT, &percent));
+    }
+    columns
+}
+
+/// Marks `(λ, λ_cr, ω)` of every case in one series: on `load_factor`, and
+/// on `buckling_load_percent` too when every marked case buckles.
+fn send_marks(rec: &RecordingStream, path: &str, name: &str, mut marks: Vec<(f64, Option<f64>, f64)>) -> RecordingStreamResult<()> {
+    marks.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let lambda: Vec<f64> = marks.iter().map(|m| m.0).collect();
+    let mut columns = vec![curves::abscissa(LOAD_FACTOR, &lambda)];
+    if let Some(percent) = marks.iter().map(|m| m.1.map(|l| 100.0 * m.0 / l)).collect::<Option<Vec<f64>>>() {
+        columns.push(curves::abscissa(LOAD_PERCENT, &percent));
+    }
+    curves::marker_style(rec, path, name, curves::MARK, 5.0)?;
+    curves::send_indexed(rec, path, columns, marks.into_iter().map(|m| m.2))
+}
+
+/// Logs the sweep of every case (colours by position): per followed mode a
+/// line per case, the service-load marks and, on mode 1, the buckling marks.
+pub fn log_sweeps(rec: &RecordingStream, sweeps: &[CaseSweep]) -> RecordingStreamResult<()> {
+    for n in 1..=SWEEP_MODES {
         let plot = load_sweep(n);
-        let omega = s.natural_frequencies_rad_s.iter().map(|row| row[n - 1]);
-        curves::line(rec, &series(&plot, &leaf), &format!("{label}: ω{n} (rad/s), {limit}"), colour, LOAD_FACTOR, &s.load_factors, omega)?;
-        let mut at = Vec::new();
-        let mut values = Vec::new();
-        if let Some(k) = s.unit_load_index {
-            at.push(1.0);
-            values.push(s.natural_frequencies_rad_s[k][n - 1]);
+        let (mut service, mut buckling) = (Vec::new(), Vec::new());
+        for (i, s) in sweeps.iter().enumerate() {
+            let Some(modes) = s.natural_frequencies_rad_s.first().map(Vec::len) else { continue };
+            if modes < n {
+                continue;
+            }
+            let lambda_cr = s.buckling.as_ref().map(|b| b.load_factor);
+            let limit = lambda_cr.map_or_else(|| format!("stable to λ = {}", s.load_factors.last().copied().unwrap_or(0.0)), |l| format!("λ_cr = {l:.3}"));
+            let omega = s.natural_frequencies_rad_s.iter().map(|row| row[n - 1]);
+            let path = series(&plot, &case(&s.case.name, s.case.speed_kmh));
+            curves::line_style(rec, &path, &format!("{} ({limit})", case_label(s)), case_colour(i))?;
+            curves::send_indexed(rec, &path, abscissae(&s.load_factors, lambda_cr), omega)?;
+            service.extend(s.unit_load_index.map(|k| (1.0, lambda_cr, s.natural_frequencies_rad_s[k][n - 1])));
+            buckling.extend(lambda_cr.filter(|_| n == 1).map(|l| (l, Some(l), 0.0)));
         }
-        if let (1, Some(l)) = (n, lambda_cr) {
-            at.push(l);
-            values.push(0.0);
+        send_marks(rec, &series(&plot, MARKS), "λ = 1, the service load", service)?;
+        if !buckling.is_empty() {
+            send_marks(rec, &series(&plot, BUCKLING_MARKS), "buckling, (λ_cr, ω = 0)", buckling)?;
         }
-        let what = if n == 1 && lambda_cr.is_some() { "λ = 1 (service load) and buckling" } else { "λ = 1 (service load)" };
-        curves::markers(rec, &series(&plot, &format!("{leaf}/marks")), &format!("{label}: {what}"), colour, LOAD_FACTOR, &at, values)?;
     }
     Ok(())
 }
