@@ -1,6 +1,7 @@
 //! `wishbone run`, the main job: build the models, compute modes and loads,
-//! simulate every model at every speed and stream it all to Rerun as it
-//! steps. Sinks ([`super::sinks`]): `--spawn`, `--save`, `--connect`,
+//! run the analyses (frequency response, speed map, load sweep, damping,
+//! comfort), simulate every model at every speed and stream it all to Rerun
+//! as it steps. Sinks ([`super::sinks`]): `--spawn`, `--save`, `--connect`,
 //! `--stdout`, combinable; when none is given and no viewer is on PATH the
 //! recording goes to `wishbone.rrd` instead.
 //!
@@ -12,11 +13,12 @@
 use super::loads::wishbone_scene;
 use super::sinks::{self, SinkArgs, StopCheck, StopReason};
 use super::SceneArgs;
+use crate::analysis::suite::scene_analyses;
 use crate::dynamics::observer::Fanout;
 use crate::dynamics::{simulate, Observer, Sample};
-use crate::scene::build::{road_input, solve_scene};
+use crate::scene::build::{road_input, solve_scene, SolvedModel};
 use crate::scene::WishboneScene;
-use crate::vehicle::report::load_report;
+use crate::vehicle::report::{load_report, LoadReport};
 use crate::viz::{self, RerunObserver};
 use clap::Args;
 use std::ops::ControlFlow;
@@ -84,6 +86,14 @@ fn simulate_all(rec: &rerun::RecordingStream, s: &WishboneScene, models: &[crate
     Ok(frames)
 }
 
+/// Logs what is known before the simulation: geometry, table, modes, analyses.
+fn log_before_simulation(rec: &rerun::RecordingStream, file: &str, title: &str, s: &WishboneScene, models: &[SolvedModel], loads: &LoadReport) -> anyhow::Result<()> {
+    viz::log_setup(rec, title, s, models, loads)?;
+    let analyses = scene_analyses(s, models).map_err(|e| anyhow::anyhow!("{file}: analyses: {e}"))?;
+    viz::log_analyses(rec, s, models, &analyses)?;
+    Ok(())
+}
+
 /// Runs the command.
 pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     sinks::install_ctrlc();
@@ -96,7 +106,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     let names: Vec<&str> = models.iter().map(|m| m.model.name.as_str()).collect();
     let rec = sinks.stream("wishbone", viz::blueprint(&s.speeds_kmh, &names))?;
     let mut stop = sinks.stop_check();
-    let result = viz::log_setup(&rec, &scene.title, &s, &models, &loads).map_err(anyhow::Error::from).and_then(|()| simulate_all(&rec, &s, &models, args, &mut stop));
+    let result = log_before_simulation(&rec, &scene.file, &scene.title, &s, &models, &loads).and_then(|()| simulate_all(&rec, &s, &models, args, &mut stop));
     let flushed = rec.flush_blocking();
     // Dropping the last handle finalises the file sink (writes the footer).
     drop(rec);

@@ -5,6 +5,7 @@
 //! memory; and the sinks under faults and interruptions (issue 5). The viewer is found through `WISHBONE_RERUN` or `PATH`; without
 //! it the viewer tests fail and say how to provision it (`bash .ci/run`).
 
+mod analyses;
 mod cli;
 mod interruptions;
 mod memory;
