@@ -25,7 +25,7 @@ use crate::scene::{RoadSpec, WishboneScene};
 /// Lowest frequency of the frequency response, Hz.
 pub const FRF_F_MIN_HZ: f64 = 0.1;
 /// Highest frequency of the frequency response, Hz.
-pub const FRF_F_MAX_HZ: f64 = 100.0;
+pub const FRF_F_MAX_HZ: f64 = 30.0;
 /// Points of the frequency response grid.
 pub const FRF_POINTS: usize = 400;
 /// Lowest speed of the speed map, km/h.
