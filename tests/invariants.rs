@@ -39,11 +39,11 @@ fn modes_solve_the_eigenproblem_are_mass_normalised_and_sorted() {
         let gram = phi.transpose() * mass * phi;
         let identity = nalgebra::DMatrix::<f64>::identity(w.len(), w.len());
         assert!((gram - identity).abs().max() < 1e-8, "{}: φᵀMφ ≠ I", m.model.name);
-        for i in 0..w.len() {
+        for (i, wi) in w.iter().enumerate() {
             let p = m.modes.shape(i);
-            let residual = (&k * &p - mass * &p * (w[i] * w[i])).norm();
+            let residual = (&k * &p - mass * &p * (wi * wi)).norm();
             // backward-error bound of a symmetric eigensolver
-            let scale = (k.norm() + w[i] * w[i] * mass.norm()) * p.norm();
+            let scale = (k.norm() + wi * wi * mass.norm()) * p.norm();
             assert!(residual <= 1e-12 * scale, "{} mode {i}: residual {residual} vs {scale}", m.model.name);
         }
     }

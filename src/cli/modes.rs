@@ -56,10 +56,9 @@ fn print_model(out: &mut dyn Write, m: &SolvedModel, reference: Option<&Vec<f64>
     writeln!(out, "  {:>4}  {:>14}  {:>12}  {:>8}  {:>12}", "mode", "ω (rad/s)", "f (Hz)", "ξ", "published")?;
     let shown = if all { m.modes.omega_rad_s.len() } else { m.modes.omega_rad_s.len().min(6) };
     let hz = m.modes.frequencies_hz();
-    for i in 0..shown {
-        let w = m.modes.omega_rad_s[i];
+    for (i, (&w, f)) in m.modes.omega_rad_s.iter().zip(&hz).enumerate().take(shown) {
         let published = reference.and_then(|r| r.get(i)).map(|p| format!("{p:.3}")).unwrap_or_default();
-        writeln!(out, "  {:>4}  {:>14.4}  {:>12.4}  {:>8.4}  {:>12}", i + 1, w, hz[i], d.ratio_at(w), published)?;
+        writeln!(out, "  {:>4}  {:>14.4}  {:>12.4}  {:>8.4}  {:>12}", i + 1, w, f, d.ratio_at(w), published)?;
     }
     if shown < m.modes.omega_rad_s.len() {
         writeln!(out, "  … {} more (use --all)", m.modes.omega_rad_s.len() - shown)?;

@@ -139,6 +139,8 @@ impl DormandPrince {
             if h_try <= 4.0 * f64::EPSILON * t.abs().max(1e-300) {
                 return Err(DopriError::StepSizeTooSmall { t_s: *t, h_s: h_try });
             }
+            // Indexing mirrors the Butcher tableau A[s][j].
+            #[allow(clippy::needless_range_loop)]
             for s in 1..7 {
                 self.y_stage.copy_from(y);
                 for j in 0..s {
@@ -229,7 +231,8 @@ mod tests {
             dy[0] = y[1];
             dy[1] = -y[0];
         };
-        let count = |rtol: f64, f: &mut dyn FnMut(f64, &DVector<f64>, &mut DVector<f64>)| {
+        type Rhs<'a> = &'a mut dyn FnMut(f64, &DVector<f64>, &mut DVector<f64>);
+        let count = |rtol: f64, f: Rhs| {
             let mut dp = DormandPrince::new(2, rtol, rtol, 1_000_000);
             let (mut t, mut y) = (0.0, DVector::from_vec(vec![1.0, 0.0]));
             let mut g = |t: f64, y: &DVector<f64>, dy: &mut DVector<f64>| f(t, y, dy);

@@ -154,7 +154,7 @@ mod tests {
     fn consistent_mass_is_positive_definite_and_carries_the_member_mass() {
         let s = thesis_section();
         let m = local_consistent_mass(&s, 0.2);
-        assert!(m.clone().cholesky().is_some());
+        assert!(m.cholesky().is_some());
         // A unit rigid translation in v carries the whole member mass ρAℓ.
         let unit_v = nalgebra::Vector6::new(0.0, 1.0, 0.0, 0.0, 1.0, 0.0);
         let mass = (unit_v.transpose() * m * unit_v)[0];
