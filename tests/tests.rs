@@ -8,6 +8,7 @@ mod scenes;
 mod thesis;
 mod invariants;
 mod loads;
+mod readme;
 #[cfg(feature = "viz")]
 mod viewer;
 mod analysis;
