@@ -22,8 +22,11 @@ fn lighter(c: Color) -> Color {
 /// Road colour in the plots.
 pub const ROAD: Color = Color(Rgba32::from_rgb(150, 150, 150));
 
+/// Reads one channel off a sample.
+type Reader = fn(&ChannelSample) -> f64;
+
 /// The series of one model at one speed: path and channel value.
-fn series(speed_kmh: f64, model: &str) -> [(String, fn(&ChannelSample) -> f64); 6] {
+fn series(speed_kmh: f64, model: &str) -> [(String, Reader); 6] {
     let p = |q: &str, leaf: &str| format!("{}/{model}{leaf}", paths::plot(speed_kmh, q));
     [
         (p(DISPLACEMENT, "/wheel"), |c| c.wheel_displacement_m),

@@ -54,11 +54,10 @@ pub fn save_analyses(dir: &Path, tab: impl FnOnce(&[&str]) -> ContainerLike, tim
 #[test]
 fn a_screenshot_of_the_analyses_tab_shows_the_curves() {
     let rerun = rerun_cli();
-    if Command::new("xvfb-run").arg("--help").output().is_err() {
-        return eprintln!("skipped: no xvfb-run");
-    }
+    assert!(Command::new("xvfb-run").arg("--help").output().is_ok(), "the screenshot test needs xvfb-run: run `bash .ci/run`");
     let dir = tempfile::tempdir().unwrap();
     let rrd = save_analyses(dir.path(), blueprint::analyses, FREQUENCY_HZ);
+    let _display = super::XVFB.lock().unwrap_or_else(|e| e.into_inner());
     let _ = Command::new("xvfb-run")
         .args(["-a", rerun.to_str().unwrap(), rrd.to_str().unwrap(), "--screenshot-to", "shot.png", "--window-size", "1600x900"])
         .current_dir(dir.path())
@@ -66,7 +65,11 @@ fn a_screenshot_of_the_analyses_tab_shows_the_curves() {
         .unwrap();
     let png = std::fs::read(dir.path().join("shot.png")).expect("a screenshot was written");
     assert_eq!(&png[1..4], b"PNG");
-    assert!(png.len() > 60_000, "a {} byte screenshot is (nearly) one colour", png.len());
+    // The plots (right of the tab bar, the whole window) carry curves: many
+    // colours, the dark background not nearly everything.
+    let (colours, commonest) = super::colour_stats(&png, 0.0..1.0, 0.05..0.95);
+    assert!(colours > 100, "the analyses tab has only {colours} colours");
+    assert!(commonest < 0.95, "one colour covers {:.0} % of the analyses tab", commonest * 100.0);
     // WISHBONE_SHOT_DIR keeps the screenshot (e.g. to refresh assets/analyses.png).
     if let Some(keep) = std::env::var_os("WISHBONE_SHOT_DIR") {
         std::fs::copy(dir.path().join("shot.png"), Path::new(&keep).join("analyses.png")).unwrap();

@@ -1,6 +1,6 @@
 //! `wishbone run` against the real viewer CLI.
 
-use super::{rerun_cli, rerun_out, rows_of};
+use super::{colour_stats, rerun_cli, rerun_out, rows_of};
 use crate::util::run_in;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -104,12 +104,11 @@ fn a_live_stream_reaches_a_grpc_server() {
 #[test]
 fn a_screenshot_of_the_default_layout_shows_geometry() {
     let rerun = rerun_cli();
-    if Command::new("xvfb-run").arg("--help").output().is_err() {
-        return eprintln!("skipped: no xvfb-run");
-    }
+    assert!(Command::new("xvfb-run").arg("--help").output().is_ok(), "the screenshot test needs xvfb-run: run `bash .ci/run`");
     let dir = tempfile::tempdir().unwrap();
     assert!(run_in(dir.path(), &["run", "--save", "out.rrd"]).status.success());
     // The viewer exits non-zero after saving the screenshot; judge the file.
+    let _display = super::XVFB.lock().unwrap_or_else(|e| e.into_inner());
     let _ = Command::new("xvfb-run")
         .args(["-a", rerun.to_str().unwrap(), "out.rrd", "--screenshot-to", "shot.png", "--window-size", "1600x900"])
         .current_dir(dir.path())
@@ -117,5 +116,9 @@ fn a_screenshot_of_the_default_layout_shows_geometry() {
         .unwrap();
     let png = std::fs::read(dir.path().join("shot.png")).expect("a screenshot was written");
     assert_eq!(&png[1..4], b"PNG");
-    assert!(png.len() > 100_000, "a {} byte screenshot is (nearly) one colour", png.len());
+    // The 3-D view (left ~60 % of the window, below the tab bars) shows
+    // geometry: many colours, none covering most of it.
+    let (colours, commonest) = colour_stats(&png, 0.02..0.60, 0.12..0.95);
+    assert!(colours > 500, "the 3-D view has only {colours} colours");
+    assert!(commonest < 0.3, "one colour covers {:.0} % of the 3-D view", commonest * 100.0);
 }

@@ -40,3 +40,30 @@ pub fn rows_of(print: &str, entity: &str) -> usize {
         .filter_map(|l| l.split(" with ").nth(1)?.split(' ').next()?.parse::<usize>().ok())
         .sum()
 }
+
+/// Colour statistics of a region of a PNG screenshot, given as fractions of
+/// its width and height: (distinct RGB colours, share of the commonest one).
+pub fn colour_stats(png: &[u8], x: std::ops::Range<f64>, y: std::ops::Range<f64>) -> (usize, f64) {
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(png));
+    decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
+    let mut reader = decoder.read_info().expect("a PNG header");
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).expect("a PNG frame");
+    let channels = info.color_type.samples();
+    let (w, h) = (info.width as usize, info.height as usize);
+    let mut counts = std::collections::HashMap::new();
+    let mut total = 0usize;
+    for row in (y.start * h as f64) as usize..(y.end * h as f64) as usize {
+        for col in (x.start * w as f64) as usize..(x.end * w as f64) as usize {
+            let i = (row * w + col) * channels;
+            *counts.entry([buf[i], buf[i + 1], buf[i + 2]]).or_insert(0usize) += 1;
+            total += 1;
+        }
+    }
+    let commonest = counts.values().copied().max().unwrap_or(0);
+    (counts.len(), commonest as f64 / total.max(1) as f64)
+}
+
+/// Held while a test runs the viewer under `xvfb-run -a`, whose choice of a
+/// free display races when two start at once.
+pub static XVFB: std::sync::Mutex<()> = std::sync::Mutex::new(());
