@@ -136,6 +136,8 @@ pub struct ViewSettings {
     pub model_spacing_m: f64,
     /// Rate of the 3-D frames on `sim_time`, Hz (plots get every output step).
     pub frame_hz: f64,
+    /// Rate of the plotted time series, Hz (at most the output rate).
+    pub plot_hz: f64,
 }
 
 /// Geometry used only for drawing.

@@ -217,11 +217,13 @@ pub struct RawView {
     pub model_spacing_m: f64,
     #[serde(default = "frame_hz")]
     pub frame_hz: f64,
+    #[serde(default = "plot_hz")]
+    pub plot_hz: f64,
 }
 
 impl Default for RawView {
     fn default() -> Self {
-        RawView { magnification: magnification(), mode_cycles: mode_cycles(), mode_period_s: mode_period_s(), model_spacing_m: model_spacing_m(), frame_hz: frame_hz() }
+        RawView { magnification: magnification(), mode_cycles: mode_cycles(), mode_period_s: mode_period_s(), model_spacing_m: model_spacing_m(), frame_hz: frame_hz(), plot_hz: plot_hz() }
     }
 }
 
@@ -233,6 +235,9 @@ fn mode_cycles() -> f64 {
 }
 fn mode_period_s() -> f64 {
     1.0
+}
+fn plot_hz() -> f64 {
+    200.0
 }
 fn frame_hz() -> f64 {
     50.0

@@ -234,6 +234,7 @@ pub fn view(c: &Checker, v: &raw::RawView) -> Result<ViewSettings, SceneError> {
         mode_period_s: c.within("view.mode_period_s", v.mode_period_s, 0.05, 60.0)?,
         model_spacing_m: c.within("view.model_spacing_m", v.model_spacing_m, 0.0, 100.0)?,
         frame_hz: c.within("view.frame_hz", v.frame_hz, 1.0, 1000.0)?,
+        plot_hz: c.within("view.plot_hz", v.plot_hz, 1.0, 100_000.0)?,
     })
 }
 

@@ -48,6 +48,27 @@ pub fn log_setup(rec: &RecordingStream, title: &str, s: &WishboneScene, models: 
     Ok(())
 }
 
+/// Lets through the first sample at or after each multiple of a period.
+#[derive(Debug, Clone, Copy)]
+struct RateGate {
+    period_s: f64,
+    next_s: f64,
+}
+
+impl RateGate {
+    fn new(rate_hz: f64) -> Self {
+        RateGate { period_s: 1.0 / rate_hz, next_s: 0.0 }
+    }
+
+    fn due(&mut self, t_s: f64) -> bool {
+        let due = t_s >= self.next_s - 1e-9 * self.period_s;
+        if due {
+            self.next_s += self.period_s * ((t_s - self.next_s) / self.period_s + 1e-9).floor().max(0.0) + self.period_s;
+        }
+        due
+    }
+}
+
 /// Output steps buffered before a plot chunk is sent with `send_columns`.
 pub const SERIES_CHUNK: usize = 65_536;
 
@@ -63,8 +84,8 @@ pub struct RerunObserver<'a> {
     with_road_series: bool,
     live: bool,
     channels: Channels,
-    frame_period_s: f64,
-    next_frame_s: f64,
+    frame_gate: RateGate,
+    plot_gate: RateGate,
     frames: usize,
     error: Option<RecordingStreamError>,
 }
@@ -86,8 +107,8 @@ impl<'a> RerunObserver<'a> {
             with_road_series: index == 0,
             live,
             channels: Channels::new(outputs),
-            frame_period_s: 1.0 / s.view.frame_hz,
-            next_frame_s: 0.0,
+            frame_gate: RateGate::new(s.view.frame_hz),
+            plot_gate: RateGate::new(s.view.plot_hz),
             frames: 0,
             error: None,
         }
@@ -95,12 +116,14 @@ impl<'a> RerunObserver<'a> {
 
     fn log(&mut self, s: &Sample) -> RecordingStreamResult<()> {
         self.rec.set_duration_secs(SIM_TIME, s.t_s);
-        // The 3-D view at `view.frame_hz`; the plots at every output step.
-        if s.t_s >= self.next_frame_s - 1e-9 * self.frame_period_s {
-            self.next_frame_s += self.frame_period_s;
+        // The 3-D view at `view.frame_hz`, the plots at `view.plot_hz`.
+        if self.frame_gate.due(s.t_s) {
             log_pose(self.rec, &self.root, &self.rig, &pose(self.model, &self.rig, s.q, 1.0, self.magnification))?;
             log_road(self.rec, &self.root, &self.rig, self.road.speed_m_s * s.t_s, |x| self.road.profile.height_m(x))?;
             self.frames += 1;
+        }
+        if !self.plot_gate.due(s.t_s) {
+            return Ok(());
         }
         let outputs = self.model.model.outputs.as_ref().expect("outputs");
         let c = ChannelSample::new(outputs, s);

@@ -52,8 +52,8 @@ fn check_recording(rerun: &std::path::Path, dir: &std::path::Path, rrd: &str) {
     // 3 cycles × 30 frames + 1 per mode.
     assert_eq!(rows_of(&print, "/sim/80_kmh/fe/spring"), 251);
     assert_eq!(rows_of(&print, "/sim/120_kmh/rigid/upper_arm"), 251);
-    // The series: its static style row plus one scalar per output step (5 s at 1 kHz).
-    assert_eq!(rows_of(&print, "/plots/80_kmh/tire_force/fe"), 1 + 5001);
+    // The series: its static style row plus one scalar per plotted step (5 s at view.plot_hz = 200 Hz).
+    assert_eq!(rows_of(&print, "/plots/80_kmh/tire_force/fe"), 1 + 1001);
     assert_eq!(rows_of(&print, "/modes/fe/mode_1/spring"), 91);
     assert_eq!(rows_of(&print, "/modes/fe_loaded/buckling/spring"), 91);
     // A whole curve: its static style row plus one scalar per grid point
