@@ -132,3 +132,16 @@ fn csv_has_one_row_per_step_and_the_promised_columns() {
         assert!((y - 0.02 * (23.271_056_693_257_723 * t).sin()).abs() < 1e-12);
     }
 }
+
+#[test]
+fn a_whole_road_table_can_be_swapped_with_set() {
+    // A bump: no steady state to fit (amplitudes null), but peaks.
+    let r = &runs(&["--model", "rigid", "--speed-kmh", "60", "--duration-s", "3", "--set", "road={profile=\"bump\", length_m=0.5, height_m=0.05, start_m=5}"])[0];
+    assert!(r["excitation_rad_s"].is_null());
+    assert!(r["steady_state_amplitude"]["body_displacement_m"].is_null());
+    let peak = r["peak"]["body_displacement_m"].as_f64().unwrap();
+    // a 5 cm bump moves the body, by less than the bump (the suspension isolates it)
+    assert!(peak > 0.0 && peak < 0.05, "{peak}");
+    // the wheel follows the bump more closely than the body
+    assert!(r["peak"]["wheel_displacement_m"].as_f64().unwrap() > peak);
+}

@@ -226,7 +226,7 @@ impl Observer for RunSink<'_> {
 }
 
 fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[(String, f64, ResponseSummary)]) -> std::io::Result<()> {
-    writeln!(out, "Time response over {:?}, {} s at {} Hz ({})", s.road, s.simulation.duration_s, s.simulation.output_hz, s.simulation.integrator.as_str())?;
+    writeln!(out, "Time response, road: {}; {} s at {} Hz ({})", s.road, s.simulation.duration_s, s.simulation.output_hz, s.simulation.integrator.as_str())?;
     writeln!(out, "  {:<10} {:>7} {:>9} {:>7}   {:>11} {:>11} {:>11} {:>11}", "model", "km/h", "ω_e rad/s", "steps", "body mm", "wheel mm", "body m/s²", "tire N")?;
     let mm = |v: Option<f64>| v.map(|x| format!("{:.4}", x * 1e3)).unwrap_or_else(|| "—".into());
     let plain = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into());

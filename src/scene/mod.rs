@@ -106,6 +106,17 @@ pub enum RoadSpec {
     },
 }
 
+impl std::fmt::Display for RoadSpec {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RoadSpec::Sine { wavelength_m, amplitude_m } => write!(f, "sine, L_r = {wavelength_m} m, Y = {amplitude_m} m"),
+            RoadSpec::Bump { length_m, height_m, start_m } => write!(f, "bump, {height_m} m high, {length_m} m long, at {start_m} m"),
+            RoadSpec::Step { height_m, start_m } => write!(f, "step, {height_m} m high, at {start_m} m"),
+            RoadSpec::Iso8608 { class, seed } => write!(f, "ISO 8608 class {}, seed {seed}", ["A", "B", "C", "D", "E", "F", "G", "H"][(*class).min(7)]),
+        }
+    }
+}
+
 /// Time-response settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SimulationSettings {

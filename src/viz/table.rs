@@ -4,7 +4,7 @@
 
 use super::paths;
 use crate::scene::build::SolvedModel;
-use crate::scene::{RoadSpec, WishboneScene};
+use crate::scene::WishboneScene;
 use crate::vehicle::report::LoadReport;
 use rerun::{RecordingStream, RecordingStreamResult};
 use std::f64::consts::TAU;
@@ -46,12 +46,7 @@ pub fn loads_table(r: &LoadReport) -> String {
 /// The scene summary.
 pub fn scene_summary(title: &str, s: &WishboneScene, models: &[SolvedModel]) -> String {
     let q = &s.quarter_car;
-    let road = match &s.road {
-        RoadSpec::Sine { wavelength_m, amplitude_m } => format!("sine, L_r = {wavelength_m} m, Y = {amplitude_m} m"),
-        RoadSpec::Bump { length_m, height_m, start_m } => format!("bump, {height_m} m high, {length_m} m long, at {start_m} m"),
-        RoadSpec::Step { height_m, start_m } => format!("step, {height_m} m high, at {start_m} m"),
-        RoadSpec::Iso8608 { class, seed, .. } => format!("ISO 8608 class {}, seed {seed}", ["A", "B", "C", "D", "E", "F", "G", "H"][(*class).min(7)]),
-    };
+    let road = s.road.to_string();
     let mut md = format!("\n## Scene: {title}\n\n");
     let _ = writeln!(md, "- body m_c = {} kg, wheel m_t = {} kg, spring k = {} N/m, tire k_t = {} N/m, seat at {} of the lower arm", q.body_mass_kg, q.wheel_mass_kg, q.spring_rate_n_per_m, q.tire_rate_n_per_m, q.spring_seat_fraction);
     let _ = writeln!(md, "- links: {} elements per arm; E = {:e} Pa, A = {:e} m², I = {:e} m⁴", s.elements_per_arm, s.section.youngs_modulus_pa, s.section.area_m2, s.section.second_moment_m4);
