@@ -69,6 +69,9 @@ impl RateGate {
     }
 }
 
+/// 3-D frames between two waits for the sink to write what it has queued.
+pub const FLUSH_EVERY_FRAMES: usize = 250;
+
 /// Output steps buffered before a plot chunk is sent with `send_columns`.
 pub const SERIES_CHUNK: usize = 65_536;
 
@@ -121,6 +124,13 @@ impl<'a> RerunObserver<'a> {
             log_pose(self.rec, &self.root, &self.rig, &pose(self.model, &self.rig, s.q, 1.0, self.magnification))?;
             log_road(self.rec, &self.root, &self.rig, self.road.speed_m_s * s.t_s, |x| self.road.profile.height_m(x))?;
             self.frames += 1;
+            // Bounded memory on long runs: let the sink catch up now and then
+            // instead of queueing the whole run.
+            // A failed flush (viewer gone) is reported by the sinks' stop
+            // check and by the final flush.
+            if self.frames % FLUSH_EVERY_FRAMES == 0 {
+                let _ = self.rec.flush_blocking();
+            }
         }
         if !self.plot_gate.due(s.t_s) {
             return Ok(());
