@@ -12,6 +12,8 @@ fn readme_commands() -> Vec<Vec<String>> {
         .map(|rest| rest.split('#').next().unwrap().trim())
         // a live stream needs a server started by hand first
         .filter(|rest| !rest.contains("--connect"))
+        // without the viewer layer there is no `run` command
+        .filter(|rest| cfg!(feature = "viz") || !rest.starts_with("run"))
         .map(|rest| rest.split_whitespace().map(|w| w.replacen("scenes/", &format!("{}/", root.display()), 1)).collect())
         .collect()
 }
@@ -19,7 +21,7 @@ fn readme_commands() -> Vec<Vec<String>> {
 #[test]
 fn every_wishbone_command_in_the_readme_runs() {
     let commands = readme_commands();
-    assert!(commands.len() >= 7, "found only {} commands", commands.len());
+    assert!(commands.len() >= 6, "found only {} commands", commands.len());
     let dir = tempfile::tempdir().unwrap();
     for args in commands {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();

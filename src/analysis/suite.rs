@@ -20,7 +20,8 @@ use super::rayleigh_curve::{rayleigh_curve, RayleighCurve};
 use super::ride_comfort::{ride_comfort_of_model, RideComfort, RoadClass};
 use super::speed_map::{speed_grid_km_h, speed_map, SinusoidalRoad, SpeedMap};
 use crate::scene::build::SolvedModel;
-use crate::scene::{RoadSpec, WishboneScene};
+use crate::dynamics::road::RoadProfile;
+use crate::scene::WishboneScene;
 
 /// Lowest frequency of the frequency response, Hz.
 pub const FRF_F_MIN_HZ: f64 = 0.1;
@@ -118,11 +119,11 @@ pub struct SceneAnalyses {
 /// Runs every analysis of `s` on its solved `models`.
 pub fn scene_analyses(s: &WishboneScene, models: &[SolvedModel]) -> Result<SceneAnalyses, String> {
     let road = match s.road {
-        RoadSpec::Sine { wavelength_m, amplitude_m } => Some(SinusoidalRoad { wavelength_m, amplitude_m }),
+        RoadProfile::Sine { wavelength_m, amplitude_m } => Some(SinusoidalRoad { wavelength_m, amplitude_m }),
         _ => None,
     };
-    let comfort_class = match s.road {
-        RoadSpec::Iso8608 { class, .. } => RoadClass::ALL[class.min(7)],
+    let comfort_class = match &s.road {
+        RoadProfile::Random(r) => r.class,
         _ => RoadClass::C,
     };
     let comfort_speed_kmh = *s.speeds_kmh.first().ok_or("the scene has no speeds")?;

@@ -9,7 +9,7 @@ use super::SceneArgs;
 use crate::analysis::frequency_response::log_grid;
 use crate::analysis::ride_comfort::{ride_comfort_of_model, RideComfort, RoadClass};
 use crate::scene::build::solve_scene;
-use crate::scene::RoadSpec;
+use crate::dynamics::road::RoadProfile;
 use clap::Args;
 use serde_json::{json, Value};
 use std::io::Write;
@@ -50,7 +50,7 @@ pub fn run(args: &ComfortArgs) -> anyhow::Result<ExitCode> {
     let s = super::loads::wishbone_scene(&scene, "comfort")?;
     let class = match (&args.class, &s.road) {
         (Some(letter), _) => RoadClass::from_letter(letter).ok_or_else(|| anyhow::anyhow!("--class: must be one of A–H, got `{letter}`"))?,
-        (None, RoadSpec::Iso8608 { class, .. }) => RoadClass::ALL[*class],
+        (None, RoadProfile::Random(r)) => r.class,
         (None, _) => RoadClass::C,
     };
     let speed_kmh = match args.speed_kmh {

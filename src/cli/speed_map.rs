@@ -8,7 +8,7 @@ use super::simulate::select_models;
 use super::SceneArgs;
 use crate::analysis::speed_map::{speed_grid_km_h, speed_map, SinusoidalRoad, SpeedMap};
 use crate::scene::build::solve_scene;
-use crate::scene::RoadSpec;
+use crate::dynamics::road::RoadProfile;
 use clap::Args;
 use serde_json::{json, Value};
 use std::io::Write;
@@ -61,7 +61,7 @@ pub fn run(args: &SpeedMapArgs) -> anyhow::Result<ExitCode> {
     let scene = args.scene.load()?;
     let s = super::loads::wishbone_scene(&scene, "speed-map")?;
     let scene_sine = match s.road {
-        RoadSpec::Sine { wavelength_m, amplitude_m } => Some((wavelength_m, amplitude_m)),
+        RoadProfile::Sine { wavelength_m, amplitude_m } => Some((wavelength_m, amplitude_m)),
         _ => None,
     };
     let need = |flag: &str| anyhow::anyhow!("{}: road.profile: the scene's road is not a sine; give {flag}", scene.file);

@@ -127,6 +127,17 @@ impl RoadInput {
     }
 }
 
+impl std::fmt::Display for RoadProfile {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RoadProfile::Sine { wavelength_m, amplitude_m } => write!(f, "sine, L_r = {wavelength_m} m, Y = {amplitude_m} m"),
+            RoadProfile::Bump { length_m, height_m, start_m } => write!(f, "bump, {height_m} m high, {length_m} m long, at {start_m} m"),
+            RoadProfile::Step { height_m, start_m } => write!(f, "step, {height_m} m high, at {start_m} m"),
+            RoadProfile::Random(r) => write!(f, "ISO 8608 class {:?}, seed {}", r.class, r.seed),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -4,8 +4,7 @@
 //! damping (eqs 3.36–3.39). A frame scene gives one model.
 
 use super::error::SceneError;
-use super::{DampingSpec, LinkLoadSource, RoadSpec, Scene, SceneKind, WishboneScene};
-use crate::dynamics::iso8608::{Iso8608Class, Iso8608Road};
+use super::{DampingSpec, LinkLoadSource, Scene, SceneKind, WishboneScene};
 use crate::dynamics::road::{RoadInput, RoadProfile};
 use crate::damping::rayleigh_equal_ratio;
 use crate::fe::layout::FrameLayout;
@@ -32,14 +31,8 @@ pub struct SolvedModel {
 }
 
 /// The road of a scene at `speed_kmh`, for the integrators.
-pub fn road_input(road: &RoadSpec, speed_kmh: f64) -> RoadInput {
-    let profile = match *road {
-        RoadSpec::Sine { wavelength_m, amplitude_m } => RoadProfile::Sine { wavelength_m, amplitude_m },
-        RoadSpec::Bump { length_m, height_m, start_m } => RoadProfile::Bump { length_m, height_m, start_m },
-        RoadSpec::Step { height_m, start_m } => RoadProfile::Step { height_m, start_m },
-        RoadSpec::Iso8608 { class, seed } => RoadProfile::Random(Iso8608Road::new(Iso8608Class::ALL[class], seed)),
-    };
-    RoadInput::from_kmh(profile, speed_kmh)
+pub fn road_input(road: &RoadProfile, speed_kmh: f64) -> RoadInput {
+    RoadInput::from_kmh(road.clone(), speed_kmh)
 }
 
 /// The model names of the `double_wishbone` template, in order.

@@ -23,6 +23,7 @@ use crate::fe::element::Section;
 use crate::fe::frame::Frame;
 use crate::fe::wishbone::{Hardpoints, LinkForces};
 use crate::model::Rayleigh;
+use crate::dynamics::road::RoadProfile;
 use crate::dynamics::simulate::IntegratorKind;
 use crate::rigid::QuarterCar;
 use crate::vehicle::joint_forces::JointGeometry;
@@ -69,52 +70,6 @@ pub enum LinkLoadSource {
         /// Vehicle speed, km/h.
         speed_kmh: f64,
     },
-}
-
-/// The road under the tire.
-#[derive(Debug, Clone, PartialEq)]
-pub enum RoadSpec {
-    /// `y = Y sin(2πx/L_r)` (eq 3.34).
-    Sine {
-        /// L_r, m.
-        wavelength_m: f64,
-        /// Y, m.
-        amplitude_m: f64,
-    },
-    /// A raised-cosine bump.
-    Bump {
-        /// Length along the road, m.
-        length_m: f64,
-        /// Height, m.
-        height_m: f64,
-        /// Where it starts, m.
-        start_m: f64,
-    },
-    /// A kerb.
-    Step {
-        /// Height, m.
-        height_m: f64,
-        /// Where it is, m.
-        start_m: f64,
-    },
-    /// ISO 8608 random road.
-    Iso8608 {
-        /// Class index, A = 0 … H = 7.
-        class: usize,
-        /// Generator seed.
-        seed: u64,
-    },
-}
-
-impl std::fmt::Display for RoadSpec {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            RoadSpec::Sine { wavelength_m, amplitude_m } => write!(f, "sine, L_r = {wavelength_m} m, Y = {amplitude_m} m"),
-            RoadSpec::Bump { length_m, height_m, start_m } => write!(f, "bump, {height_m} m high, {length_m} m long, at {start_m} m"),
-            RoadSpec::Step { height_m, start_m } => write!(f, "step, {height_m} m high, at {start_m} m"),
-            RoadSpec::Iso8608 { class, seed } => write!(f, "ISO 8608 class {}, seed {seed}", ["A", "B", "C", "D", "E", "F", "G", "H"][(*class).min(7)]),
-        }
-    }
 }
 
 /// Time-response settings.
@@ -212,7 +167,7 @@ pub struct WishboneScene {
     /// Link axial forces for `fe_loaded`.
     pub link_loads: LinkLoadSource,
     /// Road.
-    pub road: RoadSpec,
+    pub road: RoadProfile,
     /// Time response.
     pub simulation: SimulationSettings,
     /// Viewer.

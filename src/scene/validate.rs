@@ -5,6 +5,7 @@
 use super::error::{Checker, SceneError};
 use super::raw::{self, RawWishbone};
 use super::*;
+use crate::dynamics::iso8608::{Iso8608Class, Iso8608Road};
 
 /// Validates a parsed `double_wishbone` scene from `file`.
 pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
@@ -168,28 +169,24 @@ pub fn damping(c: &Checker, key: &str, d: &raw::RawDamping) -> Result<DampingSpe
     Ok(DampingSpec { ratio, explicit })
 }
 
-fn road(c: &Checker, r: &raw::RawRoad) -> Result<RoadSpec, SceneError> {
+fn road(c: &Checker, r: &raw::RawRoad) -> Result<RoadProfile, SceneError> {
     Ok(match *r {
-        raw::RawRoad::Sine { wavelength_m, amplitude_m } => RoadSpec::Sine {
+        raw::RawRoad::Sine { wavelength_m, amplitude_m } => RoadProfile::Sine {
             wavelength_m: c.positive("road.wavelength_m", wavelength_m)?,
             amplitude_m: c.within("road.amplitude_m", amplitude_m, 0.0, 1.0)?,
         },
-        raw::RawRoad::Bump { length_m, height_m, start_m } => RoadSpec::Bump {
+        raw::RawRoad::Bump { length_m, height_m, start_m } => RoadProfile::Bump {
             length_m: c.positive("road.length_m", length_m)?,
             height_m: c.within("road.height_m", height_m, -1.0, 1.0)?,
             start_m: c.non_negative("road.start_m", start_m)?,
         },
-        raw::RawRoad::Step { height_m, start_m } => RoadSpec::Step {
+        raw::RawRoad::Step { height_m, start_m } => RoadProfile::Step {
             height_m: c.within("road.height_m", height_m, -1.0, 1.0)?,
             start_m: c.non_negative("road.start_m", start_m)?,
         },
         raw::RawRoad::Iso8608 { ref class, seed } => {
-            let classes = ["A", "B", "C", "D", "E", "F", "G", "H"];
-            let index = classes
-                .iter()
-                .position(|k| k.eq_ignore_ascii_case(class))
-                .ok_or_else(|| c.error("road.class", format!("must be one of A–H, got `{class}`")))?;
-            RoadSpec::Iso8608 { class: index, seed }
+            let class = Iso8608Class::from_letter(class).ok_or_else(|| c.error("road.class", format!("must be one of A–H, got `{class}`")))?;
+            RoadProfile::Random(Iso8608Road::new(class, seed))
         }
     })
 }

@@ -128,7 +128,7 @@ impl<'a> RerunObserver<'a> {
             // instead of queueing the whole run.
             // A failed flush (viewer gone) is reported by the sinks' stop
             // check and by the final flush.
-            if self.frames % FLUSH_EVERY_FRAMES == 0 {
+            if self.frames.is_multiple_of(FLUSH_EVERY_FRAMES) {
                 let _ = self.rec.flush_blocking();
             }
         }
