@@ -3,6 +3,7 @@
 //! closed form derived here, the time integrators of `wishbone simulate`, the
 //! `modes` command, Euler's column formula, or a time-domain W_k filter.
 
+use crate::closed_form::{closed_form, A1_PER_S, A2_S, AMPLITUDE_M, KT_N_M, K_N_M, MC_KG, MT_KG, WAVELENGTH_M};
 use crate::util::{rel, run, run_json, scene_path};
 use nalgebra::Complex;
 use serde_json::Value;
@@ -16,35 +17,6 @@ fn floats(v: &Value) -> Vec<f64> {
 
 fn model<'a>(doc: &'a Value, name: &str) -> &'a Value {
     doc["models"].as_array().unwrap().iter().find(|m| m["name"] == name).unwrap_or_else(|| panic!("no model {name}"))
-}
-
-/// Thesis Table 4.4 and Section 4.2 (the embedded scene's values).
-const MC_KG: f64 = 750.0;
-const MT_KG: f64 = 50.0;
-const K_N_M: f64 = 340e3;
-const KT_N_M: f64 = 235e3;
-const A1_PER_S: f64 = 3.236;
-const A2_S: f64 = 0.0045;
-/// The road of Section 4.2.2.
-const WAVELENGTH_M: f64 = 6.0;
-const AMPLITUDE_M: f64 = 0.02;
-
-/// The 2-DOF quarter car of eqs 3.30–3.33 by hand. The spring sits at the
-/// middle of the lower arm, so it sees (v₃ − v₁)/2 and acts on the body and
-/// the wheel with k/4. With z = K − ω²M + iω(a₁M + a₂K) and the road force
-/// k_t·Y on the wheel, Cramer's rule gives
-/// X_body = −z₁₂ k_t / det z, X_wheel = z₁₁ k_t / det z.
-/// Returns (body, wheel, body acceleration, deflection, tire force) per metre.
-fn closed_form(omega: f64) -> [Complex<f64>; 5] {
-    let k4 = K_N_M / 4.0;
-    let i = Complex::new(0.0, 1.0);
-    let z11 = k4 - omega * omega * MC_KG + i * omega * (A1_PER_S * MC_KG + A2_S * k4);
-    let z12 = Complex::new(-k4, 0.0) + i * omega * (-A2_S * k4);
-    let z22 = k4 + KT_N_M - omega * omega * MT_KG + i * omega * (A1_PER_S * MT_KG + A2_S * (k4 + KT_N_M));
-    let det = z11 * z22 - z12 * z12;
-    let body = -z12 * KT_N_M / det;
-    let wheel = z11 * KT_N_M / det;
-    [body, wheel, -body * omega * omega, (wheel - body) * 0.5, (Complex::new(1.0, 0.0) - wheel) * KT_N_M]
 }
 
 const CHANNELS: [&str; 5] = ["body_displacement", "wheel_displacement", "body_acceleration", "suspension_deflection", "tire_force"];

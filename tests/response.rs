@@ -3,19 +3,10 @@
 //! observations of Section 4.5, and the CSV columns.
 
 use crate::util::{rel, run, run_json};
-use nalgebra::{Complex, Matrix2, Vector2};
 
-/// |X_body/Y| and |X_wheel/Y| of the 2-DOF model (eqs 3.30–3.33) with
-/// C = a₁M + a₂K, from (K − ω²M + iωC)X = (0, k_t)ᵀ·Y solved by Cramer's rule.
+/// |X_body/Y| and |X_wheel/Y| of the 2-DOF model at `omega`, rad/s.
 fn closed_form(omega: f64) -> (f64, f64) {
-    let (mc, mt, k, kt, a1, a2) = (750.0, 50.0, 340.0e3_f64, 235.0e3, 3.236, 0.0045);
-    let kk = Matrix2::new(k / 4.0, -k / 4.0, -k / 4.0, k / 4.0 + kt);
-    let mm = Matrix2::new(mc, 0.0, 0.0, mt);
-    let d = kk.map(Complex::from) - mm.map(|m| Complex::from(m * omega * omega)) + (mm * a1 + kk * a2).map(|c| Complex::new(0.0, omega * c));
-    let det = d[(0, 0)] * d[(1, 1)] - d[(0, 1)] * d[(1, 0)];
-    let f = Vector2::new(Complex::from(0.0), Complex::from(kt));
-    let body = (f[1] * -d[(0, 1)]) / det;
-    let wheel = (d[(0, 0)] * f[1]) / det;
+    let [body, wheel, ..] = crate::closed_form::closed_form(omega);
     (body.norm(), wheel.norm())
 }
 

@@ -2,6 +2,7 @@
 //! numerical kernels live next to the code (`cargo test --lib`).
 
 mod util;
+mod closed_form;
 mod reference_frames;
 mod response;
 mod scenes;
