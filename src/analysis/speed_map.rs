@@ -73,20 +73,7 @@ pub fn speed_grid_km_h(
     max_km_h: f64,
     points: usize,
 ) -> Result<Vec<f64>, AnalysisError> {
-    if !(min_km_h > 0.0 && max_km_h > min_km_h) {
-        return Err(AnalysisError::InvalidParameter {
-            name: "min_km_h",
-            constraint: "0 < min_km_h < max_km_h",
-            value: min_km_h,
-        });
-    }
-    if points < 2 {
-        return Err(AnalysisError::InvalidParameter {
-            name: "points",
-            constraint: "points ≥ 2",
-            value: points as f64,
-        });
-    }
+    super::error::check_grid("min_km_h", "0 < min_km_h < max_km_h", min_km_h, max_km_h, points)?;
     let step = (max_km_h - min_km_h) / (points - 1) as f64;
     Ok((0..points).map(|i| min_km_h + step * i as f64).collect())
 }
