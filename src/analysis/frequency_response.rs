@@ -212,7 +212,6 @@ fn outputs_from(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::generalized_eigen::natural_frequencies_rad_s;
     use crate::analysis::test_models::*;
     use std::f64::consts::PI;
 
@@ -272,7 +271,7 @@ mod tests {
     #[test]
     fn peaks_sit_near_the_damped_resonances() {
         let model = quarter_car_2dof();
-        let omega_n = natural_frequencies_rad_s(&model.elastic_stiffness, &model.mass).unwrap();
+        let omega_n = crate::modal::solve(&model).unwrap().omega_rad_s;
         let damped: Vec<f64> = omega_n
             .iter()
             .map(|&w| w * (1.0 - model.damping.ratio_at(w).powi(2)).sqrt())

@@ -2,8 +2,9 @@
 //! definite, reduced to a standard one by the Cholesky factor B = L Lᵀ:
 //! (L⁻¹ A L⁻ᵀ) ψ = μ ψ, φ = L⁻ᵀ ψ.
 //!
-//! Natural frequencies are the case A = K + S, B = M (thesis eq 3.41);
-//! linear buckling is A = −S, B = K with μ = 1/λ ([`super::load_sweep`]).
+//! Here it serves linear buckling, A = −S, B = K with μ = 1/λ
+//! ([`super::load_sweep`]); natural frequencies (eq 3.41) come from
+//! [`crate::modal`].
 //! nalgebra's `SymmetricEigen` returns its eigenpairs unsorted; the pairs here
 //! are sorted by ascending eigenvalue and B-orthonormal (φᵢᵀ B φⱼ = δᵢⱼ).
 
@@ -46,16 +47,6 @@ pub fn solve(
         .solve_upper_triangular(&eigen.eigenvectors)
         .expect("Cholesky factor is nonsingular");
     Ok(sorted(eigen.eigenvalues, phi))
-}
-
-/// Natural frequencies ω, rad/s, ascending, of K φ = ω² M φ (thesis eq 3.41).
-/// A negative ω² (an unstable structure) gives NaN.
-pub fn natural_frequencies_rad_s(
-    stiffness: &DMatrix<f64>,
-    mass: &DMatrix<f64>,
-) -> Result<Vec<f64>, AnalysisError> {
-    let eigen = solve(stiffness, mass, "mass M")?;
-    Ok(eigen.eigenvalues.iter().map(|w2| w2.sqrt()).collect())
 }
 
 fn sorted(values: DVector<f64>, vectors: DMatrix<f64>) -> GeneralizedEigen {
@@ -106,15 +97,6 @@ mod tests {
             let residual = &model.elastic_stiffness * phi - &model.mass * phi * e.eigenvalues[i];
             assert!(residual.amax() < 1e-9 * model.elastic_stiffness.amax());
         }
-    }
-
-    /// Thesis Section 4.1: ω = 9.101 and 80.190 rad/s for the rigid model.
-    #[test]
-    fn rigid_model_frequencies_match_the_thesis() {
-        let model = quarter_car_2dof();
-        let w = natural_frequencies_rad_s(&model.elastic_stiffness, &model.mass).unwrap();
-        assert!((w[0] - 9.101).abs() < 5e-4, "{w:?}");
-        assert!((w[1] - 80.190).abs() < 5e-4, "{w:?}");
     }
 
     #[test]

@@ -8,7 +8,7 @@
 //! |---|---|---|
 //! | [`frequency_response`] | complex response per unit road amplitude | (K + S − ω²M + iωC)X = r, thesis eq 3.40 |
 //! | [`speed_map`] | response amplitudes versus vehicle speed | ω_e = 2πV/L_r, thesis eq 3.34 |
-//! | [`generalized_eigen`] | symmetric generalized eigenproblems by Cholesky | thesis eq 3.41 |
+//! | [`generalized_eigen`] | symmetric generalized eigenproblems by Cholesky, for buckling | (K + λS)φ = 0 |
 //! | [`load_cases`] | the thesis load cases as link forces, swept to buckling | eqs 2.5–2.26, 3.8 |
 //! | [`load_sweep`] | natural frequencies versus load factor, linear buckling | (K + λS)φ = 0 |
 //! | [`rayleigh_curve`] | damping ratio versus frequency | thesis eq 3.37 |

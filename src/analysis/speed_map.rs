@@ -140,7 +140,6 @@ mod tests {
     use crate::analysis::frequency_response::{
         BODY_ACCELERATION, SUSPENSION_DEFLECTION, TIRE_FORCE, frequency_response,
     };
-    use crate::analysis::generalized_eigen::natural_frequencies_rad_s;
     use crate::analysis::test_models::quarter_car_2dof;
 
     const THESIS_ROAD: SinusoidalRoad = SinusoidalRoad {
@@ -153,7 +152,7 @@ mod tests {
     #[test]
     fn mode_speeds_excite_their_natural_frequencies() {
         let model = quarter_car_2dof();
-        let w = natural_frequencies_rad_s(&model.elastic_stiffness, &model.mass).unwrap();
+        let w = crate::modal::solve(&model).unwrap().omega_rad_s;
         let speeds = mode_speeds(&w, THESIS_ROAD.wavelength_m);
         for s in &speeds {
             let omega_e = 2.0 * PI * (s.speed_km_h / 3.6) / THESIS_ROAD.wavelength_m;
