@@ -17,7 +17,7 @@ use wishbone::dynamics::newmark::Newmark;
 use wishbone::dynamics::observer::Discard;
 use wishbone::dynamics::reference_models::{stiff_chain, thesis_rigid_2dof};
 use wishbone::dynamics::system::LinearSystem;
-use wishbone::dynamics::{simulate, IntegratorKind, RoadInput, RoadProfile, SimulationSpec};
+use wishbone::dynamics::{IntegratorKind, RoadInput, RoadProfile, SimulationSpec, simulate};
 use wishbone::model::Model;
 
 fn setup_us(model: &Model, h_s: f64) -> (f64, f64) {
@@ -25,7 +25,10 @@ fn setup_us(model: &Model, h_s: f64) -> (f64, f64) {
     let start = Instant::now();
     for _ in 0..reps {
         let sys = LinearSystem::new(model).unwrap();
-        black_box(ExactDiscretisation::new(&sys, model.damping.a1_per_s, model.damping.a2_s, h_s).unwrap());
+        black_box(
+            ExactDiscretisation::new(&sys, model.damping.a1_per_s, model.damping.a2_s, h_s)
+                .unwrap(),
+        );
     }
     let exact = start.elapsed().as_secs_f64() * 1e6 / reps as f64;
     let start = Instant::now();
@@ -36,8 +39,22 @@ fn setup_us(model: &Model, h_s: f64) -> (f64, f64) {
     (exact, start.elapsed().as_secs_f64() * 1e6 / reps as f64)
 }
 
-fn per_step_us(model: &Model, road: &RoadInput, integrator: IntegratorKind, duration_s: f64, output_hz: f64) -> String {
-    let spec = SimulationSpec { duration_s, output_hz, integrator, rtol: 1e-6, atol: 1e-9, max_steps: 100_000_000, initial: None };
+fn per_step_us(
+    model: &Model,
+    road: &RoadInput,
+    integrator: IntegratorKind,
+    duration_s: f64,
+    output_hz: f64,
+) -> String {
+    let spec = SimulationSpec {
+        duration_s,
+        output_hz,
+        integrator,
+        rtol: 1e-6,
+        atol: 1e-9,
+        max_steps: 100_000_000,
+        initial: None,
+    };
     let start = Instant::now();
     let stats = simulate(model, road, &spec, &mut Discard).unwrap();
     let us = start.elapsed().as_secs_f64() * 1e6 / stats.output_steps as f64;
@@ -63,20 +80,30 @@ fn mean_ms<T>(reps: usize, mut f: impl FnMut() -> T) -> f64 {
 
 fn analyses() {
     use wishbone::analysis::frequency_response::{frequency_response, log_grid};
-    use wishbone::analysis::load_cases::{sweep_case, wishbone_load_cases, wishbone_unit_load_model, SweepSettings};
+    use wishbone::analysis::load_cases::{
+        SweepSettings, sweep_case, wishbone_load_cases, wishbone_unit_load_model,
+    };
     use wishbone::analysis::rayleigh_curve::rayleigh_curve;
-    use wishbone::analysis::ride_comfort::{ride_comfort_of_model, RoadClass};
-    use wishbone::analysis::speed_map::{speed_grid_km_h, speed_map, SinusoidalRoad};
-    use wishbone::scene::{build::solve_scene, load::load_embedded_thesis, SceneKind};
+    use wishbone::analysis::ride_comfort::{RoadClass, ride_comfort_of_model};
+    use wishbone::analysis::speed_map::{SinusoidalRoad, speed_grid_km_h, speed_map};
+    use wishbone::scene::{SceneKind, build::solve_scene, load::load_embedded_thesis};
     let scene = load_embedded_thesis(&[]).unwrap();
-    let SceneKind::DoubleWishbone(s) = &scene.kind else { unreachable!("the thesis scene is a double wishbone") };
+    let SceneKind::DoubleWishbone(s) = &scene.kind else {
+        unreachable!("the thesis scene is a double wishbone")
+    };
     let reps = 20;
     let solve = mean_ms(reps, || solve_scene(&scene).unwrap());
     let models = solve_scene(&scene).unwrap();
     let grid = log_grid(0.1, 100.0, 400).unwrap();
-    let omega: Vec<f64> = grid.iter().map(|f| 2.0 * std::f64::consts::PI * f).collect();
+    let omega: Vec<f64> = grid
+        .iter()
+        .map(|f| 2.0 * std::f64::consts::PI * f)
+        .collect();
     let speeds = speed_grid_km_h(5.0, 200.0, 196).unwrap();
-    let road = SinusoidalRoad { wavelength_m: 6.0, amplitude_m: 0.02 };
+    let road = SinusoidalRoad {
+        wavelength_m: 6.0,
+        amplitude_m: 0.02,
+    };
     let comfort_grid = log_grid(0.5, 80.0, 800).unwrap();
     println!("analyses of the thesis scene (3 models; mean of {reps} runs):");
     println!("  {:<58} {solve:>8.3} ms", "solve_scene (3 models, modes)");
@@ -84,40 +111,88 @@ fn analyses() {
     for m in &models {
         let n = &m.model.name;
         let frf = mean_ms(reps, || frequency_response(&m.model, &grid).unwrap());
-        let curve = mean_ms(reps, || rayleigh_curve(m.model.damping, &omega, &m.modes.omega_rad_s));
-        let map = mean_ms(reps, || speed_map(&m.model, road, &speeds, &m.modes.omega_rad_s).unwrap());
-        let comfort = mean_ms(reps, || ride_comfort_of_model(&m.model, RoadClass::C, 80.0 / 3.6, &comfort_grid).unwrap());
-        println!("  {:<58} {frf:>8.3} ms", format!("{n}: frequency response, 400 points"));
-        println!("  {:<58} {curve:>8.3} ms", format!("{n}: Rayleigh curve, 400 points"));
-        println!("  {:<58} {map:>8.3} ms", format!("{n}: speed map, 196 speeds"));
-        println!("  {:<58} {comfort:>8.3} ms", format!("{n}: ride comfort, 800 points"));
+        let curve = mean_ms(reps, || {
+            rayleigh_curve(m.model.damping, &omega, &m.modes.omega_rad_s)
+        });
+        let map = mean_ms(reps, || {
+            speed_map(&m.model, road, &speeds, &m.modes.omega_rad_s).unwrap()
+        });
+        let comfort = mean_ms(reps, || {
+            ride_comfort_of_model(&m.model, RoadClass::C, 80.0 / 3.6, &comfort_grid).unwrap()
+        });
+        println!(
+            "  {:<58} {frf:>8.3} ms",
+            format!("{n}: frequency response, 400 points")
+        );
+        println!(
+            "  {:<58} {curve:>8.3} ms",
+            format!("{n}: Rayleigh curve, 400 points")
+        );
+        println!(
+            "  {:<58} {map:>8.3} ms",
+            format!("{n}: speed map, 196 speeds")
+        );
+        println!(
+            "  {:<58} {comfort:>8.3} ms",
+            format!("{n}: ride comfort, 800 points")
+        );
         total += frf + curve + map + comfort;
     }
     let cases = wishbone_load_cases(s);
-    let settings = SweepSettings { points: 50, stable_max_load_factor: 10.0 };
+    let settings = SweepSettings {
+        points: 50,
+        stable_max_load_factor: 10.0,
+    };
     let sweep = mean_ms(reps, || {
         let unit = wishbone_unit_load_model(s).unwrap();
-        cases.iter().map(|c| sweep_case(&unit, c, settings).unwrap()).collect::<Vec<_>>()
+        cases
+            .iter()
+            .map(|c| sweep_case(&unit, c, settings).unwrap())
+            .collect::<Vec<_>>()
     });
-    println!("  {:<58} {sweep:>8.3} ms", format!("fe: load sweeps, {} cases × 51 load factors + buckling", cases.len()));
+    println!(
+        "  {:<58} {sweep:>8.3} ms",
+        format!(
+            "fe: load sweeps, {} cases × 51 load factors + buckling",
+            cases.len()
+        )
+    );
     total += sweep;
     println!("  {:<58} {total:>8.3} ms", "all of the above");
 }
 
 fn main() {
     analyses();
-    let road = RoadInput::from_kmh(RoadProfile::Sine { wavelength_m: 6.0, amplitude_m: 0.02 }, 80.0);
+    let road = RoadInput::from_kmh(
+        RoadProfile::Sine {
+            wavelength_m: 6.0,
+            amplitude_m: 0.02,
+        },
+        80.0,
+    );
     let rigid = thesis_rigid_2dof();
     let stiff = stiff_chain(12);
     let scene = wishbone::scene::load::load_embedded_thesis(&[]).unwrap();
-    let fe = wishbone::scene::build::solve_scene(&scene).unwrap().into_iter().map(|m| m.model).find(|m| m.name == "fe").unwrap();
+    let fe = wishbone::scene::build::solve_scene(&scene)
+        .unwrap()
+        .into_iter()
+        .map(|m| m.model)
+        .find(|m| m.name == "fe")
+        .unwrap();
     println!("one-time setup (step 1 ms):");
     for m in [&rigid, &stiff, &fe] {
         let (exact, newmark) = setup_us(m, 1e-3);
-        println!("  {:>18}: exact (modal decomposition + expm per mode) {exact:.1} µs, newmark (factorisation) {newmark:.1} µs", m.name);
+        println!(
+            "  {:>18}: exact (modal decomposition + expm per mode) {exact:.1} µs, newmark (factorisation) {newmark:.1} µs",
+            m.name
+        );
     }
     println!("per output step (1 kHz output, V = 80 km/h sine, rk45 rtol 1e-6 atol 1e-9):");
-    for kind in [IntegratorKind::Exact, IntegratorKind::Newmark, IntegratorKind::Rk45] {
+    for kind in [
+        IntegratorKind::Exact,
+        IntegratorKind::Newmark,
+        IntegratorKind::Rk45,
+    ] {
         println!("  {}", per_step_us(&rigid, &road, kind, 10.0, 1000.0));
     }
     for m in [&stiff, &fe] {
@@ -125,6 +200,9 @@ fn main() {
             println!("  {}", per_step_us(m, &road, kind, 10.0, 1000.0));
         }
         // rk45 is stability-limited here (h ≈ 1e-7 s): a short window.
-        println!("  {}", per_step_us(m, &road, IntegratorKind::Rk45, 0.02, 1000.0));
+        println!(
+            "  {}",
+            per_step_us(m, &road, IntegratorKind::Rk45, 0.02, 1000.0)
+        );
     }
 }

@@ -9,14 +9,20 @@ pub fn rayleigh_for_two_modes(omega_i: f64, xi_i: f64, omega_j: f64, xi_j: f64) 
     let det = omega_j / omega_i - omega_i / omega_j;
     let a1 = 2.0 * (xi_i * omega_j - xi_j * omega_i) / det;
     let a2 = 2.0 * (xi_j / omega_i - xi_i / omega_j) / det;
-    Rayleigh { a1_per_s: a1, a2_s: a2 }
+    Rayleigh {
+        a1_per_s: a1,
+        a2_s: a2,
+    }
 }
 
 /// Eq 3.39: the same ratio ξ on both modes,
 /// `a₁ = 2ξ ωi ωj/(ωi + ωj)`, `a₂ = 2ξ/(ωi + ωj)`.
 pub fn rayleigh_equal_ratio(omega_i: f64, omega_j: f64, xi: f64) -> Rayleigh {
     let sum = omega_i + omega_j;
-    Rayleigh { a1_per_s: xi * 2.0 * omega_i * omega_j / sum, a2_s: xi * 2.0 / sum }
+    Rayleigh {
+        a1_per_s: xi * 2.0 * omega_i * omega_j / sum,
+        a2_s: xi * 2.0 / sum,
+    }
 }
 
 #[cfg(test)]

@@ -20,15 +20,15 @@
 //! --lib` builds and tests the core alone.
 #![warn(missing_docs)]
 
-pub mod model;
-pub mod dynamics;
 pub mod analysis;
+pub mod cli;
 pub mod damping;
+pub mod dynamics;
 pub mod fe;
 pub mod modal;
+pub mod model;
 pub mod rigid;
 pub mod scene;
 pub mod vehicle;
-pub mod cli;
 #[cfg(feature = "viz")]
 pub mod viz;

@@ -24,7 +24,10 @@ pub struct Modes {
 impl Modes {
     /// Natural frequencies in Hz.
     pub fn frequencies_hz(&self) -> Vec<f64> {
-        self.omega_rad_s.iter().map(|w| w / (2.0 * std::f64::consts::PI)).collect()
+        self.omega_rad_s
+            .iter()
+            .map(|w| w / (2.0 * std::f64::consts::PI))
+            .collect()
     }
 
     /// Mode `i` as a vector.
@@ -60,19 +63,31 @@ pub enum ModalError {
 impl std::fmt::Display for ModalError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            ModalError::NoMass => write!(f, "no coordinate carries mass: give the sections a density or add point masses"),
+            ModalError::NoMass => write!(
+                f,
+                "no coordinate carries mass: give the sections a density or add point masses"
+            ),
             ModalError::NonFinite { matrix } => {
-                write!(f, "the {matrix} matrix has entries that are not finite numbers (a value too large to compute with)")
+                write!(
+                    f,
+                    "the {matrix} matrix has entries that are not finite numbers (a value too large to compute with)"
+                )
             }
             ModalError::MassNotPositiveDefinite => {
-                write!(f, "the mass matrix is not positive definite: every free coordinate needs positive mass")
+                write!(
+                    f,
+                    "the mass matrix is not positive definite: every free coordinate needs positive mass"
+                )
             }
             ModalError::Mechanism { coordinate } => write!(
                 f,
                 "the structure is a mechanism: a mode led by {coordinate} has no stiffness (add a support, tie or spring)"
             ),
             ModalError::Buckled { coordinate } => {
-                write!(f, "the axial loads exceed buckling: K + S has negative stiffness in a mode led by {coordinate}")
+                write!(
+                    f,
+                    "the axial loads exceed buckling: K + S has negative stiffness in a mode led by {coordinate}"
+                )
             }
         }
     }
@@ -91,12 +106,17 @@ pub fn solve(model: &Model) -> Result<Modes, ModalError> {
 /// Eigenpairs (ω², y) of `L⁻¹ K L⁻ᵀ y = ω² y`, ascending in ω².
 fn direct_pairs(l: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Vec<(f64, DVector<f64>)> {
     let x = l.solve_lower_triangular(stiffness).expect("L is regular");
-    let a = l.solve_lower_triangular(&x.transpose()).expect("L is regular");
+    let a = l
+        .solve_lower_triangular(&x.transpose())
+        .expect("L is regular");
     sorted_pairs(&a, |mu| mu)
 }
 
 /// Eigenpairs (ω², y) of `Lᵀ K⁻¹ L y = (1/ω²) y`, ascending in ω².
-fn inverse_pairs(l: &DMatrix<f64>, stiffness: &nalgebra::Cholesky<f64, nalgebra::Dyn>) -> Vec<(f64, DVector<f64>)> {
+fn inverse_pairs(
+    l: &DMatrix<f64>,
+    stiffness: &nalgebra::Cholesky<f64, nalgebra::Dyn>,
+) -> Vec<(f64, DVector<f64>)> {
     let b = l.transpose() * stiffness.solve(l);
     sorted_pairs(&b, |mu| 1.0 / mu)
 }
@@ -104,8 +124,12 @@ fn inverse_pairs(l: &DMatrix<f64>, stiffness: &nalgebra::Cholesky<f64, nalgebra:
 /// Symmetric eigenpairs of `a` mapped to ω² by `to_omega2`, ascending.
 fn sorted_pairs(a: &DMatrix<f64>, to_omega2: impl Fn(f64) -> f64) -> Vec<(f64, DVector<f64>)> {
     let eig = SymmetricEigen::new((a + a.transpose()) * 0.5);
-    let mut pairs: Vec<(f64, DVector<f64>)> =
-        eig.eigenvalues.iter().enumerate().map(|(i, &mu)| (to_omega2(mu), eig.eigenvectors.column(i).into_owned())).collect();
+    let mut pairs: Vec<(f64, DVector<f64>)> = eig
+        .eigenvalues
+        .iter()
+        .enumerate()
+        .map(|(i, &mu)| (to_omega2(mu), eig.eigenvectors.column(i).into_owned()))
+        .collect();
     pairs.sort_by(|p, q| p.0.total_cmp(&q.0));
     pairs
 }
@@ -114,9 +138,18 @@ fn sorted_pairs(a: &DMatrix<f64>, to_omega2: impl Fn(f64) -> f64) -> Vec<(f64, D
 /// (buckled) or none (a mechanism), with the leading coordinate of the worst mode.
 fn classify_singular_stiffness(stiffness: &DMatrix<f64>, labels: &[String]) -> ModalError {
     let eig = SymmetricEigen::new(stiffness.clone());
-    let (i, lambda) = eig.eigenvalues.iter().copied().enumerate().min_by(|a, b| a.1.total_cmp(&b.1)).expect("non-empty");
+    let (i, lambda) = eig
+        .eigenvalues
+        .iter()
+        .copied()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .expect("non-empty");
     let lead = eig.eigenvectors.column(i).iamax();
-    let coordinate = labels.get(lead).cloned().unwrap_or_else(|| format!("coordinate {lead}"));
+    let coordinate = labels
+        .get(lead)
+        .cloned()
+        .unwrap_or_else(|| format!("coordinate {lead}"));
     if lambda < -ZERO_EIGENVALUE * eig.eigenvalues.abs().max() {
         ModalError::Buckled { coordinate }
     } else {
@@ -127,7 +160,11 @@ fn classify_singular_stiffness(stiffness: &DMatrix<f64>, labels: &[String]) -> M
 /// Solves `(K − ω² M) φ = 0` for symmetric `stiffness` and positive definite
 /// `mass`; `labels` name the coordinates in errors. K must be positive
 /// definite: otherwise the structure is a mechanism or buckled.
-pub fn solve_matrices(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, labels: &[String]) -> Result<Modes, ModalError> {
+pub fn solve_matrices(
+    mass: &DMatrix<f64>,
+    stiffness: &DMatrix<f64>,
+    labels: &[String],
+) -> Result<Modes, ModalError> {
     if mass.nrows() == 0 {
         return Err(ModalError::NoMass);
     }
@@ -135,14 +172,22 @@ pub fn solve_matrices(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, labels: &[S
         return Err(ModalError::NonFinite { matrix: "mass" });
     }
     if stiffness.iter().any(|x| !x.is_finite()) {
-        return Err(ModalError::NonFinite { matrix: "stiffness" });
+        return Err(ModalError::NonFinite {
+            matrix: "stiffness",
+        });
     }
     if stiffness.clone().cholesky().is_none() {
         return Err(classify_singular_stiffness(stiffness, labels));
     }
-    let chol = mass.clone().cholesky().ok_or(ModalError::MassNotPositiveDefinite)?;
+    let chol = mass
+        .clone()
+        .cholesky()
+        .ok_or(ModalError::MassNotPositiveDefinite)?;
     let l = chol.l();
-    let stiff_chol = stiffness.clone().cholesky().expect("checked positive definite above");
+    let stiff_chol = stiffness
+        .clone()
+        .cholesky()
+        .expect("checked positive definite above");
     let direct = direct_pairs(&l, stiffness);
     let inverse = inverse_pairs(&l, &stiff_chol);
     let n = mass.nrows();
@@ -154,8 +199,15 @@ pub fn solve_matrices(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, labels: &[S
     let mut shapes = DMatrix::zeros(n, n);
     let mut omega = Vec::with_capacity(n);
     for i in 0..n {
-        let (lambda, y) = if direct[i].0 < split { &inverse[i] } else { &direct[i] };
-        let mut phi = l.transpose().solve_upper_triangular(y).expect("L is regular");
+        let (lambda, y) = if direct[i].0 < split {
+            &inverse[i]
+        } else {
+            &direct[i]
+        };
+        let mut phi = l
+            .transpose()
+            .solve_upper_triangular(y)
+            .expect("L is regular");
         phi /= (phi.dot(&(mass * &phi))).sqrt();
         // Sign convention: the largest component positive.
         let lead = phi.iamax();
@@ -165,5 +217,8 @@ pub fn solve_matrices(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, labels: &[S
         shapes.set_column(i, &phi);
         omega.push(lambda.max(0.0).sqrt());
     }
-    Ok(Modes { omega_rad_s: omega, shapes })
+    Ok(Modes {
+        omega_rad_s: omega,
+        shapes,
+    })
 }

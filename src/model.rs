@@ -46,7 +46,10 @@ pub struct Rayleigh {
 
 impl Rayleigh {
     /// No damping at all.
-    pub const NONE: Rayleigh = Rayleigh { a1_per_s: 0.0, a2_s: 0.0 };
+    pub const NONE: Rayleigh = Rayleigh {
+        a1_per_s: 0.0,
+        a2_s: 0.0,
+    };
 
     /// Damping ratio of a mode of natural frequency `omega_rad_s`, eq 3.37.
     pub fn ratio_at(&self, omega_rad_s: f64) -> f64 {

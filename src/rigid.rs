@@ -44,7 +44,10 @@ pub fn rigid_model(qc: &QuarterCar, damping: Rayleigh) -> Model {
             body_dof: 0,
             wheel_dof: 1,
             // seat displacement minus body displacement: s·(v₃ − v₁)
-            suspension_deflection: Probe { name: "suspension".into(), weights: DVector::from_vec(vec![-s, s]) },
+            suspension_deflection: Probe {
+                name: "suspension".into(),
+                weights: DVector::from_vec(vec![-s, s]),
+            },
             tire_stiffness_n_per_m: kt,
             link_axial_force_n: Vec::new(),
         }),

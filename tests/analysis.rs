@@ -3,7 +3,9 @@
 //! closed form derived here, the time integrators of `wishbone simulate`, the
 //! `modes` command, Euler's column formula, or a time-domain W_k filter.
 
-use crate::closed_form::{closed_form, A1_PER_S, A2_S, AMPLITUDE_M, KT_N_M, K_N_M, MC_KG, MT_KG, WAVELENGTH_M};
+use crate::closed_form::{
+    A1_PER_S, A2_S, AMPLITUDE_M, K_N_M, KT_N_M, MC_KG, MT_KG, WAVELENGTH_M, closed_form,
+};
 use crate::util::{rel, run, run_json, scene_path};
 use nalgebra::Complex;
 use serde_json::Value;
@@ -12,17 +14,35 @@ use std::sync::OnceLock;
 use wishbone::analysis::iso2631::weighted_rms_m_per_s2;
 
 fn floats(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap_or_else(|| panic!("not an array: {v}")).iter().map(|x| x.as_f64().unwrap()).collect()
+    v.as_array()
+        .unwrap_or_else(|| panic!("not an array: {v}"))
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
 }
 
 fn model<'a>(doc: &'a Value, name: &str) -> &'a Value {
-    doc["models"].as_array().unwrap().iter().find(|m| m["name"] == name).unwrap_or_else(|| panic!("no model {name}"))
+    doc["models"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["name"] == name)
+        .unwrap_or_else(|| panic!("no model {name}"))
 }
 
-const CHANNELS: [&str; 5] = ["body_displacement", "wheel_displacement", "body_acceleration", "suspension_deflection", "tire_force"];
+const CHANNELS: [&str; 5] = [
+    "body_displacement",
+    "wheel_displacement",
+    "body_acceleration",
+    "suspension_deflection",
+    "tire_force",
+];
 
 fn complex_at(channel: &Value, j: usize) -> Complex<f64> {
-    Complex::from_polar(channel["magnitude"][j].as_f64().unwrap(), channel["phase_rad"][j].as_f64().unwrap())
+    Complex::from_polar(
+        channel["magnitude"][j].as_f64().unwrap(),
+        channel["phase_rad"][j].as_f64().unwrap(),
+    )
 }
 
 /// Issue 6: the 2-DOF frequency response equals the closed form at every
@@ -31,7 +51,18 @@ fn complex_at(channel: &Value, j: usize) -> Complex<f64> {
 /// the damping curve is eq 3.37.
 #[test]
 fn frf_of_the_rigid_model_equals_the_closed_form() {
-    let doc = run_json(&["frf", "--json", "--model", "rigid", "--f-min-hz", "0.05", "--f-max-hz", "200", "--points", "500"]);
+    let doc = run_json(&[
+        "frf",
+        "--json",
+        "--model",
+        "rigid",
+        "--f-min-hz",
+        "0.05",
+        "--f-max-hz",
+        "200",
+        "--points",
+        "500",
+    ]);
     let m = model(&doc, "rigid");
     let f = floats(&m["frequencies_hz"]);
     assert_eq!(f.len(), 500);
@@ -47,33 +78,67 @@ fn frf_of_the_rigid_model_equals_the_closed_form() {
     assert!(worst <= 1e-9, "{worst:e}");
 
     let k4 = K_N_M / 4.0;
-    let (a, b, c) = (MC_KG * MT_KG, -(MC_KG * (k4 + KT_N_M) + MT_KG * k4), k4 * KT_N_M);
+    let (a, b, c) = (
+        MC_KG * MT_KG,
+        -(MC_KG * (k4 + KT_N_M) + MT_KG * k4),
+        k4 * KT_N_M,
+    );
     let disc = (b * b - 4.0 * a * c).sqrt();
-    let roots = [((-b - disc) / (2.0 * a)).sqrt(), ((-b + disc) / (2.0 * a)).sqrt()];
+    let roots = [
+        ((-b - disc) / (2.0 * a)).sqrt(),
+        ((-b + disc) / (2.0 * a)).sqrt(),
+    ];
     let marked = m["resonances"].as_array().unwrap();
     assert_eq!(marked.len(), 2);
     for (r, w) in marked.iter().zip(roots) {
         assert!(rel(r["omega_rad_s"].as_f64().unwrap(), w) < 1e-9);
         let e = closed_form(w);
-        let h = Complex::from_polar(r["body_displacement"]["magnitude"].as_f64().unwrap(), r["body_displacement"]["phase_rad"].as_f64().unwrap());
+        let h = Complex::from_polar(
+            r["body_displacement"]["magnitude"].as_f64().unwrap(),
+            r["body_displacement"]["phase_rad"].as_f64().unwrap(),
+        );
         assert!((h - e[0]).norm() / e[0].norm() < 1e-9);
     }
     let curve = &m["damping_curve"];
-    for (w, xi) in floats(&curve["frequencies_rad_s"]).iter().zip(floats(&curve["damping_ratios"])) {
+    for (w, xi) in floats(&curve["frequencies_rad_s"])
+        .iter()
+        .zip(floats(&curve["damping_ratios"]))
+    {
         assert!(rel(xi, A1_PER_S / (2.0 * w) + A2_S * w / 2.0) < 1e-12);
     }
-    assert!(rel(curve["minimum_rad_s"].as_f64().unwrap(), (A1_PER_S / A2_S).sqrt()) < 1e-12);
+    assert!(
+        rel(
+            curve["minimum_rad_s"].as_f64().unwrap(),
+            (A1_PER_S / A2_S).sqrt()
+        ) < 1e-12
+    );
 }
 
 /// `wishbone simulate --json --output-hz 2000 --duration-s 10` at 80 and 120 km/h, once.
 fn simulated() -> &'static Value {
     static DOC: OnceLock<Value> = OnceLock::new();
-    DOC.get_or_init(|| run_json(&["simulate", "--json", "--output-hz", "2000", "--duration-s", "10", "--speed-kmh", "80", "--speed-kmh", "120"]))
+    DOC.get_or_init(|| {
+        run_json(&[
+            "simulate",
+            "--json",
+            "--output-hz",
+            "2000",
+            "--duration-s",
+            "10",
+            "--speed-kmh",
+            "80",
+            "--speed-kmh",
+            "120",
+        ])
+    })
 }
 
 fn simulated_amplitude(model: &str, speed_kmh: f64, key: &str) -> f64 {
     let runs = simulated()["runs"].as_array().unwrap();
-    let r = runs.iter().find(|r| r["model"] == model && r["speed_kmh"].as_f64() == Some(speed_kmh)).unwrap();
+    let r = runs
+        .iter()
+        .find(|r| r["model"] == model && r["speed_kmh"].as_f64() == Some(speed_kmh))
+        .unwrap();
     r["steady_state_amplitude"][key].as_f64().unwrap()
 }
 
@@ -92,7 +157,16 @@ const AMPLITUDE_KEYS: [(&str, &str); 5] = [
 fn time_domain_amplitudes_lie_on_the_frf() {
     let fe = |v: f64| v / 3.6 / WAVELENGTH_M;
     let (f80, f120) = (format!("{:?}", fe(80.0)), format!("{:?}", fe(120.0)));
-    let doc = run_json(&["frf", "--json", "--f-min-hz", &f80, "--f-max-hz", &f120, "--points", "2"]);
+    let doc = run_json(&[
+        "frf",
+        "--json",
+        "--f-min-hz",
+        &f80,
+        "--f-max-hz",
+        &f120,
+        "--points",
+        "2",
+    ]);
     let mut worst = 0.0f64;
     for name in ["rigid", "fe", "fe_loaded"] {
         let m = model(&doc, name);
@@ -101,7 +175,10 @@ fn time_domain_amplitudes_lie_on_the_frf() {
                 let curve = m["channels"][channel]["magnitude"][j].as_f64().unwrap() * AMPLITUDE_M;
                 let sim = simulated_amplitude(name, speed, key);
                 let e = rel(sim, curve);
-                assert!(e <= 5e-4, "{name} {speed} km/h {key}: simulate {sim} vs FRF {curve} ({e:.2e})");
+                assert!(
+                    e <= 5e-4,
+                    "{name} {speed} km/h {key}: simulate {sim} vs FRF {curve} ({e:.2e})"
+                );
                 worst = worst.max(e);
             }
         }
@@ -124,10 +201,21 @@ fn speed_map_matches_simulate_and_marks_mode_speeds() {
         assert_eq!(speeds.len(), 196);
         assert!(rel(speeds[0], 5.0) < 1e-15 && rel(speeds[195], 200.0) < 1e-15);
         for speed in [80.0, 120.0] {
-            let j = speeds.iter().position(|&v| v == speed).expect("the 1 km/h grid holds 80 and 120");
-            assert!(rel(m["excitation_rad_s"][j].as_f64().unwrap(), 2.0 * PI * speed / 3.6 / WAVELENGTH_M) < 1e-14);
+            let j = speeds
+                .iter()
+                .position(|&v| v == speed)
+                .expect("the 1 km/h grid holds 80 and 120");
+            assert!(
+                rel(
+                    m["excitation_rad_s"][j].as_f64().unwrap(),
+                    2.0 * PI * speed / 3.6 / WAVELENGTH_M
+                ) < 1e-14
+            );
             for (_, key) in AMPLITUDE_KEYS {
-                let e = rel(m[key][j].as_f64().unwrap(), simulated_amplitude(name, speed, key));
+                let e = rel(
+                    m[key][j].as_f64().unwrap(),
+                    simulated_amplitude(name, speed, key),
+                );
                 assert!(e <= 5e-4, "{name} {speed} {key}: {e:.2e}");
                 worst = worst.max(e);
             }
@@ -155,7 +243,10 @@ fn thesis_loaded_case_sits_on_the_sweep_at_unit_load() {
     let case = &doc["cases"][0];
     assert_eq!(case["name"], "fe_loaded");
     assert_eq!(case["link_axial_forces_n"]["upper"].as_f64(), Some(2927.0));
-    assert_eq!(case["link_axial_forces_n"]["lower"].as_f64(), Some(-12009.0));
+    assert_eq!(
+        case["link_axial_forces_n"]["lower"].as_f64(),
+        Some(-12009.0)
+    );
     let unit = case["unit_load_index"].as_u64().unwrap() as usize;
     assert_eq!(case["load_factors"][unit].as_f64(), Some(1.0));
     for (row, name) in [(unit, "fe_loaded"), (0, "fe")] {
@@ -163,14 +254,28 @@ fn thesis_loaded_case_sits_on_the_sweep_at_unit_load() {
         let solved = floats(&model(&modes, name)["natural_frequencies_rad_s"]);
         assert_eq!(swept.len(), solved.len());
         for i in 0..4 {
-            assert!(rel(swept[i], solved[i]) < 1e-9, "{name} mode {}: {} vs {}", i + 1, swept[i], solved[i]);
+            assert!(
+                rel(swept[i], solved[i]) < 1e-9,
+                "{name} mode {}: {} vs {}",
+                i + 1,
+                swept[i],
+                solved[i]
+            );
         }
     }
     let lambda = case["buckling_load_factor"].as_f64().unwrap();
-    assert!(lambda > 1.0, "the thesis car does not buckle under its own loads");
+    assert!(
+        lambda > 1.0,
+        "the thesis car does not buckle under its own loads"
+    );
     for l in case["links"].as_array().unwrap() {
         assert!(rel(l["load_ratio"].as_f64().unwrap(), 1.0 / lambda) < 1e-12);
-        assert!(rel(l["critical_axial_force_n"].as_f64().unwrap(), lambda * l["axial_force_n"].as_f64().unwrap()) < 1e-12);
+        assert!(
+            rel(
+                l["critical_axial_force_n"].as_f64().unwrap(),
+                lambda * l["axial_force_n"].as_f64().unwrap()
+            ) < 1e-12
+        );
     }
     eprintln!("thesis fe_loaded case: λ_cr = {lambda:.4}");
 }
@@ -183,18 +288,33 @@ fn thesis_loaded_case_sits_on_the_sweep_at_unit_load() {
 #[test]
 fn column_buckles_at_the_euler_load_and_omega_squared_is_linear() {
     let path = scene_path("reference/column.toml");
-    let doc = run_json(&["load-sweep", path.to_str().unwrap(), "--json", "--points", "40"]);
+    let doc = run_json(&[
+        "load-sweep",
+        path.to_str().unwrap(),
+        "--json",
+        "--points",
+        "40",
+    ]);
     let case = &doc["cases"][0];
     let (e, i, l, p) = (2.1e11, 1.2e-7, 2.0, 31089.25);
     let euler = PI * PI * e * i / (l * l);
     let lambda = case["buckling_load_factor"].as_f64().unwrap();
-    eprintln!("column λ_cr = {lambda:.6}, Euler {:.6} ({:.2e})", euler / p, rel(lambda, euler / p));
+    eprintln!(
+        "column λ_cr = {lambda:.6}, Euler {:.6} ({:.2e})",
+        euler / p,
+        rel(lambda, euler / p)
+    );
     assert!(rel(lambda, euler / p) < 5e-3);
     let link = &case["links"][0];
     assert!(rel(link["euler_load_n"].as_f64().unwrap(), euler) < 1e-12);
     assert!(rel(link["euler_ratio"].as_f64().unwrap(), p / euler) < 1e-12);
     assert!(rel(link["length_m"].as_f64().unwrap(), l) < 1e-12);
-    let w2: Vec<f64> = case["omega_squared_rad2_s2"].as_array().unwrap().iter().map(|r| r[0].as_f64().unwrap()).collect();
+    let w2: Vec<f64> = case["omega_squared_rad2_s2"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r[0].as_f64().unwrap())
+        .collect();
     let w1_exact = PI * PI * (e * i / (7830.0 * 6.0e-4 * l.powi(4))).sqrt();
     assert!(rel(w2[0].sqrt(), w1_exact) < 5e-3);
     let mut worst = 0.0f64;
@@ -211,7 +331,11 @@ fn iso_scene(dir: &std::path::Path, class: &str, seed: u64) -> std::path::PathBu
     let text = wishbone::scene::THESIS_SCENE;
     let start = text.find("[road]").unwrap();
     let end = start + text[start..].find("\n\n").unwrap();
-    let scene = format!("{}[road]\nprofile = \"iso8608\"\nclass = \"{class}\"\nseed = {seed}{}", &text[..start], &text[end..]);
+    let scene = format!(
+        "{}[road]\nprofile = \"iso8608\"\nclass = \"{class}\"\nseed = {seed}{}",
+        &text[..start],
+        &text[end..]
+    );
     let path = dir.join("iso.toml");
     std::fs::write(&path, scene).unwrap();
     path
@@ -232,24 +356,61 @@ fn comfort_agrees_with_a_time_domain_w_k_filter_on_a_seeded_road() {
     let scene = iso_scene(dir.path(), "C", 8608);
     let v = 80.0 / 3.6;
     let (f_lo, f_hi) = (format!("{:?}", 0.011 * v), format!("{:?}", 2.83 * v));
-    let spectral = run_json(&["comfort", scene.to_str().unwrap(), "--json", "--speed-kmh", "80", "--f-min-hz", &f_lo, "--f-max-hz", &f_hi, "--points", "4000"]);
+    let spectral = run_json(&[
+        "comfort",
+        scene.to_str().unwrap(),
+        "--json",
+        "--speed-kmh",
+        "80",
+        "--f-min-hz",
+        &f_lo,
+        "--f-max-hz",
+        &f_hi,
+        "--points",
+        "4000",
+    ]);
     assert_eq!(spectral["road_class"], "C");
     let (settle_s, period_s, fs) = (8.0, 500.0 / v, 1000.0);
     let csv = dir.path().join("iso.csv");
     let duration = format!("{:?}", settle_s + period_s);
     for name in ["rigid", "fe_loaded"] {
-        let (out, _d) = run(&["simulate", scene.to_str().unwrap(), "--model", name, "--speed-kmh", "80", "--duration-s", &duration, "--output-hz", "1000", "--csv", csv.to_str().unwrap()]);
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let (out, _d) = run(&[
+            "simulate",
+            scene.to_str().unwrap(),
+            "--model",
+            name,
+            "--speed-kmh",
+            "80",
+            "--duration-s",
+            &duration,
+            "--output-hz",
+            "1000",
+            "--csv",
+            csv.to_str().unwrap(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let text = std::fs::read_to_string(&csv).unwrap();
         let mut lines = text.lines();
         let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-        let col = header.iter().position(|h| *h == "body_acceleration_m_s2").unwrap();
-        let acc: Vec<f64> = lines.map(|l| l.split(',').nth(col).unwrap().parse().unwrap()).collect();
+        let col = header
+            .iter()
+            .position(|h| *h == "body_acceleration_m_s2")
+            .unwrap();
+        let acc: Vec<f64> = lines
+            .map(|l| l.split(',').nth(col).unwrap().parse().unwrap())
+            .collect();
         // One whole road period after the settling time: drop the last sample (t = T).
         let time_domain = weighted_rms_m_per_s2(&acc[..acc.len() - 1], fs, settle_s).unwrap();
         let m = model(&spectral, name);
         let a_w = m["weighted_rms_m_s2"].as_f64().unwrap();
-        eprintln!("{name}: a_w spectral {a_w:.5} m/s², time domain {time_domain:.5} m/s² ({:+.2} %)", (time_domain / a_w - 1.0) * 100.0);
+        eprintln!(
+            "{name}: a_w spectral {a_w:.5} m/s², time domain {time_domain:.5} m/s² ({:+.2} %)",
+            (time_domain / a_w - 1.0) * 100.0
+        );
         assert!(rel(time_domain, a_w) < 5e-3);
         // ISO 2631-1 Annex C (C.2.3).
         let annex_c = [
@@ -260,8 +421,17 @@ fn comfort_agrees_with_a_time_domain_w_k_filter_on_a_seeded_road() {
             ("very uncomfortable", 1.25, 2.5),
             ("extremely uncomfortable", 2.0, f64::INFINITY),
         ];
-        let expected: Vec<&str> = annex_c.iter().filter(|(_, lo, hi)| a_w >= *lo && a_w < *hi).map(|b| b.0).collect();
-        let named: Vec<&str> = m["comfort_bands"].as_array().unwrap().iter().map(|b| b.as_str().unwrap()).collect();
+        let expected: Vec<&str> = annex_c
+            .iter()
+            .filter(|(_, lo, hi)| a_w >= *lo && a_w < *hi)
+            .map(|b| b.0)
+            .collect();
+        let named: Vec<&str> = m["comfort_bands"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|b| b.as_str().unwrap())
+            .collect();
         assert_eq!(named, expected);
     }
 }
@@ -272,13 +442,25 @@ fn comfort_agrees_with_a_time_domain_w_k_filter_on_a_seeded_road() {
 fn bad_input_is_refused_with_the_flag_or_key_named() {
     for (args, needle) in [
         (vec!["frf", "--f-min-hz", "0"], "--f-min-hz"),
-        (vec!["frf", "--f-min-hz", "10", "--f-max-hz", "5"], "--f-max-hz"),
+        (
+            vec!["frf", "--f-min-hz", "10", "--f-max-hz", "5"],
+            "--f-max-hz",
+        ),
         (vec!["frf", "--points", "1"], "--points"),
         (vec!["speed-map", "--min-kmh=-5"], "--min-kmh"),
-        (vec!["speed-map", "--set", "road.wavelength_m=0"], "road.wavelength_m"),
+        (
+            vec!["speed-map", "--set", "road.wavelength_m=0"],
+            "road.wavelength_m",
+        ),
         (vec!["load-sweep", "--case", "parking"], "--case"),
-        (vec!["load-sweep", "--set", "links.section.second_moment_m4=-1"], "links.section.second_moment_m4"),
-        (vec!["load-sweep", "--stable-max-load-factor", "0"], "--stable-max-load-factor"),
+        (
+            vec!["load-sweep", "--set", "links.section.second_moment_m4=-1"],
+            "links.section.second_moment_m4",
+        ),
+        (
+            vec!["load-sweep", "--stable-max-load-factor", "0"],
+            "--stable-max-load-factor",
+        ),
         (vec!["comfort", "--class", "Z"], "--class"),
         (vec!["comfort", "--speed-kmh=-80"], "--speed-kmh"),
         (vec!["frf", "--csv", "no/such/dir/frf.csv"], "no/such/dir"),
@@ -286,7 +468,10 @@ fn bad_input_is_refused_with_the_flag_or_key_named() {
         let (out, dir) = run(&args);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: `{err}` should name {needle}");
+        assert!(
+            err.contains(needle),
+            "{args:?}: `{err}` should name {needle}"
+        );
         assert!(!dir.path().join("no").exists());
     }
     let (out, _d) = run(&["frf", scene_path("reference/column.toml").to_str().unwrap()]);
@@ -300,14 +485,30 @@ fn bad_input_is_refused_with_the_flag_or_key_named() {
 fn csv_files_carry_the_json_numbers() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("frf.csv");
-    let doc = run_json(&["frf", "--json", "--model", "rigid", "--points", "50", "--csv", csv.to_str().unwrap()]);
+    let doc = run_json(&[
+        "frf",
+        "--json",
+        "--model",
+        "rigid",
+        "--points",
+        "50",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
     let text = std::fs::read_to_string(&csv).unwrap();
-    let rows: Vec<Vec<&str>> = text.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    let rows: Vec<Vec<&str>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
     assert_eq!(rows.len(), 50 + 2);
     let m = model(&doc, "rigid");
     let mag = floats(&m["channels"]["body_acceleration"]["magnitude"]);
     let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
-    let col = header.iter().position(|h| *h == "body_acceleration_magnitude").unwrap();
+    let col = header
+        .iter()
+        .position(|h| *h == "body_acceleration_magnitude")
+        .unwrap();
     for (row, expected) in rows.iter().zip(&mag) {
         assert_eq!(row[1], "grid");
         // serde_json's default float parser may be one ulp off; the CSV's is exact.
@@ -318,13 +519,24 @@ fn csv_files_carry_the_json_numbers() {
     for (args, expected_rows) in [
         (vec!["speed-map", "--model", "rigid"], 196),
         (vec!["comfort", "--model", "rigid", "--points", "100"], 100),
-        (vec!["load-sweep", "--case", "fe_loaded", "--points", "10"], 11 * 14),
+        (
+            vec!["load-sweep", "--case", "fe_loaded", "--points", "10"],
+            11 * 14,
+        ),
     ] {
         let path = dir.path().join("out.csv");
         let mut full = args.clone();
         full.extend(["--csv", path.to_str().unwrap()]);
         let (out, _d) = run(&full);
-        assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
-        assert_eq!(std::fs::read_to_string(&path).unwrap().lines().count(), expected_rows + 1, "{args:?}");
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap().lines().count(),
+            expected_rows + 1,
+            "{args:?}"
+        );
     }
 }

@@ -25,7 +25,11 @@ enum Scene {
 impl Scene {
     fn path(self) -> Option<PathBuf> {
         match self {
-            Scene::Bad(name) => Some(repo_root().join("tests/bad_scenes").join(format!("{name}.toml"))),
+            Scene::Bad(name) => Some(
+                repo_root()
+                    .join("tests/bad_scenes")
+                    .join(format!("{name}.toml")),
+            ),
             Scene::Good(name) => Some(scene_path(name)),
             Scene::Embedded => None,
             Scene::Missing => Some(repo_root().join("tests/bad_scenes/no_such_scene.toml")),
@@ -35,7 +39,9 @@ impl Scene {
 
     /// The name the error must give the file.
     fn file_name(self) -> String {
-        self.path().map(|p| p.display().to_string()).unwrap_or_else(|| "<embedded scenes/thesis.toml>".into())
+        self.path()
+            .map(|p| p.display().to_string())
+            .unwrap_or_else(|| "<embedded scenes/thesis.toml>".into())
     }
 }
 
@@ -53,64 +59,217 @@ struct Case {
 }
 
 const fn bad(name: &'static str, key: &'static str, problem: &'static str) -> Case {
-    Case { command: "modes", scene: Scene::Bad(name), args: &[], key, problem }
+    Case {
+        command: "modes",
+        scene: Scene::Bad(name),
+        args: &[],
+        key,
+        problem,
+    }
 }
 
-const fn thesis(command: &'static str, args: &'static [&'static str], key: &'static str, problem: &'static str) -> Case {
-    Case { command, scene: Scene::Good("thesis.toml"), args, key, problem }
+const fn thesis(
+    command: &'static str,
+    args: &'static [&'static str],
+    key: &'static str,
+    problem: &'static str,
+) -> Case {
+    Case {
+        command,
+        scene: Scene::Good("thesis.toml"),
+        args,
+        key,
+        problem,
+    }
 }
 
 const CASES: &[Case] = &[
     // --- malformed files ------------------------------------------------
     bad("malformed_toml", "", "not valid TOML at line 5"),
-    bad("duplicate_key", "", "not valid TOML at line 8, column 1: duplicate key"),
+    bad(
+        "duplicate_key",
+        "",
+        "not valid TOML at line 8, column 1: duplicate key",
+    ),
     bad("unterminated_string", "", "not valid TOML at line 16"),
-    bad("not_utf8", "", "cannot read the scene file: stream did not contain valid UTF-8"),
-    bad("empty", "template", "missing: say `template = \"double_wishbone\"`"),
-    bad("unknown_template", "template", "unknown template `quarter_bike`"),
-    bad("template_not_string", "template", "must be a string, got integer"),
+    bad(
+        "not_utf8",
+        "",
+        "cannot read the scene file: stream did not contain valid UTF-8",
+    ),
+    bad(
+        "empty",
+        "template",
+        "missing: say `template = \"double_wishbone\"`",
+    ),
+    bad(
+        "unknown_template",
+        "template",
+        "unknown template `quarter_bike`",
+    ),
+    bad(
+        "template_not_string",
+        "template",
+        "must be a string, got integer",
+    ),
     // --- unknown keys ---------------------------------------------------
-    bad("unknown_top_key", "model_nmae", "unknown field `model_nmae`, expected one of"),
-    bad("unknown_nested_key", "sections.steel.youngs_modulus", "unknown field `youngs_modulus`"),
-    bad("unknown_key_in_array", "elements[0].hinge", "unknown field `hinge`"),
+    bad(
+        "unknown_top_key",
+        "model_nmae",
+        "unknown field `model_nmae`, expected one of",
+    ),
+    bad(
+        "unknown_nested_key",
+        "sections.steel.youngs_modulus",
+        "unknown field `youngs_modulus`",
+    ),
+    bad(
+        "unknown_key_in_array",
+        "elements[0].hinge",
+        "unknown field `hinge`",
+    ),
     // --- wrong types ----------------------------------------------------
-    bad("wrong_type_string", "nodes[0].at_m", "invalid type: string \"origin\", expected an array of length 2"),
-    bad("wrong_type_length", "nodes[1].at_m", "invalid length 1, expected an array of length 2"),
-    bad("wrong_type_bool", "elements[0].hinge_start", "invalid type: string \"yes\", expected a boolean"),
-    bad("wrong_type_table", "sections", "invalid type: string \"steel\", expected a map"),
+    bad(
+        "wrong_type_string",
+        "nodes[0].at_m",
+        "invalid type: string \"origin\", expected an array of length 2",
+    ),
+    bad(
+        "wrong_type_length",
+        "nodes[1].at_m",
+        "invalid length 1, expected an array of length 2",
+    ),
+    bad(
+        "wrong_type_bool",
+        "elements[0].hinge_start",
+        "invalid type: string \"yes\", expected a boolean",
+    ),
+    bad(
+        "wrong_type_table",
+        "sections",
+        "invalid type: string \"steel\", expected a map",
+    ),
     // --- missing sections and keys --------------------------------------
     bad("missing_sections", "sections", "missing field `sections`"),
-    bad("missing_element_key", "elements[0].section", "missing field `section`"),
-    bad("missing_node_position", "nodes[1].at_m", "missing field `at_m`"),
+    bad(
+        "missing_element_key",
+        "elements[0].section",
+        "missing field `section`",
+    ),
+    bad(
+        "missing_node_position",
+        "nodes[1].at_m",
+        "missing field `at_m`",
+    ),
     bad("no_elements", "elements", "must list at least one element"),
     // --- NaN and infinity -----------------------------------------------
-    bad("nan_modulus", "sections.steel.youngs_modulus_pa", "must be a finite number, got NaN"),
-    bad("inf_area", "sections.steel.area_m2", "must be a finite number, got inf"),
-    bad("nan_coordinate", "nodes[1].at_m[0]", "must be a finite number, got NaN"),
-    bad("negative_inf_force", "elements[0].axial_force_n", "must be a finite number, got -inf"),
-    bad("huge_modulus", "sections", "the stiffness matrix has entries that are not finite numbers"),
+    bad(
+        "nan_modulus",
+        "sections.steel.youngs_modulus_pa",
+        "must be a finite number, got NaN",
+    ),
+    bad(
+        "inf_area",
+        "sections.steel.area_m2",
+        "must be a finite number, got inf",
+    ),
+    bad(
+        "nan_coordinate",
+        "nodes[1].at_m[0]",
+        "must be a finite number, got NaN",
+    ),
+    bad(
+        "negative_inf_force",
+        "elements[0].axial_force_n",
+        "must be a finite number, got -inf",
+    ),
+    bad(
+        "huge_modulus",
+        "sections",
+        "the stiffness matrix has entries that are not finite numbers",
+    ),
     // --- values physics forbids -----------------------------------------
-    bad("negative_modulus", "sections.steel.youngs_modulus_pa", "must be > 0, got -210000000000"),
+    bad(
+        "negative_modulus",
+        "sections.steel.youngs_modulus_pa",
+        "must be > 0, got -210000000000",
+    ),
     bad("zero_area", "sections.steel.area_m2", "must be > 0, got 0"),
-    bad("zero_second_moment", "sections.steel.second_moment_m4", "must be > 0, got 0"),
-    bad("negative_density", "sections.steel.density_kg_m3", "must be ≥ 0, got -7830"),
-    bad("negative_point_mass", "masses[0].mass_kg", "must be > 0, got -5"),
-    bad("zero_spring", "springs[0].stiffness_n_per_m", "must be > 0, got 0"),
-    bad("zero_divisions", "elements[0].divisions", "must be a whole number in [1, 200], got 0"),
-    bad("half_rayleigh", "damping.a2_s", "give both a1_per_s and a2_s, or neither"),
-    bad("damping_ratio_too_large", "damping.ratio", "must lie in [0, 0.999], got 1.5"),
+    bad(
+        "zero_second_moment",
+        "sections.steel.second_moment_m4",
+        "must be > 0, got 0",
+    ),
+    bad(
+        "negative_density",
+        "sections.steel.density_kg_m3",
+        "must be ≥ 0, got -7830",
+    ),
+    bad(
+        "negative_point_mass",
+        "masses[0].mass_kg",
+        "must be > 0, got -5",
+    ),
+    bad(
+        "zero_spring",
+        "springs[0].stiffness_n_per_m",
+        "must be > 0, got 0",
+    ),
+    bad(
+        "zero_divisions",
+        "elements[0].divisions",
+        "must be a whole number in [1, 200], got 0",
+    ),
+    bad(
+        "half_rayleigh",
+        "damping.a2_s",
+        "give both a1_per_s and a2_s, or neither",
+    ),
+    bad(
+        "damping_ratio_too_large",
+        "damping.ratio",
+        "must lie in [0, 0.999], got 1.5",
+    ),
     // --- topology ---------------------------------------------------------
-    bad("zero_length_element", "elements[0].to", "the element from `root` to `tip` has zero length"),
-    bad("disconnected_node", "nodes[2]", "node `loose` is connected to no element"),
+    bad(
+        "zero_length_element",
+        "elements[0].to",
+        "the element from `root` to `tip` has zero length",
+    ),
+    bad(
+        "disconnected_node",
+        "nodes[2]",
+        "node `loose` is connected to no element",
+    ),
     bad("unknown_node", "elements[0].to", "no node is named `top`"),
-    bad("unknown_section", "elements[0].section", "no section is named `aluminium`"),
-    bad("duplicate_node", "nodes[1].name", "`root` is used by an earlier node"),
-    bad("bad_dof_name", "supports[0].fix[2]", "must be `u`, `v` or `rot`, got `theta`"),
-    bad("spring_to_dof_without_node", "springs[0].to_dof", "needs `to_node`"),
+    bad(
+        "unknown_section",
+        "elements[0].section",
+        "no section is named `aluminium`",
+    ),
+    bad(
+        "duplicate_node",
+        "nodes[1].name",
+        "`root` is used by an earlier node",
+    ),
+    bad(
+        "bad_dof_name",
+        "supports[0].fix[2]",
+        "must be `u`, `v` or `rot`, got `theta`",
+    ),
+    bad(
+        "spring_to_dof_without_node",
+        "springs[0].to_dof",
+        "needs `to_node`",
+    ),
     // --- the eigenproblem has no physical answer --------------------------
     bad("mechanism", "supports", "the structure is a mechanism"),
     bad("massless", "masses", "no coordinate carries mass"),
-    bad("buckled_column", "elements.axial_force_n", "the axial loads exceed buckling"),
+    bad(
+        "buckled_column",
+        "elements.axial_force_n",
+        "the axial loads exceed buckling",
+    ),
     Case {
         command: "modes",
         scene: Scene::Good("reference/column.toml"),
@@ -125,55 +284,276 @@ const CASES: &[Case] = &[
         key: "elements[0].divisions",
         problem: "must be a whole number in [1, 200], got 1000000",
     },
-    bad("too_many_elements", "elements[1].divisions", "the frame would have 300 elements in all, more than 200"),
+    bad(
+        "too_many_elements",
+        "elements[1].divisions",
+        "the frame would have 300 elements in all, more than 200",
+    ),
     // --- unreadable files -------------------------------------------------
-    Case { command: "modes", scene: Scene::Missing, args: &[], key: "", problem: "cannot read the scene file: No such file or directory" },
-    Case { command: "loads", scene: Scene::Directory, args: &[], key: "", problem: "cannot read the scene file: Is a directory" },
-    Case { command: "loads", scene: Scene::Good("reference/cantilever.toml"), args: &[], key: "template", problem: "`loads` needs a `double_wishbone` scene" },
+    Case {
+        command: "modes",
+        scene: Scene::Missing,
+        args: &[],
+        key: "",
+        problem: "cannot read the scene file: No such file or directory",
+    },
+    Case {
+        command: "loads",
+        scene: Scene::Directory,
+        args: &[],
+        key: "",
+        problem: "cannot read the scene file: Is a directory",
+    },
+    Case {
+        command: "loads",
+        scene: Scene::Good("reference/cantilever.toml"),
+        args: &[],
+        key: "template",
+        problem: "`loads` needs a `double_wishbone` scene",
+    },
     // --- the thesis scene broken by --set: masses, rates, section ---------
-    thesis("simulate", &["--set", "quarter_car.body_mass_kg=-750"], "quarter_car.body_mass_kg", "must be > 0, got -750"),
-    thesis("simulate", &["--set", "quarter_car.wheel_mass_kg=0"], "quarter_car.wheel_mass_kg", "must be > 0, got 0"),
-    thesis("simulate", &["--set", "quarter_car.spring_rate_n_per_m=0"], "quarter_car.spring_rate_n_per_m", "must be > 0, got 0"),
-    thesis("modes", &["--set", "quarter_car.tire_rate_n_per_m=nan"], "quarter_car.tire_rate_n_per_m", "must be a finite number, got NaN"),
-    thesis("simulate", &["--set", "links.section.youngs_modulus_pa=-2.1e11"], "links.section.youngs_modulus_pa", "must be > 0"),
-    thesis("simulate", &["--set", "links.section.area_m2=0"], "links.section.area_m2", "must be > 0, got 0"),
-    thesis("modes", &["--set", "links.section.second_moment_m4=inf"], "links.section.second_moment_m4", "must be a finite number, got inf"),
-    thesis("simulate", &["--set", "links.elements_per_arm=0"], "links.elements_per_arm", "must be a whole number in [1, 64], got 0"),
-    thesis("simulate", &["--set", "hardpoints.upper_outer_m=[0.242, 0.51384]"], "hardpoints.upper_outer_m", "the arm must be at least 1 mm long, got 0 m"),
-    thesis("modes", &["--set", "vehicle.wheelbase_m=3.0"], "vehicle.wheelbase_m", "must equal cg_to_front_axle_m + cg_to_rear_axle_m"),
-    thesis("loads", &["--set", "vehicle.mass_kg=1e308"], "vehicle", "the load analysis overflows"),
-    thesis("modes", &["--set", "vehicle.speeds_kmh=[]"], "vehicle.speeds_kmh", "must list at least one speed"),
-    thesis("simulate", &["--set", "damping={ ratio = 0.2, a1_per_s = 3.0 }"], "damping.a2_s", "give both a1_per_s and a2_s, or neither"),
+    thesis(
+        "simulate",
+        &["--set", "quarter_car.body_mass_kg=-750"],
+        "quarter_car.body_mass_kg",
+        "must be > 0, got -750",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "quarter_car.wheel_mass_kg=0"],
+        "quarter_car.wheel_mass_kg",
+        "must be > 0, got 0",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "quarter_car.spring_rate_n_per_m=0"],
+        "quarter_car.spring_rate_n_per_m",
+        "must be > 0, got 0",
+    ),
+    thesis(
+        "modes",
+        &["--set", "quarter_car.tire_rate_n_per_m=nan"],
+        "quarter_car.tire_rate_n_per_m",
+        "must be a finite number, got NaN",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "links.section.youngs_modulus_pa=-2.1e11"],
+        "links.section.youngs_modulus_pa",
+        "must be > 0",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "links.section.area_m2=0"],
+        "links.section.area_m2",
+        "must be > 0, got 0",
+    ),
+    thesis(
+        "modes",
+        &["--set", "links.section.second_moment_m4=inf"],
+        "links.section.second_moment_m4",
+        "must be a finite number, got inf",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "links.elements_per_arm=0"],
+        "links.elements_per_arm",
+        "must be a whole number in [1, 64], got 0",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "hardpoints.upper_outer_m=[0.242, 0.51384]"],
+        "hardpoints.upper_outer_m",
+        "the arm must be at least 1 mm long, got 0 m",
+    ),
+    thesis(
+        "modes",
+        &["--set", "vehicle.wheelbase_m=3.0"],
+        "vehicle.wheelbase_m",
+        "must equal cg_to_front_axle_m + cg_to_rear_axle_m",
+    ),
+    thesis(
+        "loads",
+        &["--set", "vehicle.mass_kg=1e308"],
+        "vehicle",
+        "the load analysis overflows",
+    ),
+    thesis(
+        "modes",
+        &["--set", "vehicle.speeds_kmh=[]"],
+        "vehicle.speeds_kmh",
+        "must list at least one speed",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "damping={ ratio = 0.2, a1_per_s = 3.0 }"],
+        "damping.a2_s",
+        "give both a1_per_s and a2_s, or neither",
+    ),
     // --- axial loads past buckling --------------------------------------
-    thesis("simulate", &["--set", "link_loads.lower_n=-1e9"], "link_loads", "the axial loads exceed buckling"),
-    thesis("modes", &["--set", "link_loads.upper_n=1e308"], "link_loads", "the stiffness matrix has entries that are not finite numbers"),
+    thesis(
+        "simulate",
+        &["--set", "link_loads.lower_n=-1e9"],
+        "link_loads",
+        "the axial loads exceed buckling",
+    ),
+    thesis(
+        "modes",
+        &["--set", "link_loads.upper_n=1e308"],
+        "link_loads",
+        "the stiffness matrix has entries that are not finite numbers",
+    ),
     // --- road -------------------------------------------------------------
-    thesis("simulate", &["--set", "road.wavelength_m=0"], "road.wavelength_m", "must be > 0, got 0"),
-    thesis("simulate", &["--set", "road.wavelength_m=-6"], "road.wavelength_m", "must be > 0, got -6"),
-    thesis("simulate", &["--set", "road={ profile = \"iso8608\", class = \"Z\", seed = 1 }"], "road.class", "must be one of A–H, got `Z`"),
-    thesis("simulate", &["--set", "road={}"], "road.profile", "missing field `profile`"),
+    thesis(
+        "simulate",
+        &["--set", "road.wavelength_m=0"],
+        "road.wavelength_m",
+        "must be > 0, got 0",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "road.wavelength_m=-6"],
+        "road.wavelength_m",
+        "must be > 0, got -6",
+    ),
+    thesis(
+        "simulate",
+        &[
+            "--set",
+            "road={ profile = \"iso8608\", class = \"Z\", seed = 1 }",
+        ],
+        "road.class",
+        "must be one of A–H, got `Z`",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "road={}"],
+        "road.profile",
+        "missing field `profile`",
+    ),
     // --- simulation settings and flags ------------------------------------
-    thesis("simulate", &["--speed-kmh", "-10"], "vehicle.speeds_kmh[0]", "must lie in [0, 400], got -10"),
-    thesis("simulate", &["--speed-kmh", "nan"], "vehicle.speeds_kmh[0]", "must be a finite number, got NaN"),
-    thesis("simulate", &["--duration-s", "1e9"], "simulation.duration_s", "must lie in [0.000001, 3600], got 1000000000"),
-    thesis("simulate", &["--duration-s", "-1"], "simulation.duration_s", "must lie in [0.000001, 3600], got -1"),
-    thesis("simulate", &["--output-hz", "1e9"], "simulation.output_hz", "must lie in [0.001, 100000], got 1000000000"),
-    thesis("simulate", &["--output-hz", "inf"], "simulation.output_hz", "must be a finite number, got inf"),
-    thesis("simulate", &["--duration-s", "3600", "--output-hz", "100000"], "simulation.output_hz", "is 360000000 samples, more than 10000000"),
-    thesis("simulate", &["--integrator", "euler"], "simulation.integrator", "must be `exact`, `rk45` or `newmark`, got `euler`"),
-    thesis("simulate", &["--set", "simulation.max_steps=0"], "simulation.max_steps", "must be a whole number in [1, 1000000000], got 0"),
-    thesis("simulate", &["--model", "wheelbarrow"], "--model", "unknown model `wheelbarrow`"),
+    thesis(
+        "simulate",
+        &["--speed-kmh", "-10"],
+        "vehicle.speeds_kmh[0]",
+        "must lie in [0, 400], got -10",
+    ),
+    thesis(
+        "simulate",
+        &["--speed-kmh", "nan"],
+        "vehicle.speeds_kmh[0]",
+        "must be a finite number, got NaN",
+    ),
+    thesis(
+        "simulate",
+        &["--duration-s", "1e9"],
+        "simulation.duration_s",
+        "must lie in [0.000001, 3600], got 1000000000",
+    ),
+    thesis(
+        "simulate",
+        &["--duration-s", "-1"],
+        "simulation.duration_s",
+        "must lie in [0.000001, 3600], got -1",
+    ),
+    thesis(
+        "simulate",
+        &["--output-hz", "1e9"],
+        "simulation.output_hz",
+        "must lie in [0.001, 100000], got 1000000000",
+    ),
+    thesis(
+        "simulate",
+        &["--output-hz", "inf"],
+        "simulation.output_hz",
+        "must be a finite number, got inf",
+    ),
+    thesis(
+        "simulate",
+        &["--duration-s", "3600", "--output-hz", "100000"],
+        "simulation.output_hz",
+        "is 360000000 samples, more than 10000000",
+    ),
+    thesis(
+        "simulate",
+        &["--integrator", "euler"],
+        "simulation.integrator",
+        "must be `exact`, `rk45` or `newmark`, got `euler`",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "simulation.max_steps=0"],
+        "simulation.max_steps",
+        "must be a whole number in [1, 1000000000], got 0",
+    ),
+    thesis(
+        "simulate",
+        &["--model", "wheelbarrow"],
+        "--model",
+        "unknown model `wheelbarrow`",
+    ),
     // --- bad --set paths and values ---------------------------------------
-    thesis("simulate", &["--set", "quarter_car.body_mass_kg"], "--set", "quarter_car.body_mass_kg: expected `dotted.key=value`"),
-    thesis("modes", &["--set", "quarter_car..body_mass_kg=1"], "--set", "is not a dotted key path"),
-    thesis("simulate", &["--set", "quarter_car.colour=1"], "quarter_car.colour", "unknown field `colour`"),
-    thesis("loads", &["--set", "colour=1"], "colour", "unknown field `colour`"),
-    thesis("simulate", &["--set", "quarter_car.body_mass_kg.x=1"], "--set", "`body_mass_kg` is a float, not a table or array"),
-    thesis("simulate", &["--set", "quarter_car.body_mass_kg=heavy"], "quarter_car.body_mass_kg", "invalid type: string \"heavy\", expected f64"),
-    thesis("loads", &["--set", "vehicle.speeds_kmh.5=1"], "--set", "index 5 is out of range (the array has 2 entries)"),
-    thesis("modes", &["--set", "template=quarter_bike"], "template", "unknown template `quarter_bike`"),
-    thesis("modes", &["--set", "links.elements_per_arm=100000000000000000000"], "links.elements_per_arm", "invalid type"),
-    Case { command: "modes", scene: Scene::Embedded, args: &["--set", "quarter_car.body_mass_kg=-1"], key: "quarter_car.body_mass_kg", problem: "must be > 0, got -1" },
+    thesis(
+        "simulate",
+        &["--set", "quarter_car.body_mass_kg"],
+        "--set",
+        "quarter_car.body_mass_kg: expected `dotted.key=value`",
+    ),
+    thesis(
+        "modes",
+        &["--set", "quarter_car..body_mass_kg=1"],
+        "--set",
+        "is not a dotted key path",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "quarter_car.colour=1"],
+        "quarter_car.colour",
+        "unknown field `colour`",
+    ),
+    thesis(
+        "loads",
+        &["--set", "colour=1"],
+        "colour",
+        "unknown field `colour`",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "quarter_car.body_mass_kg.x=1"],
+        "--set",
+        "`body_mass_kg` is a float, not a table or array",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "quarter_car.body_mass_kg=heavy"],
+        "quarter_car.body_mass_kg",
+        "invalid type: string \"heavy\", expected f64",
+    ),
+    thesis(
+        "loads",
+        &["--set", "vehicle.speeds_kmh.5=1"],
+        "--set",
+        "index 5 is out of range (the array has 2 entries)",
+    ),
+    thesis(
+        "modes",
+        &["--set", "template=quarter_bike"],
+        "template",
+        "unknown template `quarter_bike`",
+    ),
+    thesis(
+        "modes",
+        &["--set", "links.elements_per_arm=100000000000000000000"],
+        "links.elements_per_arm",
+        "invalid type",
+    ),
+    Case {
+        command: "modes",
+        scene: Scene::Embedded,
+        args: &["--set", "quarter_car.body_mass_kg=-1"],
+        key: "quarter_car.body_mass_kg",
+        problem: "must be > 0, got -1",
+    },
 ];
 
 /// Runs one case in an empty directory and checks every promise.
@@ -198,7 +578,11 @@ fn check(case: &Case) -> Result<(), String> {
         return fail(&format!("exit status {:?}, expected 2", out.status.code()));
     }
     let file = case.scene.file_name();
-    let prefix = if case.key.is_empty() { format!("error: {file}: ") } else { format!("error: {file}: {}: ", case.key) };
+    let prefix = if case.key.is_empty() {
+        format!("error: {file}: ")
+    } else {
+        format!("error: {file}: {}: ", case.key)
+    };
     if !stderr.starts_with(&prefix) {
         return fail(&format!("does not start with `{prefix}`"));
     }
@@ -209,9 +593,15 @@ fn check(case: &Case) -> Result<(), String> {
         return fail("more than one line");
     }
     if !out.stdout.is_empty() {
-        return fail(&format!("printed to stdout: {}", String::from_utf8_lossy(&out.stdout)));
+        return fail(&format!(
+            "printed to stdout: {}",
+            String::from_utf8_lossy(&out.stdout)
+        ));
     }
-    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     if !left.is_empty() {
         return fail(&format!("left files behind: {left:?}"));
     }
@@ -222,21 +612,49 @@ fn check(case: &Case) -> Result<(), String> {
 fn every_bad_input_exits_2_naming_file_key_and_constraint() {
     assert!(CASES.len() >= 40, "{} cases", CASES.len());
     let failures: Vec<String> = CASES.iter().filter_map(|c| check(c).err()).collect();
-    assert!(failures.is_empty(), "{} of {} cases failed:\n{}", failures.len(), CASES.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases failed:\n{}",
+        failures.len(),
+        CASES.len(),
+        failures.join("\n")
+    );
 }
 
 #[test]
 fn every_file_of_the_corpus_has_a_case() {
-    let listed: Vec<&str> = CASES.iter().filter_map(|c| if let Scene::Bad(n) = c.scene { Some(n) } else { None }).collect();
+    let listed: Vec<&str> = CASES
+        .iter()
+        .filter_map(|c| {
+            if let Scene::Bad(n) = c.scene {
+                Some(n)
+            } else {
+                None
+            }
+        })
+        .collect();
     let files: Vec<String> = std::fs::read_dir(repo_root().join("tests/bad_scenes"))
         .unwrap()
-        .map(|e| e.unwrap().path().file_stem().unwrap().to_string_lossy().into_owned())
+        .map(|e| {
+            e.unwrap()
+                .path()
+                .file_stem()
+                .unwrap()
+                .to_string_lossy()
+                .into_owned()
+        })
         .collect();
     assert!(files.len() >= 40, "{} files", files.len());
     for f in &files {
-        assert!(listed.contains(&f.as_str()), "tests/bad_scenes/{f}.toml has no case in CASES");
+        assert!(
+            listed.contains(&f.as_str()),
+            "tests/bad_scenes/{f}.toml has no case in CASES"
+        );
     }
     for f in &listed {
-        assert!(files.iter().any(|g| g == f), "CASES names tests/bad_scenes/{f}.toml, which does not exist");
+        assert!(
+            files.iter().any(|g| g == f),
+            "CASES names tests/bad_scenes/{f}.toml, which does not exist"
+        );
     }
 }

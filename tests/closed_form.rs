@@ -27,10 +27,16 @@ pub fn closed_form(omega: f64) -> [Complex<f64>; 5] {
     let i = Complex::new(0.0, 1.0);
     let z11 = k4 - omega * omega * MC_KG + i * omega * (A1_PER_S * MC_KG + A2_S * k4);
     let z12 = Complex::new(-k4, 0.0) + i * omega * (-A2_S * k4);
-    let z22 = k4 + KT_N_M - omega * omega * MT_KG + i * omega * (A1_PER_S * MT_KG + A2_S * (k4 + KT_N_M));
+    let z22 =
+        k4 + KT_N_M - omega * omega * MT_KG + i * omega * (A1_PER_S * MT_KG + A2_S * (k4 + KT_N_M));
     let det = z11 * z22 - z12 * z12;
     let body = -z12 * KT_N_M / det;
     let wheel = z11 * KT_N_M / det;
-    [body, wheel, -body * omega * omega, (wheel - body) * 0.5, (Complex::new(1.0, 0.0) - wheel) * KT_N_M]
+    [
+        body,
+        wheel,
+        -body * omega * omega,
+        (wheel - body) * 0.5,
+        (Complex::new(1.0, 0.0) - wheel) * KT_N_M,
+    ]
 }
-

@@ -15,12 +15,15 @@
 use crate::util::repo_root;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::time::{Duration, Instant};
 use wishbone::scene::{build::solve_scene, load::parse};
 
 fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
-    std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
 }
 
 /// The valid scenes at the head of [`seeds`]: thesis.toml and the three reference frames.
@@ -30,7 +33,10 @@ const GOOD_SEEDS: usize = 4;
 fn seeds() -> Vec<(String, String)> {
     let mut paths = vec![repo_root().join("scenes/thesis.toml")];
     for dir in ["scenes/reference", "tests/bad_scenes"] {
-        let mut more: Vec<_> = std::fs::read_dir(repo_root().join(dir)).unwrap().map(|e| e.unwrap().path()).collect();
+        let mut more: Vec<_> = std::fs::read_dir(repo_root().join(dir))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
         more.sort();
         paths.extend(more);
     }
@@ -40,12 +46,38 @@ fn seeds() -> Vec<(String, String)> {
         // 150-element frame, under a second to solve in a release build but
         // ~40 s unoptimised. The limit itself is tested in bad_input.rs.
         .filter(|p| !p.ends_with("too_many_elements.toml"))
-        .filter_map(|p| std::fs::read(&p).ok().map(|b| (p.file_name().unwrap().to_string_lossy().into_owned(), String::from_utf8_lossy(&b).into_owned())))
+        .filter_map(|p| {
+            std::fs::read(&p).ok().map(|b| {
+                (
+                    p.file_name().unwrap().to_string_lossy().into_owned(),
+                    String::from_utf8_lossy(&b).into_owned(),
+                )
+            })
+        })
         .collect::<Vec<_>>()
 }
 
 /// Values a number is flipped to.
-const NUMBERS: &[&str] = &["0", "0.0", "-1", "-1.0", "nan", "inf", "-inf", "1e308", "-1e308", "1e-308", "5e-324", "1e20", "-0.0", "99999999999999999999", "\"7\"", "[]", "{}", "true"];
+const NUMBERS: &[&str] = &[
+    "0",
+    "0.0",
+    "-1",
+    "-1.0",
+    "nan",
+    "inf",
+    "-inf",
+    "1e308",
+    "-1e308",
+    "1e-308",
+    "5e-324",
+    "1e20",
+    "-0.0",
+    "99999999999999999999",
+    "\"7\"",
+    "[]",
+    "{}",
+    "true",
+];
 
 /// Byte ranges of the numbers in `text` (digits with sign, point, exponent).
 fn number_spans(text: &str) -> Vec<(usize, usize)> {
@@ -53,10 +85,20 @@ fn number_spans(text: &str) -> Vec<(usize, usize)> {
     let mut spans = Vec::new();
     let mut i = 0;
     while i < b.len() {
-        if b[i].is_ascii_digit() && (i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_')) {
-            let start = if i > 0 && (b[i - 1] == b'-' || b[i - 1] == b'+') { i - 1 } else { i };
+        if b[i].is_ascii_digit()
+            && (i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_'))
+        {
+            let start = if i > 0 && (b[i - 1] == b'-' || b[i - 1] == b'+') {
+                i - 1
+            } else {
+                i
+            };
             let mut j = i;
-            while j < b.len() && (b[j].is_ascii_digit() || matches!(b[j], b'.' | b'e' | b'E' | b'_') || (matches!(b[j], b'-' | b'+') && matches!(b[j - 1], b'e' | b'E'))) {
+            while j < b.len()
+                && (b[j].is_ascii_digit()
+                    || matches!(b[j], b'.' | b'e' | b'E' | b'_')
+                    || (matches!(b[j], b'-' | b'+') && matches!(b[j - 1], b'e' | b'E')))
+            {
                 j += 1;
             }
             spans.push((start, j));
@@ -82,7 +124,10 @@ fn mutate(rng: &mut ChaCha8Rng, text: &str) -> String {
             lines.insert(rng.random_range(0..=lines.len()), l);
         }
         2 if lines.len() > 1 => {
-            let (i, j) = (rng.random_range(0..lines.len()), rng.random_range(0..lines.len()));
+            let (i, j) = (
+                rng.random_range(0..lines.len()),
+                rng.random_range(0..lines.len()),
+            );
             lines.swap(i, j);
         }
         3..=5 => {
@@ -101,17 +146,34 @@ fn mutate(rng: &mut ChaCha8Rng, text: &str) -> String {
                     break;
                 }
                 let i = rng.random_range(0..bytes.len());
-                bytes[i] = if rng.random_bool(0.5) { rng.random_range(0x20..0x7f) } else { rng.random() };
+                bytes[i] = if rng.random_bool(0.5) {
+                    rng.random_range(0x20..0x7f)
+                } else {
+                    rng.random()
+                };
             }
             return String::from_utf8_lossy(&bytes).into_owned();
         }
         7 => {
             let cut = rng.random_range(0..=text.len());
-            let cut = (0..=cut).rev().find(|&c| text.is_char_boundary(c)).unwrap_or(0);
+            let cut = (0..=cut)
+                .rev()
+                .find(|&c| text.is_char_boundary(c))
+                .unwrap_or(0);
             return text[..cut].to_string();
         }
         _ => {
-            let snippets = ["[[nodes]]", "[[elements]]", "[simulation]", "template = \"frame\"", "template = \"double_wishbone\"", "x = 1", "[links]", "divisions = 0", "fix = []"];
+            let snippets = [
+                "[[nodes]]",
+                "[[elements]]",
+                "[simulation]",
+                "template = \"frame\"",
+                "template = \"double_wishbone\"",
+                "x = 1",
+                "[links]",
+                "divisions = 0",
+                "fix = []",
+            ];
             let l = snippets[rng.random_range(0..snippets.len())].to_string();
             lines.insert(rng.random_range(0..=lines.len()), l);
         }
@@ -127,10 +189,19 @@ enum Outcome {
 
 /// Dotted paths of every value in `v` (`elements.0.divisions`), for `--set`.
 fn leaf_paths(prefix: &str, v: &toml::Value, out: &mut Vec<String>) {
-    let join = |k: &str| if prefix.is_empty() { k.to_string() } else { format!("{prefix}.{k}") };
+    let join = |k: &str| {
+        if prefix.is_empty() {
+            k.to_string()
+        } else {
+            format!("{prefix}.{k}")
+        }
+    };
     match v {
         toml::Value::Table(t) => t.iter().for_each(|(k, x)| leaf_paths(&join(k), x, out)),
-        toml::Value::Array(a) => a.iter().enumerate().for_each(|(i, x)| leaf_paths(&join(&i.to_string()), x, out)),
+        toml::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .for_each(|(i, x)| leaf_paths(&join(&i.to_string()), x, out)),
         _ => out.push(prefix.to_string()),
     }
 }
@@ -142,11 +213,20 @@ fn random_override(rng: &mut ChaCha8Rng, text: &str) -> String {
     if let Ok(t) = text.parse::<toml::Table>() {
         leaf_paths("", &toml::Value::Table(t), &mut paths);
     }
-    let mut path = if paths.is_empty() { "x".to_string() } else { paths[rng.random_range(0..paths.len())].clone() };
+    let mut path = if paths.is_empty() {
+        "x".to_string()
+    } else {
+        paths[rng.random_range(0..paths.len())].clone()
+    };
     match rng.random_range(0..6) {
         0 => path.push_str(".deeper"),
         1 => path.push_str(".99"),
-        2 => path = path.rsplit_once('.').map(|(a, _)| a.to_string()).unwrap_or_default(),
+        2 => {
+            path = path
+                .rsplit_once('.')
+                .map(|(a, _)| a.to_string())
+                .unwrap_or_default()
+        }
         3 => path.push('.'),
         _ => {}
     }
@@ -156,16 +236,28 @@ fn random_override(rng: &mut ChaCha8Rng, text: &str) -> String {
         2 => "{ a = 1 }".to_string(),
         _ => NUMBERS[rng.random_range(0..NUMBERS.len())].to_string(),
     };
-    if rng.random_bool(0.05) { path } else { format!("{path}={value}") }
+    if rng.random_bool(0.05) {
+        path
+    } else {
+        format!("{path}={value}")
+    }
 }
 
 fn run_case(text: &str, overrides: &[String]) -> Result<Outcome, String> {
-    let result = catch_unwind(AssertUnwindSafe(|| match parse("fuzz.toml", text, overrides) {
-        Err(e) => Err(e),
-        Ok(scene) => solve_scene(&scene).map(|_| ()),
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        match parse("fuzz.toml", text, overrides) {
+            Err(e) => Err(e),
+            Ok(scene) => solve_scene(&scene).map(|_| ()),
+        }
     }));
     match result {
-        Err(p) => Err(format!("panicked: {}", p.downcast_ref::<String>().cloned().or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string())).unwrap_or_default())),
+        Err(p) => Err(format!(
+            "panicked: {}",
+            p.downcast_ref::<String>()
+                .cloned()
+                .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_default()
+        )),
         Ok(Ok(())) => Ok(Outcome::Valid),
         Ok(Err(e)) if e.file == "fuzz.toml" && !e.problem.is_empty() => Ok(Outcome::Rejected),
         Ok(Err(e)) => Err(format!("an error that names no file or problem: {e:?}")),
@@ -179,14 +271,23 @@ fn mutated_scenes_never_panic_or_hang() {
     let seed: u64 = env_or("WISHBONE_FUZZ_SEED", 0);
     let case_limit = Duration::from_millis(env_or("WISHBONE_FUZZ_CASE_MS", 1000));
     let seeds = seeds();
-    assert!(seeds[..GOOD_SEEDS].iter().all(|(_, t)| parse("seed", t, &[]).is_ok()), "the first {GOOD_SEEDS} seeds are valid scenes");
+    assert!(
+        seeds[..GOOD_SEEDS]
+            .iter()
+            .all(|(_, t)| parse("seed", t, &[]).is_ok()),
+        "the first {GOOD_SEEDS} seeds are valid scenes"
+    );
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let start = Instant::now();
     let (mut cases, mut valid, mut slowest) = (0u64, 0u64, Duration::ZERO);
     let mut failure = None;
     while start.elapsed() < budget && cases < max_cases {
         // three in four cases start from a valid scene, so that most reach the solver
-        let pick = if rng.random_bool(0.75) { rng.random_range(0..GOOD_SEEDS) } else { rng.random_range(0..seeds.len()) };
+        let pick = if rng.random_bool(0.75) {
+            rng.random_range(0..GOOD_SEEDS)
+        } else {
+            rng.random_range(0..seeds.len())
+        };
         let (name, base) = &seeds[pick];
         let mut text = base.clone();
         let mut overrides = Vec::new();
@@ -209,16 +310,23 @@ fn mutated_scenes_never_panic_or_hang() {
             Ok(Outcome::Valid) => valid += 1,
             Ok(Outcome::Rejected) => {}
             Err(why) => {
-                failure = Some(format!("case {cases} (seed {seed}, from {name}, --set {overrides:?}): {why}\n--- text ---\n{text}"));
+                failure = Some(format!(
+                    "case {cases} (seed {seed}, from {name}, --set {overrides:?}): {why}\n--- text ---\n{text}"
+                ));
                 break;
             }
         }
         if took > case_limit {
-            failure = Some(format!("case {cases} (seed {seed}, from {name}, --set {overrides:?}) took {took:?} > {case_limit:?}\n--- text ---\n{text}"));
+            failure = Some(format!(
+                "case {cases} (seed {seed}, from {name}, --set {overrides:?}) took {took:?} > {case_limit:?}\n--- text ---\n{text}"
+            ));
             break;
         }
     }
-    println!("fuzz: {cases} cases in {:.1?} ({valid} valid scenes solved, the rest rejected), slowest {slowest:.1?}, seed {seed}", start.elapsed());
+    println!(
+        "fuzz: {cases} cases in {:.1?} ({valid} valid scenes solved, the rest rejected), slowest {slowest:.1?}, seed {seed}",
+        start.elapsed()
+    );
     if let Some(f) = failure {
         panic!("{f}");
     }

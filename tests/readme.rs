@@ -14,18 +14,31 @@ fn readme_commands() -> Vec<Vec<String>> {
         .filter(|rest| !rest.contains("--connect"))
         // without the viewer layer there is no `run` command
         .filter(|rest| cfg!(feature = "viz") || !rest.starts_with("run"))
-        .map(|rest| rest.split_whitespace().map(|w| w.replacen("scenes/", &format!("{}/", root.display()), 1)).collect())
+        .map(|rest| {
+            rest.split_whitespace()
+                .map(|w| w.replacen("scenes/", &format!("{}/", root.display()), 1))
+                .collect()
+        })
         .collect()
 }
 
 #[test]
 fn every_wishbone_command_in_the_readme_runs() {
     let commands = readme_commands();
-    assert!(commands.len() >= 6, "found only {} commands", commands.len());
+    assert!(
+        commands.len() >= 6,
+        "found only {} commands",
+        commands.len()
+    );
     let dir = tempfile::tempdir().unwrap();
     for args in commands {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let out = run_in(dir.path(), &args);
-        assert!(out.status.success(), "README command `wishbone {}` failed: {}", args.join(" "), String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "README command `wishbone {}` failed: {}",
+            args.join(" "),
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
 }

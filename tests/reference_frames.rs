@@ -26,8 +26,22 @@ fn bending_frequencies(scene: &str, divisions: usize, extra: &[String]) -> Vec<f
     (0..m.modes.omega_rad_s.len())
         .filter(|&i| {
             let phi = m.modes.shape(i);
-            let transverse: f64 = m.model.dof_labels.iter().zip(phi.iter()).filter(|(l, _)| l.ends_with(axis)).map(|(_, v)| v * v).sum();
-            let axial: f64 = m.model.dof_labels.iter().zip(phi.iter()).filter(|(l, _)| !l.ends_with(axis) && !l.contains(".rot")).map(|(_, v)| v * v).sum();
+            let transverse: f64 = m
+                .model
+                .dof_labels
+                .iter()
+                .zip(phi.iter())
+                .filter(|(l, _)| l.ends_with(axis))
+                .map(|(_, v)| v * v)
+                .sum();
+            let axial: f64 = m
+                .model
+                .dof_labels
+                .iter()
+                .zip(phi.iter())
+                .filter(|(l, _)| !l.ends_with(axis) && !l.contains(".rot"))
+                .map(|(_, v)| v * v)
+                .sum();
             transverse > axial
         })
         .map(|i| m.modes.omega_rad_s[i])
@@ -45,7 +59,13 @@ fn converges(scene: &str, beta_l: [f64; 3]) -> [f64; 3] {
     for k in 0..3 {
         // Frequencies converge from above at order h⁴: halving h divides the error by ~16.
         let ratio = coarse[k] / fine[k];
-        assert!((10.0..=24.0).contains(&ratio), "{scene}: mode {} error ratio {ratio} (errors {} → {})", k + 1, coarse[k], fine[k]);
+        assert!(
+            (10.0..=24.0).contains(&ratio),
+            "{scene}: mode {} error ratio {ratio} (errors {} → {})",
+            k + 1,
+            coarse[k],
+            fine[k]
+        );
     }
     fine
 }
@@ -53,8 +73,14 @@ fn converges(scene: &str, beta_l: [f64; 3]) -> [f64; 3] {
 #[test]
 fn cantilever_converges_to_euler_bernoulli() {
     // β_nL for a clamped–free beam (e.g. Rao, Mechanical Vibrations, Table 8.4).
-    let errors = converges("reference/cantilever.toml", [1.875_104_07, 4.694_091_13, 7.854_757_44]);
-    assert!(errors.iter().all(|e| *e <= 1e-3), "8-element errors {errors:?}");
+    let errors = converges(
+        "reference/cantilever.toml",
+        [1.875_104_07, 4.694_091_13, 7.854_757_44],
+    );
+    assert!(
+        errors.iter().all(|e| *e <= 1e-3),
+        "8-element errors {errors:?}"
+    );
 }
 
 #[test]
@@ -63,7 +89,10 @@ fn simply_supported_beam_converges_to_euler_bernoulli() {
     // Modes 1–2 are within 0.1 % at 8 elements; mode 3 (2.7 elements per
     // half-wave) is 0.13 % — the element's own h⁴ error, checked above — and
     // within 0.1 % from 10 elements on.
-    assert!(errors[0] <= 1e-3 && errors[1] <= 1e-3 && errors[2] <= 1.5e-3, "8-element errors {errors:?}");
+    assert!(
+        errors[0] <= 1e-3 && errors[1] <= 1e-3 && errors[2] <= 1.5e-3,
+        "8-element errors {errors:?}"
+    );
     let w10 = bending_frequencies("reference/simply_supported.toml", 10, &[]);
     assert!(rel(w10[2], omega(3.0 * PI)) <= 1e-3);
 }
@@ -81,10 +110,19 @@ fn pinned_column_frequency_falls_as_the_root_of_one_minus_p_over_p_cr() {
     assert!(rel(w0, omega(PI)) < 1e-3);
     for fraction in [0.25, 0.5, 0.9] {
         let w = column_first_frequency(-fraction * p_cr).unwrap();
-        assert!(rel(w, w0 * (1.0 - fraction).sqrt()) < 5e-3, "P = {fraction} P_cr: {w} vs {}", w0 * (1.0 - fraction).sqrt());
+        assert!(
+            rel(w, w0 * (1.0 - fraction).sqrt()) < 5e-3,
+            "P = {fraction} P_cr: {w} vs {}",
+            w0 * (1.0 - fraction).sqrt()
+        );
     }
     // tension stiffens: ω = ω₀ √(1 + P/P_cr)
-    assert!(rel(column_first_frequency(0.5 * p_cr).unwrap(), w0 * 1.5_f64.sqrt()) < 5e-3);
+    assert!(
+        rel(
+            column_first_frequency(0.5 * p_cr).unwrap(),
+            w0 * 1.5_f64.sqrt()
+        ) < 5e-3
+    );
 }
 
 #[test]
@@ -99,7 +137,10 @@ fn pinned_column_buckles_at_euler_load() {
             Err(_) => buckled = mid,
         }
     }
-    assert!(rel(stable, p_cr) < 5e-3, "FE buckling load {stable} vs Euler {p_cr}");
+    assert!(
+        rel(stable, p_cr) < 5e-3,
+        "FE buckling load {stable} vs Euler {p_cr}"
+    );
     let beyond = column_first_frequency(-1.1 * p_cr).unwrap_err();
     assert_eq!(beyond.key, "elements.axial_force_n");
     assert!(beyond.problem.contains("exceed buckling"), "{beyond}");

@@ -17,20 +17,42 @@ fn runs(args: &[&str]) -> Vec<serde_json::Value> {
 }
 
 fn amp(r: &serde_json::Value, key: &str) -> f64 {
-    r["steady_state_amplitude"][key].as_f64().unwrap_or_else(|| panic!("no {key} amplitude in {r}"))
+    r["steady_state_amplitude"][key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no {key} amplitude in {r}"))
 }
 
 #[test]
 fn rigid_steady_state_matches_the_closed_form_transmissibility() {
     // Notes: |X_body/Y| = 0.1935 (80 km/h) and 0.0885 (120 km/h), Y = 0.02 m.
-    for r in runs(&["--model", "rigid", "--duration-s", "10", "--output-hz", "2000"]) {
+    for r in runs(&[
+        "--model",
+        "rigid",
+        "--duration-s",
+        "10",
+        "--output-hz",
+        "2000",
+    ]) {
         let w = r["excitation_rad_s"].as_f64().unwrap();
         let (body, wheel) = closed_form(w);
-        assert!(rel(amp(&r, "body_displacement_m"), 0.02 * body) <= 5e-4, "{r}");
-        assert!(rel(amp(&r, "wheel_displacement_m"), 0.02 * wheel) <= 5e-4, "{r}");
+        assert!(
+            rel(amp(&r, "body_displacement_m"), 0.02 * body) <= 5e-4,
+            "{r}"
+        );
+        assert!(
+            rel(amp(&r, "wheel_displacement_m"), 0.02 * wheel) <= 5e-4,
+            "{r}"
+        );
         assert!(rel(amp(&r, "body_acceleration_m_s2"), 0.02 * body * w * w) <= 5e-4);
-        let published = if r["speed_kmh"].as_f64() == Some(80.0) { 0.1935 } else { 0.0885 };
-        assert!(rel(body, published) <= 5e-4, "closed form {body} vs {published}");
+        let published = if r["speed_kmh"].as_f64() == Some(80.0) {
+            0.1935
+        } else {
+            0.0885
+        };
+        assert!(
+            rel(body, published) <= 5e-4,
+            "closed form {body} vs {published}"
+        );
     }
 }
 
@@ -44,16 +66,40 @@ fn excitation_frequencies_match_section_4_2_2() {
 
 #[test]
 fn exact_and_dormand_prince_agree_on_the_rigid_model() {
-    let set = ["--set", "simulation.relative_tolerance=1e-10", "--set", "simulation.absolute_tolerance=1e-13"];
-    let mut a = vec!["--model", "rigid", "--speed-kmh", "80", "--duration-s", "5", "--output-hz", "20000"];
+    let set = [
+        "--set",
+        "simulation.relative_tolerance=1e-10",
+        "--set",
+        "simulation.absolute_tolerance=1e-13",
+    ];
+    let mut a = vec![
+        "--model",
+        "rigid",
+        "--speed-kmh",
+        "80",
+        "--duration-s",
+        "5",
+        "--output-hz",
+        "20000",
+    ];
     a.extend_from_slice(&set);
     let exact = &runs(&a)[0];
     a.extend_from_slice(&["--integrator", "rk45"]);
     let rk = &runs(&a)[0];
     assert_eq!(rk["integrator"], "rk45");
     assert!(rk["rhs_evaluations"].as_u64().unwrap() > 0);
-    for key in ["body_displacement_m", "wheel_displacement_m", "body_acceleration_m_s2"] {
-        assert!(rel(rk["peak"][key].as_f64().unwrap(), exact["peak"][key].as_f64().unwrap()) < 1e-6, "{key}");
+    for key in [
+        "body_displacement_m",
+        "wheel_displacement_m",
+        "body_acceleration_m_s2",
+    ] {
+        assert!(
+            rel(
+                rk["peak"][key].as_f64().unwrap(),
+                exact["peak"][key].as_f64().unwrap()
+            ) < 1e-6,
+            "{key}"
+        );
         assert!(rel(amp(rk, key), amp(exact, key)) < 1e-6, "{key}");
     }
 }
@@ -61,7 +107,22 @@ fn exact_and_dormand_prince_agree_on_the_rigid_model() {
 #[test]
 fn exact_hold_error_shrinks_fourfold_when_the_step_halves() {
     let (body, _) = closed_form(23.271_056_693_257_723);
-    let err = |hz: &str| (amp(&runs(&["--model", "rigid", "--speed-kmh", "80", "--duration-s", "10", "--output-hz", hz])[0], "body_displacement_m") - 0.02 * body).abs();
+    let err = |hz: &str| {
+        (amp(
+            &runs(&[
+                "--model",
+                "rigid",
+                "--speed-kmh",
+                "80",
+                "--duration-s",
+                "10",
+                "--output-hz",
+                hz,
+            ])[0],
+            "body_displacement_m",
+        ) - 0.02 * body)
+            .abs()
+    };
     let ratio = err("250") / err("500");
     assert!((3.6..=4.4).contains(&ratio), "hold error ratio {ratio}");
 }
@@ -71,45 +132,110 @@ fn thesis_observations_of_section_4_5_hold_for_every_model() {
     let all = runs(&[]);
     assert_eq!(all.len(), 6);
     for model in ["rigid", "fe", "fe_loaded"] {
-        let at = |v: f64| all.iter().find(|r| r["model"] == model && r["speed_kmh"].as_f64() == Some(v)).unwrap();
+        let at = |v: f64| {
+            all.iter()
+                .find(|r| r["model"] == model && r["speed_kmh"].as_f64() == Some(v))
+                .unwrap()
+        };
         let (slow, fast) = (at(80.0), at(120.0));
         // "when the speed of the car increases, the amplitude of the car body decreases"
-        assert!(amp(fast, "body_displacement_m") < amp(slow, "body_displacement_m"), "{model}");
+        assert!(
+            amp(fast, "body_displacement_m") < amp(slow, "body_displacement_m"),
+            "{model}"
+        );
         // "the displacements amplitude of the car body is lower than those of the tire"
         for r in [slow, fast] {
-            assert!(amp(r, "body_displacement_m") < amp(r, "wheel_displacement_m"), "{model}");
+            assert!(
+                amp(r, "body_displacement_m") < amp(r, "wheel_displacement_m"),
+                "{model}"
+            );
         }
     }
     // "the displacements amplitude of the car body for all model are close":
     // unloaded FE within 2 % of rigid; the loaded FE, whose first mode is 12 % lower, within 30 %.
     for v in [80.0, 120.0] {
-        let body = |m: &str| amp(all.iter().find(|r| r["model"] == m && r["speed_kmh"].as_f64() == Some(v)).unwrap(), "body_displacement_m");
+        let body = |m: &str| {
+            amp(
+                all.iter()
+                    .find(|r| r["model"] == m && r["speed_kmh"].as_f64() == Some(v))
+                    .unwrap(),
+                "body_displacement_m",
+            )
+        };
         assert!(rel(body("fe"), body("rigid")) < 0.02, "fe vs rigid at {v}");
-        assert!(rel(body("fe_loaded"), body("rigid")) < 0.30, "fe_loaded vs rigid at {v}");
+        assert!(
+            rel(body("fe_loaded"), body("rigid")) < 0.30,
+            "fe_loaded vs rigid at {v}"
+        );
         assert!(body("fe_loaded") < body("fe"));
     }
 }
 
 #[test]
 fn fe_with_stiff_massless_arms_reproduces_the_rigid_time_response() {
-    let stiff = ["--set", "links.section.density_kg_m3=0", "--set", "links.section.youngs_modulus_pa=2.1e15"];
+    let stiff = [
+        "--set",
+        "links.section.density_kg_m3=0",
+        "--set",
+        "links.section.youngs_modulus_pa=2.1e15",
+    ];
     let mut a = vec!["--speed-kmh", "80", "--duration-s", "3"];
     a.extend_from_slice(&stiff);
     let all = runs(&a);
     let (rigid, fe) = (&all[0], &all[1]);
-    for key in ["body_displacement_m", "wheel_displacement_m", "body_velocity_m_s", "body_acceleration_m_s2", "suspension_deflection_m", "tire_force_n"] {
-        assert!(rel(fe["peak"][key].as_f64().unwrap(), rigid["peak"][key].as_f64().unwrap()) < 1e-5, "{key}");
+    for key in [
+        "body_displacement_m",
+        "wheel_displacement_m",
+        "body_velocity_m_s",
+        "body_acceleration_m_s2",
+        "suspension_deflection_m",
+        "tire_force_n",
+    ] {
+        assert!(
+            rel(
+                fe["peak"][key].as_f64().unwrap(),
+                rigid["peak"][key].as_f64().unwrap()
+            ) < 1e-5,
+            "{key}"
+        );
     }
 }
 
 #[test]
 fn csv_has_one_row_per_step_and_the_promised_columns() {
-    let (out, dir) = run(&["simulate", "--model", "fe", "--speed-kmh", "80", "--duration-s", "0.5", "--output-hz", "100", "--csv", "fe.csv"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (out, dir) = run(&[
+        "simulate",
+        "--model",
+        "fe",
+        "--speed-kmh",
+        "80",
+        "--duration-s",
+        "0.5",
+        "--output-hz",
+        "100",
+        "--csv",
+        "fe.csv",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = std::fs::read_to_string(dir.path().join("fe.csv")).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    for col in ["time_s", "road_m", "body_displacement_m", "body_velocity_m_s", "body_acceleration_m_s2", "wheel_displacement_m", "suspension_deflection_m", "tire_force_n", "link_axial_force_upper_n", "link_axial_force_lower_n"] {
+    for col in [
+        "time_s",
+        "road_m",
+        "body_displacement_m",
+        "body_velocity_m_s",
+        "body_acceleration_m_s2",
+        "wheel_displacement_m",
+        "suspension_deflection_m",
+        "tire_force_n",
+        "link_axial_force_upper_n",
+        "link_axial_force_lower_n",
+    ] {
         assert!(header.contains(&col), "missing column {col}");
     }
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
@@ -127,7 +253,16 @@ fn csv_has_one_row_per_step_and_the_promised_columns() {
 #[test]
 fn a_whole_road_table_can_be_swapped_with_set() {
     // A bump: no steady state to fit (amplitudes null), but peaks.
-    let r = &runs(&["--model", "rigid", "--speed-kmh", "60", "--duration-s", "3", "--set", "road={profile=\"bump\", length_m=0.5, height_m=0.05, start_m=5}"])[0];
+    let r = &runs(&[
+        "--model",
+        "rigid",
+        "--speed-kmh",
+        "60",
+        "--duration-s",
+        "3",
+        "--set",
+        "road={profile=\"bump\", length_m=0.5, height_m=0.05, start_m=5}",
+    ])[0];
     assert!(r["excitation_rad_s"].is_null());
     assert!(r["steady_state_amplitude"]["body_displacement_m"].is_null());
     let peak = r["peak"]["body_displacement_m"].as_f64().unwrap();

@@ -4,7 +4,7 @@
 
 use crate::util::{repo_root, run_json};
 use wishbone::scene::build::solve_scene;
-use wishbone::scene::{load, THESIS_SCENE};
+use wishbone::scene::{THESIS_SCENE, load};
 
 fn shipped_scenes() -> Vec<std::path::PathBuf> {
     let mut out = Vec::new();
@@ -29,13 +29,20 @@ fn every_shipped_scene_loads_and_solves() {
     assert!(scenes.len() >= 4);
     for p in scenes {
         let scene = load(&p, &[]).unwrap_or_else(|e| panic!("{e}"));
-        assert!(!solve_scene(&scene).unwrap_or_else(|e| panic!("{e}")).is_empty());
+        assert!(
+            !solve_scene(&scene)
+                .unwrap_or_else(|e| panic!("{e}"))
+                .is_empty()
+        );
     }
 }
 
 #[test]
 fn the_embedded_default_is_scenes_thesis_toml() {
-    assert_eq!(THESIS_SCENE, std::fs::read_to_string(repo_root().join("scenes/thesis.toml")).unwrap());
+    assert_eq!(
+        THESIS_SCENE,
+        std::fs::read_to_string(repo_root().join("scenes/thesis.toml")).unwrap()
+    );
     let file = repo_root().join("scenes/thesis.toml");
     let explicit = run_json(&["modes", "--json", file.to_str().unwrap()]);
     assert_eq!(run_json(&["modes", "--json"]), explicit);
@@ -58,7 +65,11 @@ fn keys(prefix: &str, value: &toml::Value, out: &mut Vec<String>) {
 fn every_key_of_the_shipped_scenes_is_documented() {
     let doc = std::fs::read_to_string(repo_root().join("scenes/README.md")).unwrap();
     for p in shipped_scenes() {
-        let value: toml::Value = std::fs::read_to_string(&p).unwrap().parse::<toml::Table>().map(toml::Value::Table).unwrap();
+        let value: toml::Value = std::fs::read_to_string(&p)
+            .unwrap()
+            .parse::<toml::Table>()
+            .map(toml::Value::Table)
+            .unwrap();
         let mut all = Vec::new();
         keys("", &value, &mut all);
         for k in all {
@@ -66,8 +77,19 @@ fn every_key_of_the_shipped_scenes_is_documented() {
             if ["rigid", "fe", "fe_loaded", "steel"].contains(&k.as_str()) {
                 continue;
             }
-            let documented = [format!("`{k}"), format!("{k}`"), format!(".{k}"), format!("[{k}")].iter().any(|p| doc.contains(p.as_str()));
-            assert!(documented, "{}: key `{k}` is not in scenes/README.md", p.display());
+            let documented = [
+                format!("`{k}"),
+                format!("{k}`"),
+                format!(".{k}"),
+                format!("[{k}"),
+            ]
+            .iter()
+            .any(|p| doc.contains(p.as_str()));
+            assert!(
+                documented,
+                "{}: key `{k}` is not in scenes/README.md",
+                p.display()
+            );
         }
     }
 }

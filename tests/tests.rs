@@ -1,19 +1,19 @@
 //! The integration tests, one binary, grouped by intent. Unit tests of the
 //! numerical kernels live next to the code (`cargo test --lib`).
 
-mod util;
+mod analysis;
+mod bad_input;
 mod closed_form;
+mod determinism;
+mod fuzz;
+mod invariants;
+mod loads;
+mod numerical_guards;
+mod readme;
 mod reference_frames;
 mod response;
 mod scenes;
 mod thesis;
-mod invariants;
-mod loads;
-mod readme;
+mod util;
 #[cfg(feature = "viz")]
 mod viewer;
-mod analysis;
-mod bad_input;
-mod fuzz;
-mod numerical_guards;
-mod determinism;

@@ -21,7 +21,12 @@ pub fn scene_path(rel: &str) -> PathBuf {
 
 /// Runs `wishbone` with `args` in `dir`.
 pub fn run_in(dir: &Path, args: &[&str]) -> Output {
-    Command::new(wishbone_bin()).args(args).current_dir(dir).env_remove("RUST_LOG").output().expect("the wishbone binary runs")
+    Command::new(wishbone_bin())
+        .args(args)
+        .current_dir(dir)
+        .env_remove("RUST_LOG")
+        .output()
+        .expect("the wishbone binary runs")
 }
 
 /// Runs `wishbone` with `args` in a fresh temporary directory; returns the
@@ -35,8 +40,17 @@ pub fn run(args: &[&str]) -> (Output, tempfile::TempDir) {
 /// Runs `wishbone` expecting success and parses its stdout as JSON.
 pub fn run_json(args: &[&str]) -> serde_json::Value {
     let (out, _dir) = run(args);
-    assert!(out.status.success(), "wishbone {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("wishbone {args:?} printed no JSON ({e}): {}", String::from_utf8_lossy(&out.stdout)))
+    assert!(
+        out.status.success(),
+        "wishbone {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!(
+            "wishbone {args:?} printed no JSON ({e}): {}",
+            String::from_utf8_lossy(&out.stdout)
+        )
+    })
 }
 
 /// Relative difference |a − b| / |b|.

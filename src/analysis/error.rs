@@ -82,12 +82,26 @@ impl std::error::Error for AnalysisError {}
 
 /// Checks a grid's range and size: `0 < min < max` (the lower end named
 /// `min_name`) and `points ≥ 2`.
-pub fn check_grid(min_name: &'static str, constraint: &'static str, min: f64, max: f64, points: usize) -> Result<(), AnalysisError> {
+pub fn check_grid(
+    min_name: &'static str,
+    constraint: &'static str,
+    min: f64,
+    max: f64,
+    points: usize,
+) -> Result<(), AnalysisError> {
     if !(min > 0.0 && max > min) {
-        return Err(AnalysisError::InvalidParameter { name: min_name, constraint, value: min });
+        return Err(AnalysisError::InvalidParameter {
+            name: min_name,
+            constraint,
+            value: min,
+        });
     }
     if points < 2 {
-        return Err(AnalysisError::InvalidParameter { name: "points", constraint: "points ≥ 2", value: points as f64 });
+        return Err(AnalysisError::InvalidParameter {
+            name: "points",
+            constraint: "points ≥ 2",
+            value: points as f64,
+        });
     }
     Ok(())
 }

@@ -87,7 +87,13 @@ impl FrequencyResponse {
 /// `points` frequencies, Hz, spaced evenly in log f from `f_min_hz` to
 /// `f_max_hz` inclusive.
 pub fn log_grid(f_min_hz: f64, f_max_hz: f64, points: usize) -> Result<Vec<f64>, AnalysisError> {
-    super::error::check_grid("f_min_hz", "0 < f_min_hz < f_max_hz", f_min_hz, f_max_hz, points)?;
+    super::error::check_grid(
+        "f_min_hz",
+        "0 < f_min_hz < f_max_hz",
+        f_min_hz,
+        f_max_hz,
+        points,
+    )?;
     let ratio = (f_max_hz / f_min_hz).ln();
     Ok((0..points)
         .map(|i| f_min_hz * (ratio * i as f64 / (points - 1) as f64).exp())

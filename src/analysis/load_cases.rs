@@ -135,7 +135,12 @@ impl UnitLoadModel {
     /// S₁ = Σ Pᵢ Sᵢ for the link forces `forces_n` (one per link, in order).
     pub fn geometric_stiffness(&self, forces_n: &[f64]) -> DMatrix<f64> {
         let n = self.mass.nrows();
-        self.links.iter().zip(forces_n).fold(DMatrix::zeros(n, n), |acc, (l, p)| acc + &l.geometric_stiffness_per_n * *p)
+        self.links
+            .iter()
+            .zip(forces_n)
+            .fold(DMatrix::zeros(n, n), |acc, (l, p)| {
+                acc + &l.geometric_stiffness_per_n * *p
+            })
     }
 }
 
@@ -146,7 +151,11 @@ fn member_geometry(frame: &Frame) -> Vec<(String, f64, f64)> {
         let (length, _) = frame.member_length_and_angle(i);
         match out.iter_mut().find(|(n, _, _)| *n == m.name) {
             Some(entry) => entry.1 += length,
-            None => out.push((m.name.clone(), length, m.section.youngs_modulus_pa * m.section.second_moment_m4)),
+            None => out.push((
+                m.name.clone(),
+                length,
+                m.section.youngs_modulus_pa * m.section.second_moment_m4,
+            )),
         }
     }
     out
@@ -155,7 +164,10 @@ fn member_geometry(frame: &Frame) -> Vec<(String, f64, f64)> {
 /// Fails unless `loaded` has the same M and K as `unloaded` (no load-dependent condensation).
 fn check_linear(unloaded: &Model, loaded: &Model) -> Result<(), String> {
     let same = |a: &DMatrix<f64>, b: &DMatrix<f64>| (a - b).amax() <= 1e-12 * a.amax();
-    if unloaded.dof_labels == loaded.dof_labels && same(&unloaded.elastic_stiffness, &loaded.elastic_stiffness) && same(&unloaded.mass, &loaded.mass) {
+    if unloaded.dof_labels == loaded.dof_labels
+        && same(&unloaded.elastic_stiffness, &loaded.elastic_stiffness)
+        && same(&unloaded.mass, &loaded.mass)
+    {
         Ok(())
     } else {
         Err("the reduced stiffness depends on the axial loads (massless freedoms are condensed through K + S), so S is not linear in the load factor".into())
@@ -166,29 +178,54 @@ fn check_linear(unloaded: &Model, loaded: &Model) -> Result<(), String> {
 /// `upper` and `lower` links.
 pub fn wishbone_unit_load_model(s: &WishboneScene) -> Result<UnitLoadModel, String> {
     let spec = wishbone_spec(s);
-    let build = |forces: LinkForces| wishbone::wishbone_model("fe", &spec, forces, Rayleigh::NONE).map(|b| b.model).map_err(|e| e.to_string());
+    let build = |forces: LinkForces| {
+        wishbone::wishbone_model("fe", &spec, forces, Rayleigh::NONE)
+            .map(|b| b.model)
+            .map_err(|e| e.to_string())
+    };
     let unloaded = build(LinkForces::default())?;
-    let upper = build(LinkForces { upper_n: 1.0, lower_n: 0.0 })?;
-    let lower = build(LinkForces { upper_n: 0.0, lower_n: 1.0 })?;
+    let upper = build(LinkForces {
+        upper_n: 1.0,
+        lower_n: 0.0,
+    })?;
+    let lower = build(LinkForces {
+        upper_n: 0.0,
+        lower_n: 1.0,
+    })?;
     check_linear(&unloaded, &upper)?;
     check_linear(&unloaded, &lower)?;
     let geometry = member_geometry(&wishbone::frame(&spec, LinkForces::default()));
     let link = |name: &str, m: Model| {
-        let (_, length_m, ei) = geometry.iter().find(|g| g.0 == name).cloned().expect("wishbone links are members");
-        UnitLink { name: name.into(), geometric_stiffness_per_n: m.geometric_stiffness, length_m, bending_stiffness_n_m2: ei }
+        let (_, length_m, ei) = geometry
+            .iter()
+            .find(|g| g.0 == name)
+            .cloned()
+            .expect("wishbone links are members");
+        UnitLink {
+            name: name.into(),
+            geometric_stiffness_per_n: m.geometric_stiffness,
+            length_m,
+            bending_stiffness_n_m2: ei,
+        }
     };
     Ok(UnitLoadModel {
         dof_labels: unloaded.dof_labels.clone(),
         mass: unloaded.mass.clone(),
         elastic_stiffness: unloaded.elastic_stiffness.clone(),
-        links: vec![link(wishbone::LINKS[0], upper), link(wishbone::LINKS[1], lower)],
+        links: vec![
+            link(wishbone::LINKS[0], upper),
+            link(wishbone::LINKS[1], lower),
+        ],
     })
 }
 
 /// The link forces, N (upper +A_x, lower −B_x), of a wheel load.
 pub fn link_forces_of(s: &WishboneScene, load: &WheelLoad) -> LinkForces {
     let j = joint_forces(load, &s.joints);
-    LinkForces { upper_n: j.upper_link_n(), lower_n: j.lower_link_n() }
+    LinkForces {
+        upper_n: j.upper_link_n(),
+        lower_n: j.lower_link_n(),
+    }
 }
 
 /// The load cases of a wishbone scene (see the module table), speed-dependent
@@ -197,32 +234,75 @@ pub fn wishbone_load_cases(s: &WishboneScene) -> Vec<LoadCase> {
     let v = &s.vehicle;
     let case = |name: &str, speed_kmh: Option<f64>, load: WheelLoad| {
         let f = link_forces_of(s, &load);
-        LoadCase { name: name.into(), speed_kmh, wheel_load: Some(load), link_forces_n: forces_list(f) }
+        LoadCase {
+            name: name.into(),
+            speed_kmh,
+            wheel_load: Some(load),
+            link_forces_n: forces_list(f),
+        }
     };
-    let vertical = |g: f64| WheelLoad { vertical_n: g, lateral_n: 0.0 };
+    let vertical = |g: f64| WheelLoad {
+        vertical_n: g,
+        lateral_n: 0.0,
+    };
     let mut out = vec![
-        case("braking_level", None, vertical(load_cases::braking_level(v, v.braking_deceleration_m_s2).front_n / 2.0)),
-        case("downhill", None, vertical(load_cases::downhill(v).front_n / 2.0)),
+        case(
+            "braking_level",
+            None,
+            vertical(load_cases::braking_level(v, v.braking_deceleration_m_s2).front_n / 2.0),
+        ),
+        case(
+            "downhill",
+            None,
+            vertical(load_cases::downhill(v).front_n / 2.0),
+        ),
     ];
     for &speed in &s.speeds_kmh {
         let m_s = crate::vehicle::kmh_to_m_s(speed);
         let outer = load_cases::cornering(v, m_s).outer_n * v.cg_to_rear_axle_m / v.wheelbase_m;
-        out.push(case("cornering", Some(speed), WheelLoad { vertical_n: outer, lateral_n: v.friction * outer }));
-        out.push(case("downhill_braking", Some(speed), vertical(load_cases::downhill_braking(v, m_s).axles.front_n / 2.0)));
-        out.push(case("combined", Some(speed), loads_at(v, &s.joints, speed).wheel));
+        out.push(case(
+            "cornering",
+            Some(speed),
+            WheelLoad {
+                vertical_n: outer,
+                lateral_n: v.friction * outer,
+            },
+        ));
+        out.push(case(
+            "downhill_braking",
+            Some(speed),
+            vertical(load_cases::downhill_braking(v, m_s).axles.front_n / 2.0),
+        ));
+        out.push(case(
+            "combined",
+            Some(speed),
+            loads_at(v, &s.joints, speed).wheel,
+        ));
     }
-    out.push(LoadCase { name: "fe_loaded".into(), speed_kmh: None, wheel_load: None, link_forces_n: forces_list(loaded_link_forces(s)) });
+    out.push(LoadCase {
+        name: "fe_loaded".into(),
+        speed_kmh: None,
+        wheel_load: None,
+        link_forces_n: forces_list(loaded_link_forces(s)),
+    });
     out
 }
 
 fn forces_list(f: LinkForces) -> Vec<(String, f64)> {
-    vec![(wishbone::LINKS[0].into(), f.upper_n), (wishbone::LINKS[1].into(), f.lower_n)]
+    vec![
+        (wishbone::LINKS[0].into(), f.upper_n),
+        (wishbone::LINKS[1].into(), f.lower_n),
+    ]
 }
 
 /// A frame scene as a unit-load model (one link per member name) and its one
 /// load case `scene`: the members' axial forces as given.
 pub fn frame_unit_load_model(s: &FrameScene) -> Result<(UnitLoadModel, LoadCase), String> {
-    let build = |f: &Frame| wishbone::frame_model(&s.model_name, f, Rayleigh::NONE).map(|(b, _)| b.model).map_err(|e| e.to_string());
+    let build = |f: &Frame| {
+        wishbone::frame_model(&s.model_name, f, Rayleigh::NONE)
+            .map(|(b, _)| b.model)
+            .map_err(|e| e.to_string())
+    };
     let mut zero = s.frame.clone();
     zero.members.iter_mut().for_each(|m| m.axial_force_n = 0.0);
     let unloaded = build(&zero)?;
@@ -231,24 +311,55 @@ pub fn frame_unit_load_model(s: &FrameScene) -> Result<(UnitLoadModel, LoadCase)
     let mut forces = Vec::new();
     for (name, length_m, ei) in geometry {
         let mut unit = zero.clone();
-        unit.members.iter_mut().filter(|m| m.name == name).for_each(|m| m.axial_force_n = 1.0);
+        unit.members
+            .iter_mut()
+            .filter(|m| m.name == name)
+            .for_each(|m| m.axial_force_n = 1.0);
         let model = build(&unit)?;
         check_linear(&unloaded, &model)?;
-        let given: Vec<f64> = s.frame.members.iter().filter(|m| m.name == name).map(|m| m.axial_force_n).collect();
+        let given: Vec<f64> = s
+            .frame
+            .members
+            .iter()
+            .filter(|m| m.name == name)
+            .map(|m| m.axial_force_n)
+            .collect();
         if given.iter().any(|p| *p != given[0]) {
-            return Err(format!("member `{name}`: its elements carry different axial forces; give each a name of its own"));
+            return Err(format!(
+                "member `{name}`: its elements carry different axial forces; give each a name of its own"
+            ));
         }
         forces.push((name.clone(), given[0]));
-        links.push(UnitLink { name, geometric_stiffness_per_n: model.geometric_stiffness, length_m, bending_stiffness_n_m2: ei });
+        links.push(UnitLink {
+            name,
+            geometric_stiffness_per_n: model.geometric_stiffness,
+            length_m,
+            bending_stiffness_n_m2: ei,
+        });
     }
-    let model = UnitLoadModel { dof_labels: unloaded.dof_labels.clone(), mass: unloaded.mass, elastic_stiffness: unloaded.elastic_stiffness, links };
-    Ok((model, LoadCase { name: "scene".into(), speed_kmh: None, wheel_load: None, link_forces_n: forces }))
+    let model = UnitLoadModel {
+        dof_labels: unloaded.dof_labels.clone(),
+        mass: unloaded.mass,
+        elastic_stiffness: unloaded.elastic_stiffness,
+        links,
+    };
+    Ok((
+        model,
+        LoadCase {
+            name: "scene".into(),
+            speed_kmh: None,
+            wheel_load: None,
+            link_forces_n: forces,
+        },
+    ))
 }
 
 /// The load factors of a sweep: λᵢ = λ_end·i/points, i = 0 … points − 1,
 /// with λ = 1 added when 0 < 1 < λ_end. Returns the grid and the index of 1.
 pub fn load_factor_grid(end: f64, points: usize) -> (Vec<f64>, Option<usize>) {
-    let mut grid: Vec<f64> = (0..points).map(|i| end * i as f64 / points as f64).collect();
+    let mut grid: Vec<f64> = (0..points)
+        .map(|i| end * i as f64 / points as f64)
+        .collect();
     if end > 1.0 && !grid.contains(&1.0) {
         grid.push(1.0);
         grid.sort_by(f64::total_cmp);
@@ -259,9 +370,17 @@ pub fn load_factor_grid(end: f64, points: usize) -> (Vec<f64>, Option<usize>) {
 
 /// Sweeps `case` on `model` (issue 6: natural frequencies versus load factor
 /// up to λ_cr of (K + λS₁)φ = 0, with the buckling mode and each link's margin).
-pub fn sweep_case(model: &UnitLoadModel, case: &LoadCase, settings: SweepSettings) -> Result<CaseSweep, AnalysisError> {
+pub fn sweep_case(
+    model: &UnitLoadModel,
+    case: &LoadCase,
+    settings: SweepSettings,
+) -> Result<CaseSweep, AnalysisError> {
     if settings.points == 0 {
-        return Err(AnalysisError::InvalidParameter { name: "points", constraint: "points ≥ 1", value: 0.0 });
+        return Err(AnalysisError::InvalidParameter {
+            name: "points",
+            constraint: "points ≥ 1",
+            value: 0.0,
+        });
     }
     let forces: Vec<f64> = case.link_forces_n.iter().map(|(_, p)| *p).collect();
     let s1 = model.geometric_stiffness(&forces);
@@ -286,16 +405,22 @@ pub fn sweep_case(model: &UnitLoadModel, case: &LoadCase, settings: SweepSetting
         .map(|&l| {
             crate::modal::solve_matrices(&model.mass, &(k + &s1 * l), &model.dof_labels)
                 .map(|m| m.omega_rad_s)
-                .map_err(|_| AnalysisError::NotPositiveDefinite { matrix: "K + λS below λ_cr" })
+                .map_err(|_| AnalysisError::NotPositiveDefinite {
+                    matrix: "K + λS below λ_cr",
+                })
         })
         .collect::<Result<_, _>>()?;
-    let omega_squared = natural_frequencies_rad_s.iter().map(|row| row.iter().map(|w| w * w).collect()).collect();
+    let omega_squared = natural_frequencies_rad_s
+        .iter()
+        .map(|row| row.iter().map(|w| w * w).collect())
+        .collect();
     let links = model
         .links
         .iter()
         .zip(&forces)
         .map(|(l, &p)| {
-            let euler = std::f64::consts::PI.powi(2) * l.bending_stiffness_n_m2 / (l.length_m * l.length_m);
+            let euler =
+                std::f64::consts::PI.powi(2) * l.bending_stiffness_n_m2 / (l.length_m * l.length_m);
             LinkUtilisation {
                 name: l.name.clone(),
                 axial_force_n: p,
@@ -343,9 +468,13 @@ mod tests {
         let s = thesis();
         let unit = wishbone_unit_load_model(&s).unwrap();
         let f = loaded_link_forces(&s);
-        let built = wishbone::wishbone_model("x", &wishbone_spec(&s), f, Rayleigh::NONE).unwrap().model;
+        let built = wishbone::wishbone_model("x", &wishbone_spec(&s), f, Rayleigh::NONE)
+            .unwrap()
+            .model;
         let sum = unit.geometric_stiffness(&[f.upper_n, f.lower_n]);
-        assert!((&sum - &built.geometric_stiffness).amax() <= 1e-9 * built.geometric_stiffness.amax());
+        assert!(
+            (&sum - &built.geometric_stiffness).amax() <= 1e-9 * built.geometric_stiffness.amax()
+        );
     }
 
     /// At λ = 1 the `fe_loaded` case has the `fe_loaded` model's frequencies
@@ -356,12 +485,30 @@ mod tests {
         let unit = wishbone_unit_load_model(&s).unwrap();
         let cases = wishbone_load_cases(&s);
         let case = cases.iter().find(|c| c.name == "fe_loaded").unwrap();
-        let sweep = sweep_case(&unit, case, SweepSettings { points: 10, stable_max_load_factor: 10.0 }).unwrap();
+        let sweep = sweep_case(
+            &unit,
+            case,
+            SweepSettings {
+                points: 10,
+                stable_max_load_factor: 10.0,
+            },
+        )
+        .unwrap();
         let row = &sweep.natural_frequencies_rad_s[sweep.unit_load_index.unwrap()];
         let models = solve_scene(&load_embedded_thesis(&[]).unwrap()).unwrap();
-        let loaded = &models.iter().find(|m| m.model.name == "fe_loaded").unwrap().modes.omega_rad_s;
+        let loaded = &models
+            .iter()
+            .find(|m| m.model.name == "fe_loaded")
+            .unwrap()
+            .modes
+            .omega_rad_s;
         for i in 0..2 {
-            assert!((row[i] / loaded[i] - 1.0).abs() < 1e-9, "{} vs {}", row[i], loaded[i]);
+            assert!(
+                (row[i] / loaded[i] - 1.0).abs() < 1e-9,
+                "{} vs {}",
+                row[i],
+                loaded[i]
+            );
         }
     }
 
@@ -374,17 +521,26 @@ mod tests {
     fn case_forces_follow_the_joint_equations() {
         let s = thesis();
         let cases = wishbone_load_cases(&s);
-        let combined = cases.iter().find(|c| c.name == "combined" && c.speed_kmh == Some(80.0)).unwrap();
+        let combined = cases
+            .iter()
+            .find(|c| c.name == "combined" && c.speed_kmh == Some(80.0))
+            .unwrap();
         let joints = loads_at(&s.vehicle, &s.joints, 80.0).joints;
         assert_eq!(combined.link_forces_n[0].1, joints.upper_link_n());
         assert_eq!(combined.link_forces_n[1].1, joints.lower_link_n());
         let j = &s.joints;
-        for c in cases.iter().filter(|c| c.wheel_load.is_some_and(|w| w.lateral_n == 0.0)) {
+        for c in cases
+            .iter()
+            .filter(|c| c.wheel_load.is_some_and(|w| w.lateral_n == 0.0))
+        {
             let g = c.wheel_load.unwrap().vertical_n;
             let (sd, cd) = j.upper_link_angle_rad.sin_cos();
             let f_a = -g * j.b_m / (j.c_m * cd + (j.a_m - j.b_m) * sd);
             assert!((c.link_forces_n[0].1 / (f_a * cd) - 1.0).abs() < 1e-12);
-            assert!((c.link_forces_n[1].1 / (-f_a * cd) - 1.0).abs() < 1e-12, "lower = −B_x = −A_x when S = 0");
+            assert!(
+                (c.link_forces_n[1].1 / (-f_a * cd) - 1.0).abs() < 1e-12,
+                "lower = −B_x = −A_x when S = 0"
+            );
         }
         assert_eq!(cases.len(), 2 + 3 * s.speeds_kmh.len() + 1);
     }

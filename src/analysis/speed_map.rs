@@ -73,7 +73,13 @@ pub fn speed_grid_km_h(
     max_km_h: f64,
     points: usize,
 ) -> Result<Vec<f64>, AnalysisError> {
-    super::error::check_grid("min_km_h", "0 < min_km_h < max_km_h", min_km_h, max_km_h, points)?;
+    super::error::check_grid(
+        "min_km_h",
+        "0 < min_km_h < max_km_h",
+        min_km_h,
+        max_km_h,
+        points,
+    )?;
     let step = (max_km_h - min_km_h) / (points - 1) as f64;
     Ok((0..points).map(|i| min_km_h + step * i as f64).collect())
 }
@@ -112,7 +118,8 @@ pub fn speed_map(
         map.body_displacement_m.push(h.body_displacement.norm() * y);
         map.body_acceleration_m_per_s2
             .push(h.body_acceleration.norm() * y);
-        map.wheel_displacement_m.push(h.wheel_displacement.norm() * y);
+        map.wheel_displacement_m
+            .push(h.wheel_displacement.norm() * y);
         map.suspension_travel_m
             .push(h.suspension_deflection.norm() * y);
         map.tire_force_n.push(h.tire_force.norm() * y);

@@ -14,14 +14,18 @@ use std::f64::consts::TAU;
 
 use nalgebra::DVector;
 
-use super::frequency_response::{frequency_response, log_grid, quarter_car_response, FrequencyResponse, QuarterCarResponse};
-use super::load_cases::{sweep_case, wishbone_load_cases, wishbone_unit_load_model, CaseSweep, SweepSettings};
-use super::rayleigh_curve::{rayleigh_curve, RayleighCurve};
-use super::ride_comfort::{ride_comfort_of_model, RideComfort, RoadClass};
-use super::speed_map::{speed_grid_km_h, speed_map, SinusoidalRoad, SpeedMap};
-use crate::scene::build::SolvedModel;
+use super::frequency_response::{
+    FrequencyResponse, QuarterCarResponse, frequency_response, log_grid, quarter_car_response,
+};
+use super::load_cases::{
+    CaseSweep, SweepSettings, sweep_case, wishbone_load_cases, wishbone_unit_load_model,
+};
+use super::rayleigh_curve::{RayleighCurve, rayleigh_curve};
+use super::ride_comfort::{RideComfort, RoadClass, ride_comfort_of_model};
+use super::speed_map::{SinusoidalRoad, SpeedMap, speed_grid_km_h, speed_map};
 use crate::dynamics::road::RoadProfile;
 use crate::scene::WishboneScene;
+use crate::scene::build::SolvedModel;
 
 /// Lowest frequency of the frequency response, Hz.
 pub const FRF_F_MIN_HZ: f64 = 0.1;
@@ -36,7 +40,10 @@ pub const SPEED_MAX_KMH: f64 = 200.0;
 /// Speeds of the speed map (every 1 km/h from 5 to 200).
 pub const SPEED_POINTS: usize = 196;
 /// The load sweep of each case.
-pub const SWEEP: SweepSettings = SweepSettings { points: 50, stable_max_load_factor: 10.0 };
+pub const SWEEP: SweepSettings = SweepSettings {
+    points: 50,
+    stable_max_load_factor: 10.0,
+};
 /// Lowest frequency of the comfort integral, Hz (ISO 2631-1).
 pub const COMFORT_F_MIN_HZ: f64 = 0.5;
 /// Highest frequency of the comfort integral, Hz (ISO 2631-1).
@@ -119,7 +126,13 @@ pub struct SceneAnalyses {
 /// Runs every analysis of `s` on its solved `models`.
 pub fn scene_analyses(s: &WishboneScene, models: &[SolvedModel]) -> Result<SceneAnalyses, String> {
     let road = match s.road {
-        RoadProfile::Sine { wavelength_m, amplitude_m } => Some(SinusoidalRoad { wavelength_m, amplitude_m }),
+        RoadProfile::Sine {
+            wavelength_m,
+            amplitude_m,
+        } => Some(SinusoidalRoad {
+            wavelength_m,
+            amplitude_m,
+        }),
         _ => None,
     };
     let comfort_class = match &s.road {
@@ -128,22 +141,36 @@ pub fn scene_analyses(s: &WishboneScene, models: &[SolvedModel]) -> Result<Scene
     };
     let comfort_speed_kmh = *s.speeds_kmh.first().ok_or("the scene has no speeds")?;
     let frf_grid = log_grid(FRF_F_MIN_HZ, FRF_F_MAX_HZ, FRF_POINTS).map_err(|e| e.to_string())?;
-    let comfort_grid = log_grid(COMFORT_F_MIN_HZ, COMFORT_F_MAX_HZ, COMFORT_POINTS).map_err(|e| e.to_string())?;
-    let speeds = speed_grid_km_h(SPEED_MIN_KMH, SPEED_MAX_KMH, SPEED_POINTS).map_err(|e| e.to_string())?;
+    let comfort_grid =
+        log_grid(COMFORT_F_MIN_HZ, COMFORT_F_MAX_HZ, COMFORT_POINTS).map_err(|e| e.to_string())?;
+    let speeds =
+        speed_grid_km_h(SPEED_MIN_KMH, SPEED_MAX_KMH, SPEED_POINTS).map_err(|e| e.to_string())?;
     let per_model = |m: &SolvedModel| -> Result<ModelAnalyses, super::AnalysisError> {
         let omegas = &m.modes.omega_rad_s;
         let mut resonances = Vec::new();
         for (i, &w) in omegas.iter().enumerate() {
             if (FRF_F_MIN_HZ..=FRF_F_MAX_HZ).contains(&(w / TAU)) {
-                resonances.push(Resonance { mode_number: i + 1, omega_rad_s: w, response: quarter_car_response(&m.model, w)? });
+                resonances.push(Resonance {
+                    mode_number: i + 1,
+                    omega_rad_s: w,
+                    response: quarter_car_response(&m.model, w)?,
+                });
             }
         }
         let omega_grid: Vec<f64> = frf_grid.iter().map(|f| TAU * f).collect();
         let speed_map = match road {
             Some(r) => {
                 let map = speed_map(&m.model, r, &speeds, omegas)?;
-                let exciting: Vec<f64> = map.mode_speeds.iter().map(|v| v.speed_km_h).filter(|v| (SPEED_MIN_KMH..=SPEED_MAX_KMH).contains(v)).collect();
-                Some(ModelSpeedMap { at_mode_speeds: speed_map(&m.model, r, &exciting, omegas)?, map })
+                let exciting: Vec<f64> = map
+                    .mode_speeds
+                    .iter()
+                    .map(|v| v.speed_km_h)
+                    .filter(|v| (SPEED_MIN_KMH..=SPEED_MAX_KMH).contains(v))
+                    .collect();
+                Some(ModelSpeedMap {
+                    at_mode_speeds: speed_map(&m.model, r, &exciting, omegas)?,
+                    map,
+                })
             }
             None => None,
         };
@@ -153,45 +180,98 @@ pub fn scene_analyses(s: &WishboneScene, models: &[SolvedModel]) -> Result<Scene
             resonances,
             rayleigh: rayleigh_curve(m.model.damping, &omega_grid, omegas),
             speed_map,
-            comfort: ride_comfort_of_model(&m.model, comfort_class, comfort_speed_kmh / 3.6, &comfort_grid)?,
+            comfort: ride_comfort_of_model(
+                &m.model,
+                comfort_class,
+                comfort_speed_kmh / 3.6,
+                &comfort_grid,
+            )?,
         })
     };
-    let models_out = models.iter().map(|m| per_model(m).map_err(|e| format!("model `{}`: {e}", m.model.name))).collect::<Result<Vec<_>, _>>()?;
+    let models_out = models
+        .iter()
+        .map(|m| per_model(m).map_err(|e| format!("model `{}`: {e}", m.model.name)))
+        .collect::<Result<Vec<_>, _>>()?;
     let unit = wishbone_unit_load_model(s).map_err(|e| format!("load sweep: {e}"))?;
-    let sweeps = wishbone_load_cases(s).iter().map(|c| sweep_case(&unit, c, SWEEP).map_err(|e| format!("load case `{}`: {e}", c.name))).collect::<Result<Vec<_>, _>>()?;
-    let buckling = match (sweeps.iter().find(|c| c.case.name == BUCKLING_CASE).and_then(|c| c.buckling.as_ref()), models.iter().find(|m| m.model.name == BUCKLING_MODEL)) {
+    let sweeps = wishbone_load_cases(s)
+        .iter()
+        .map(|c| sweep_case(&unit, c, SWEEP).map_err(|e| format!("load case `{}`: {e}", c.name)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let buckling = match (
+        sweeps
+            .iter()
+            .find(|c| c.case.name == BUCKLING_CASE)
+            .and_then(|c| c.buckling.as_ref()),
+        models.iter().find(|m| m.model.name == BUCKLING_MODEL),
+    ) {
         (Some(b), Some(m)) => {
             let shape = m.model.dof_labels.iter().map(|l| unit.dof_labels.iter().position(|u| u == l).map(|k| b.mode_shape[k]).ok_or_else(|| format!("buckling mode: coordinate `{l}` of `{BUCKLING_MODEL}` is not in the load sweep's model")));
-            Some(BucklingShape { case: BUCKLING_CASE.into(), model: BUCKLING_MODEL.into(), load_factor: b.load_factor, shape: DVector::from_vec(shape.collect::<Result<_, _>>()?) })
+            Some(BucklingShape {
+                case: BUCKLING_CASE.into(),
+                model: BUCKLING_MODEL.into(),
+                load_factor: b.load_factor,
+                shape: DVector::from_vec(shape.collect::<Result<_, _>>()?),
+            })
         }
         _ => None,
     };
-    Ok(SceneAnalyses { models: models_out, road, sweeps, buckling, comfort_class, comfort_speed_kmh })
+    Ok(SceneAnalyses {
+        models: models_out,
+        road,
+        sweeps,
+        buckling,
+        comfort_class,
+        comfort_speed_kmh,
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::scene::build::solve_scene;
-    use crate::scene::{load_embedded_thesis, SceneKind};
+    use crate::scene::{SceneKind, load_embedded_thesis};
 
     #[test]
     fn the_thesis_scene_has_every_analysis_and_the_loaded_buckling_mode() {
         let scene = load_embedded_thesis(&[]).unwrap();
-        let SceneKind::DoubleWishbone(s) = &scene.kind else { panic!("wishbone scene") };
+        let SceneKind::DoubleWishbone(s) = &scene.kind else {
+            panic!("wishbone scene")
+        };
         let models = solve_scene(&scene).unwrap();
         let a = scene_analyses(s, &models).unwrap();
         assert_eq!(a.models.len(), models.len());
         for m in &a.models {
             assert_eq!(m.frf.frequencies_hz.len(), FRF_POINTS);
-            assert_eq!(m.resonances.len(), 2, "{}: the two vehicle modes lie in 0.1–100 Hz", m.name);
+            assert_eq!(
+                m.resonances.len(),
+                2,
+                "{}: the two vehicle modes lie in 0.1–100 Hz",
+                m.name
+            );
             let map = m.speed_map.as_ref().expect("the thesis road is a sine");
             assert_eq!(map.map.speeds_km_h.len(), SPEED_POINTS);
-            assert_eq!(map.at_mode_speeds.speeds_km_h.len(), 1, "{}: only the body mode is excited below 200 km/h", m.name);
+            assert_eq!(
+                map.at_mode_speeds.speeds_km_h.len(),
+                1,
+                "{}: only the body mode is excited below 200 km/h",
+                m.name
+            );
         }
         let b = a.buckling.expect("fe_loaded buckles");
-        let sweep = a.sweeps.iter().find(|c| c.case.name == "fe_loaded").unwrap();
+        let sweep = a
+            .sweeps
+            .iter()
+            .find(|c| c.case.name == "fe_loaded")
+            .unwrap();
         assert_eq!(b.load_factor, sweep.buckling.as_ref().unwrap().load_factor);
-        assert_eq!(b.shape.len(), models.iter().find(|m| m.model.name == "fe_loaded").unwrap().model.dof_count());
+        assert_eq!(
+            b.shape.len(),
+            models
+                .iter()
+                .find(|m| m.model.name == "fe_loaded")
+                .unwrap()
+                .model
+                .dof_count()
+        );
     }
 }

@@ -3,7 +3,8 @@
 //! beam-column.
 
 pub use crate::dynamics::reference_models::{
-    thesis_rigid_2dof as quarter_car_2dof, BODY_MASS_KG, SPRING_N_PER_M, THESIS_DAMPING, TIRE_N_PER_M, WHEEL_MASS_KG,
+    BODY_MASS_KG, SPRING_N_PER_M, THESIS_DAMPING, TIRE_N_PER_M, WHEEL_MASS_KG,
+    thesis_rigid_2dof as quarter_car_2dof,
 };
 
 /// A pinned–pinned Euler–Bernoulli beam-column, bending freedoms only,

@@ -1,7 +1,7 @@
 //! What the analysis commands (`frf`, `speed-map`, `load-sweep`, `comfort`)
 //! share: output flags, model selection, flag checks and CSV writing.
 
-use super::output::{print_json, AtomicFile};
+use super::output::{AtomicFile, print_json};
 use anyhow::Context;
 use clap::Args;
 use std::io::Write;
@@ -42,13 +42,19 @@ impl OutputArgs {
 
 /// `value` of `flag` must be finite and > 0.
 pub fn positive(flag: &str, value: f64) -> anyhow::Result<f64> {
-    anyhow::ensure!(value.is_finite() && value > 0.0, "{flag}: must be > 0, got {value}");
+    anyhow::ensure!(
+        value.is_finite() && value > 0.0,
+        "{flag}: must be > 0, got {value}"
+    );
     Ok(value)
 }
 
 /// `value` of `flag` must be a count in `[lo, hi]`.
 pub fn count(flag: &str, value: usize, lo: usize, hi: usize) -> anyhow::Result<usize> {
-    anyhow::ensure!((lo..=hi).contains(&value), "{flag}: must be a whole number in [{lo}, {hi}], got {value}");
+    anyhow::ensure!(
+        (lo..=hi).contains(&value),
+        "{flag}: must be a whole number in [{lo}, {hi}], got {value}"
+    );
     Ok(value)
 }
 
@@ -56,7 +62,10 @@ pub fn count(flag: &str, value: usize, lo: usize, hi: usize) -> anyhow::Result<u
 pub fn band(f_min_hz: f64, f_max_hz: f64) -> anyhow::Result<(f64, f64)> {
     positive("--f-min-hz", f_min_hz)?;
     positive("--f-max-hz", f_max_hz)?;
-    anyhow::ensure!(f_max_hz > f_min_hz, "--f-max-hz: must be greater than --f-min-hz = {f_min_hz}, got {f_max_hz}");
+    anyhow::ensure!(
+        f_max_hz > f_min_hz,
+        "--f-max-hz: must be greater than --f-min-hz = {f_min_hz}, got {f_max_hz}"
+    );
     Ok((f_min_hz, f_max_hz))
 }
 

@@ -3,15 +3,15 @@
 //! the W_k weighting of Annex A; road PSD of ISO 8608) — and the ISO 2631-1
 //! Annex C comfort band(s), per model ([`crate::analysis::ride_comfort`]).
 
-use super::analysis_args::{band, count, num, positive, OutputArgs, MAX_POINTS};
-use super::simulate::select_models;
 use super::SceneArgs;
+use super::analysis_args::{MAX_POINTS, OutputArgs, band, count, num, positive};
+use super::simulate::select_models;
 use crate::analysis::frequency_response::log_grid;
-use crate::analysis::ride_comfort::{ride_comfort_of_model, RideComfort, RoadClass};
-use crate::scene::build::solve_scene;
+use crate::analysis::ride_comfort::{RideComfort, RoadClass, ride_comfort_of_model};
 use crate::dynamics::road::RoadProfile;
+use crate::scene::build::solve_scene;
 use clap::Args;
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -49,7 +49,8 @@ pub fn run(args: &ComfortArgs) -> anyhow::Result<ExitCode> {
     let scene = args.scene.load()?;
     let s = super::loads::wishbone_scene(&scene, "comfort")?;
     let class = match (&args.class, &s.road) {
-        (Some(letter), _) => RoadClass::from_letter(letter).ok_or_else(|| anyhow::anyhow!("--class: must be one of A–H, got `{letter}`"))?,
+        (Some(letter), _) => RoadClass::from_letter(letter)
+            .ok_or_else(|| anyhow::anyhow!("--class: must be one of A–H, got `{letter}`"))?,
         (None, RoadProfile::Random(r)) => r.class,
         (None, _) => RoadClass::C,
     };
@@ -60,9 +61,16 @@ pub fn run(args: &ComfortArgs) -> anyhow::Result<ExitCode> {
     let grid = log_grid(f_min, f_max, points)?;
     let mut results = Vec::new();
     for m in select_models(&scene.file, solve_scene(&scene)?, &args.models)? {
-        results.push((m.model.name.clone(), ride_comfort_of_model(&m.model, class, speed_kmh / 3.6, &grid)?));
+        results.push((
+            m.model.name.clone(),
+            ride_comfort_of_model(&m.model, class, speed_kmh / 3.6, &grid)?,
+        ));
     }
-    args.out.emit(|w| write_csv(w, &results), || to_json(class, speed_kmh, f_min, f_max, &results), |w| print_table(w, class, speed_kmh, &results))?;
+    args.out.emit(
+        |w| write_csv(w, &results),
+        || to_json(class, speed_kmh, f_min, f_max, &results),
+        |w| print_table(w, class, speed_kmh, &results),
+    )?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -70,7 +78,13 @@ fn bands(r: &RideComfort) -> Vec<&'static str> {
     r.comfort_bands.iter().map(|b| b.label()).collect()
 }
 
-fn to_json(class: RoadClass, speed_kmh: f64, f_min: f64, f_max: f64, results: &[(String, RideComfort)]) -> Value {
+fn to_json(
+    class: RoadClass,
+    speed_kmh: f64,
+    f_min: f64,
+    f_max: f64,
+    results: &[(String, RideComfort)],
+) -> Value {
     let models: Vec<Value> = results
         .iter()
         .map(|(name, r)| {
@@ -96,18 +110,41 @@ fn to_json(class: RoadClass, speed_kmh: f64, f_min: f64, f_max: f64, results: &[
 fn write_csv(w: &mut dyn Write, results: &[(String, RideComfort)]) -> std::io::Result<()> {
     writeln!(w, "model,frequency_hz,weighted_psd_m2_s4_per_hz")?;
     for (name, r) in results {
-        for (f, g) in r.frequencies_hz.iter().zip(&r.weighted_psd_m2_per_s4_per_hz) {
+        for (f, g) in r
+            .frequencies_hz
+            .iter()
+            .zip(&r.weighted_psd_m2_per_s4_per_hz)
+        {
             writeln!(w, "{name},{},{}", num(*f), num(*g))?;
         }
     }
     Ok(())
 }
 
-fn print_table(w: &mut dyn Write, class: RoadClass, speed_kmh: f64, results: &[(String, RideComfort)]) -> std::io::Result<()> {
-    writeln!(w, "Ride comfort on an ISO 8608 class {class:?} road at {speed_kmh} km/h (W_k, ISO 2631-1)")?;
-    writeln!(w, "  {:<10} {:>12} {:>14}  comfort (Annex C)", "model", "a_w m/s²", "unweighted")?;
+fn print_table(
+    w: &mut dyn Write,
+    class: RoadClass,
+    speed_kmh: f64,
+    results: &[(String, RideComfort)],
+) -> std::io::Result<()> {
+    writeln!(
+        w,
+        "Ride comfort on an ISO 8608 class {class:?} road at {speed_kmh} km/h (W_k, ISO 2631-1)"
+    )?;
+    writeln!(
+        w,
+        "  {:<10} {:>12} {:>14}  comfort (Annex C)",
+        "model", "a_w m/s²", "unweighted"
+    )?;
     for (name, r) in results {
-        writeln!(w, "  {:<10} {:>12.4} {:>14.4}  {}", name, r.weighted_rms_m_per_s2, r.unweighted_rms_m_per_s2, bands(r).join(" / "))?;
+        writeln!(
+            w,
+            "  {:<10} {:>12.4} {:>14.4}  {}",
+            name,
+            r.weighted_rms_m_per_s2,
+            r.unweighted_rms_m_per_s2,
+            bands(r).join(" / ")
+        )?;
     }
     Ok(())
 }

@@ -4,15 +4,17 @@
 //! frequencies marked, and the Rayleigh damping curve ξ(ω) = a₁/(2ω) + a₂ω/2
 //! (eq 3.37, [`crate::analysis::rayleigh_curve`]) on the same grid.
 
-use super::analysis_args::{band, count, num, OutputArgs, MAX_POINTS};
-use super::simulate::select_models;
 use super::SceneArgs;
-use crate::analysis::frequency_response::{frequency_response, log_grid, quarter_car_response, FrequencyResponse, QuarterCarResponse};
-use crate::analysis::rayleigh_curve::{rayleigh_curve, RayleighCurve};
-use crate::scene::build::{solve_scene, SolvedModel};
+use super::analysis_args::{MAX_POINTS, OutputArgs, band, count, num};
+use super::simulate::select_models;
+use crate::analysis::frequency_response::{
+    FrequencyResponse, QuarterCarResponse, frequency_response, log_grid, quarter_car_response,
+};
+use crate::analysis::rayleigh_curve::{RayleighCurve, rayleigh_curve};
+use crate::scene::build::{SolvedModel, solve_scene};
 use clap::Args;
 use nalgebra::Complex;
-use serde_json::{json, Map, Value};
+use serde_json::{Map, Value, json};
 use std::f64::consts::PI;
 use std::io::Write;
 use std::process::ExitCode;
@@ -86,9 +88,18 @@ pub fn run(args: &FrfArgs) -> anyhow::Result<ExitCode> {
             }
         }
         let curve = rayleigh_curve(solved.model.damping, &omega_grid, &solved.modes.omega_rad_s);
-        results.push(ModelFrf { solved, response, resonances, curve });
+        results.push(ModelFrf {
+            solved,
+            response,
+            resonances,
+            curve,
+        });
     }
-    args.out.emit(|w| write_csv(w, &results), || to_json(f_min, f_max, &results), |w| print_table(w, &results))?;
+    args.out.emit(
+        |w| write_csv(w, &results),
+        || to_json(f_min, f_max, &results),
+        |w| print_table(w, &results),
+    )?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -161,7 +172,10 @@ fn write_csv(w: &mut dyn Write, results: &[ModelFrf]) -> std::io::Result<()> {
             writeln!(w, "{line}")
         };
         for (j, &f) in r.response.frequencies_hz.iter().enumerate() {
-            let values: Vec<Complex<f64>> = CHANNELS.iter().map(|(n, _)| r.response.channel(n).expect("channel").values[j]).collect();
+            let values: Vec<Complex<f64>> = CHANNELS
+                .iter()
+                .map(|(n, _)| r.response.channel(n).expect("channel").values[j])
+                .collect();
             row(w, "grid", f, &values)?;
         }
         for (mode, omega, h) in &r.resonances {
@@ -176,8 +190,19 @@ fn print_table(w: &mut dyn Write, results: &[ModelFrf]) -> std::io::Result<()> {
     for r in results {
         let m = &r.solved.model;
         let g = &r.response.frequencies_hz;
-        writeln!(w, "\nmodel `{}`: frequency response per metre of road, {} points {:.3}–{:.3} Hz", m.name, g.len(), g[0], g[g.len() - 1])?;
-        writeln!(w, "  {:>6} {:>10} {:>7}  {:>10} {:>10} {:>12} {:>10} {:>12}", "mode", "f (Hz)", "ξ", "|X_body|", "|X_wheel|", "|a_body|", "|defl|", "|F_tire| N/m")?;
+        writeln!(
+            w,
+            "\nmodel `{}`: frequency response per metre of road, {} points {:.3}–{:.3} Hz",
+            m.name,
+            g.len(),
+            g[0],
+            g[g.len() - 1]
+        )?;
+        writeln!(
+            w,
+            "  {:>6} {:>10} {:>7}  {:>10} {:>10} {:>12} {:>10} {:>12}",
+            "mode", "f (Hz)", "ξ", "|X_body|", "|X_wheel|", "|a_body|", "|defl|", "|F_tire| N/m"
+        )?;
         for (mode, omega, h) in &r.resonances {
             writeln!(
                 w,
@@ -193,7 +218,12 @@ fn print_table(w: &mut dyn Write, results: &[ModelFrf]) -> std::io::Result<()> {
             )?;
         }
         if let Some(w_min) = r.curve.minimum_frequency_rad_s {
-            writeln!(w, "  Rayleigh ξ(ω) = a₁/(2ω) + a₂ω/2 is least, {:.4}, at {:.3} Hz", m.damping.ratio_at(w_min), w_min / (2.0 * PI))?;
+            writeln!(
+                w,
+                "  Rayleigh ξ(ω) = a₁/(2ω) + a₂ω/2 is least, {:.4}, at {:.3} Hz",
+                m.damping.ratio_at(w_min),
+                w_min / (2.0 * PI)
+            )?;
         }
     }
     writeln!(w, "\n(the whole curves: --json or --csv FILE)")

@@ -3,7 +3,7 @@
 
 use crate::scene::build::SolvedModel;
 use crate::vehicle::report::{LoadReport, SpeedLoads};
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 
 /// `wishbone loads --json`.
 pub fn loads(report: &LoadReport) -> Value {
@@ -41,14 +41,23 @@ fn speed(s: &SpeedLoads) -> Value {
 pub fn first_non_finite(v: &Value) -> Option<String> {
     match v {
         Value::Null => Some(String::new()),
-        Value::Array(a) => a.iter().enumerate().find_map(|(i, x)| first_non_finite(x).map(|p| format!("[{i}]{}", dotted(&p)))),
-        Value::Object(o) => o.iter().find_map(|(k, x)| first_non_finite(x).map(|p| format!("{k}{}", dotted(&p)))),
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| first_non_finite(x).map(|p| format!("[{i}]{}", dotted(&p)))),
+        Value::Object(o) => o
+            .iter()
+            .find_map(|(k, x)| first_non_finite(x).map(|p| format!("{k}{}", dotted(&p)))),
         _ => None,
     }
 }
 
 fn dotted(rest: &str) -> String {
-    if rest.is_empty() || rest.starts_with('[') { rest.to_string() } else { format!(".{rest}") }
+    if rest.is_empty() || rest.starts_with('[') {
+        rest.to_string()
+    } else {
+        format!(".{rest}")
+    }
 }
 
 /// One model of `wishbone modes --json`.

@@ -4,12 +4,15 @@
 //! [`crate::analysis::load_sweep`]), with the buckling mode and each link's
 //! P/P_cr. A `frame` scene gives one case: its members' axial forces.
 
-use super::analysis_args::{count, num, positive, OutputArgs, MAX_POINTS};
 use super::SceneArgs;
-use crate::analysis::load_cases::{frame_unit_load_model, sweep_case, wishbone_load_cases, wishbone_unit_load_model, CaseSweep, LoadCase, SweepSettings};
+use super::analysis_args::{MAX_POINTS, OutputArgs, count, num, positive};
+use crate::analysis::load_cases::{
+    CaseSweep, LoadCase, SweepSettings, frame_unit_load_model, sweep_case, wishbone_load_cases,
+    wishbone_unit_load_model,
+};
 use crate::scene::{SceneError, SceneKind};
 use clap::Args;
-use serde_json::{json, Map, Value};
+use serde_json::{Map, Value, json};
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -39,9 +42,17 @@ pub fn run(args: &LoadSweepArgs) -> anyhow::Result<ExitCode> {
         stable_max_load_factor: positive("--stable-max-load-factor", args.stable_max_load_factor)?,
     };
     let scene = args.scene.load()?;
-    let error = |key: &str, problem: String| SceneError { file: scene.file.clone(), key: key.into(), problem };
+    let error = |key: &str, problem: String| SceneError {
+        file: scene.file.clone(),
+        key: key.into(),
+        problem,
+    };
     let (model_name, model, cases) = match &scene.kind {
-        SceneKind::DoubleWishbone(s) => ("fe".to_string(), wishbone_unit_load_model(s).map_err(|e| error("links", e))?, wishbone_load_cases(s)),
+        SceneKind::DoubleWishbone(s) => (
+            "fe".to_string(),
+            wishbone_unit_load_model(s).map_err(|e| error("links", e))?,
+            wishbone_load_cases(s),
+        ),
         SceneKind::Frame(f) => {
             let (model, case) = frame_unit_load_model(f).map_err(|e| error("elements", e))?;
             (f.model_name.clone(), model, vec![case])
@@ -49,12 +60,26 @@ pub fn run(args: &LoadSweepArgs) -> anyhow::Result<ExitCode> {
     };
     let names: Vec<&str> = cases.iter().map(|c| c.name.as_str()).collect();
     for c in &args.cases {
-        anyhow::ensure!(names.contains(&c.as_str()), "--case: unknown load case `{c}`: expected one of {}", dedup(&names).join(", "));
+        anyhow::ensure!(
+            names.contains(&c.as_str()),
+            "--case: unknown load case `{c}`: expected one of {}",
+            dedup(&names).join(", ")
+        );
     }
-    let chosen: Vec<&LoadCase> = cases.iter().filter(|c| args.cases.is_empty() || args.cases.contains(&c.name)).collect();
-    let sweeps = chosen.iter().map(|c| sweep_case(&model, c, settings)).collect::<Result<Vec<_>, _>>()?;
+    let chosen: Vec<&LoadCase> = cases
+        .iter()
+        .filter(|c| args.cases.is_empty() || args.cases.contains(&c.name))
+        .collect();
+    let sweeps = chosen
+        .iter()
+        .map(|c| sweep_case(&model, c, settings))
+        .collect::<Result<Vec<_>, _>>()?;
     let labels = &model.dof_labels;
-    args.out.emit(|w| write_csv(w, &sweeps), || to_json(&model_name, labels, &sweeps), |w| print_table(w, &model_name, &sweeps))?;
+    args.out.emit(
+        |w| write_csv(w, &sweeps),
+        || to_json(&model_name, labels, &sweeps),
+        |w| print_table(w, &model_name, &sweeps),
+    )?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -103,12 +128,23 @@ fn to_json(model: &str, labels: &[String], sweeps: &[CaseSweep]) -> Value {
 
 /// Rows `case,speed_kmh,load_factor,mode,omega_rad_s,omega_squared_rad2_s2`.
 fn write_csv(w: &mut dyn Write, sweeps: &[CaseSweep]) -> std::io::Result<()> {
-    writeln!(w, "case,speed_kmh,load_factor,mode,omega_rad_s,omega_squared_rad2_s2")?;
+    writeln!(
+        w,
+        "case,speed_kmh,load_factor,mode,omega_rad_s,omega_squared_rad2_s2"
+    )?;
     for s in sweeps {
         let speed = s.case.speed_kmh.map(num).unwrap_or_default();
         for (l, row) in s.load_factors.iter().zip(&s.natural_frequencies_rad_s) {
             for (i, w_rad) in row.iter().enumerate() {
-                writeln!(w, "{},{speed},{},{},{},{}", s.case.name, num(*l), i + 1, num(*w_rad), num(w_rad * w_rad))?;
+                writeln!(
+                    w,
+                    "{},{speed},{},{},{},{}",
+                    s.case.name,
+                    num(*l),
+                    i + 1,
+                    num(*w_rad),
+                    num(w_rad * w_rad)
+                )?;
             }
         }
     }
@@ -116,15 +152,58 @@ fn write_csv(w: &mut dyn Write, sweeps: &[CaseSweep]) -> std::io::Result<()> {
 }
 
 fn print_table(w: &mut dyn Write, model: &str, sweeps: &[CaseSweep]) -> std::io::Result<()> {
-    writeln!(w, "Load sweep of model `{model}`: (K + λS₁ − ω²M)φ = 0 up to λ_cr of (K + λS₁)φ = 0")?;
-    writeln!(w, "  {:<17} {:>6} {:>10} {:>10} {:>11} {:>10} {:>10} {:>10}", "case", "km/h", "P_upper N", "P_lower N", "λ_cr", "P/P_cr", "ω₁(0)", "ω₁(1)")?;
+    writeln!(
+        w,
+        "Load sweep of model `{model}`: (K + λS₁ − ω²M)φ = 0 up to λ_cr of (K + λS₁)φ = 0"
+    )?;
+    writeln!(
+        w,
+        "  {:<17} {:>6} {:>10} {:>10} {:>11} {:>10} {:>10} {:>10}",
+        "case", "km/h", "P_upper N", "P_lower N", "λ_cr", "P/P_cr", "ω₁(0)", "ω₁(1)"
+    )?;
     for s in sweeps {
-        let p = |i: usize| s.case.link_forces_n.get(i).map(|f| format!("{:.1}", f.1)).unwrap_or_default();
-        let lambda = s.buckling.as_ref().map(|b| format!("{:.3}", b.load_factor)).unwrap_or_else(|| "none".into());
-        let ratio = s.links.first().map(|l| format!("{:.5}", l.load_ratio)).unwrap_or_default();
-        let w1 = |i: Option<usize>| i.and_then(|i| s.natural_frequencies_rad_s[i].first()).map(|w| format!("{w:.4}")).unwrap_or_else(|| "—".into());
-        let speed = s.case.speed_kmh.map(|v| format!("{v}")).unwrap_or_else(|| "—".into());
-        writeln!(w, "  {:<17} {:>6} {:>10} {:>10} {:>11} {:>10} {:>10} {:>10}", s.case.name, speed, p(0), p(1), lambda, ratio, w1(Some(0)), w1(s.unit_load_index))?;
+        let p = |i: usize| {
+            s.case
+                .link_forces_n
+                .get(i)
+                .map(|f| format!("{:.1}", f.1))
+                .unwrap_or_default()
+        };
+        let lambda = s
+            .buckling
+            .as_ref()
+            .map(|b| format!("{:.3}", b.load_factor))
+            .unwrap_or_else(|| "none".into());
+        let ratio = s
+            .links
+            .first()
+            .map(|l| format!("{:.5}", l.load_ratio))
+            .unwrap_or_default();
+        let w1 = |i: Option<usize>| {
+            i.and_then(|i| s.natural_frequencies_rad_s[i].first())
+                .map(|w| format!("{w:.4}"))
+                .unwrap_or_else(|| "—".into())
+        };
+        let speed = s
+            .case
+            .speed_kmh
+            .map(|v| format!("{v}"))
+            .unwrap_or_else(|| "—".into());
+        writeln!(
+            w,
+            "  {:<17} {:>6} {:>10} {:>10} {:>11} {:>10} {:>10} {:>10}",
+            s.case.name,
+            speed,
+            p(0),
+            p(1),
+            lambda,
+            ratio,
+            w1(Some(0)),
+            w1(s.unit_load_index)
+        )?;
     }
-    writeln!(w, "  (P/P_cr = 1/λ_cr for every link; each link's own Euler ratio and the ω(λ) curves: --json or --csv FILE)")
+    writeln!(
+        w,
+        "  (P/P_cr = 1/λ_cr for every link; each link's own Euler ratio and the ω(λ) curves: --json or --csv FILE)"
+    )
 }

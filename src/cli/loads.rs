@@ -1,8 +1,8 @@
 //! `wishbone loads`: the vehicle load analysis (thesis Ch. 2, §4.1).
 
-use super::{json, output, SceneArgs};
+use super::{SceneArgs, json, output};
 use crate::scene::{SceneKind, WishboneScene};
-use crate::vehicle::report::{load_report, LoadReport};
+use crate::vehicle::report::{LoadReport, load_report};
 use clap::Args;
 use std::io::Write;
 use std::process::ExitCode;
@@ -21,7 +21,10 @@ pub struct LoadsArgs {
 pub fn wishbone_scene(scene: &crate::scene::Scene, command: &str) -> anyhow::Result<WishboneScene> {
     match &scene.kind {
         SceneKind::DoubleWishbone(s) => Ok((**s).clone()),
-        SceneKind::Frame(_) => anyhow::bail!("{}: template: `{command}` needs a `double_wishbone` scene, this one is a `frame`", scene.file),
+        SceneKind::Frame(_) => anyhow::bail!(
+            "{}: template: `{command}` needs a `double_wishbone` scene, this one is a `frame`",
+            scene.file
+        ),
     }
 }
 
@@ -32,7 +35,10 @@ pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
     let report = load_report(&s.vehicle, &s.joints, &s.speeds_kmh);
     let doc = json::loads(&report);
     if let Some(at) = json::first_non_finite(&doc) {
-        anyhow::bail!("{}: vehicle: the load analysis overflows: `{at}` is not a finite number (a vehicle or joint_geometry value is out of range)", scene.file);
+        anyhow::bail!(
+            "{}: vehicle: the load analysis overflows: `{at}` is not a finite number (a vehicle or joint_geometry value is out of range)",
+            scene.file
+        );
     }
     if args.json {
         output::print_json(&doc)?;
@@ -51,17 +57,40 @@ fn print_table(out: &mut dyn Write, r: &LoadReport) -> std::io::Result<()> {
     for sp in &r.speeds {
         let j = &sp.joints;
         writeln!(out, "\nAt {} km/h", sp.speed_kmh)?;
-        writeln!(out, "  Case 1 braking, level     front {:>9.1} N  rear {:>9.1} N", sp.braking_level.front_n, sp.braking_level.rear_n)?;
-        writeln!(out, "  Case 2 cornering          outer {:>9.1} N  inner {:>8.1} N", sp.cornering.outer_n, sp.cornering.inner_n)?;
-        writeln!(out, "  Case 3 downhill           front {:>9.1} N  rear {:>9.1} N", sp.downhill.front_n, sp.downhill.rear_n)?;
+        writeln!(
+            out,
+            "  Case 1 braking, level     front {:>9.1} N  rear {:>9.1} N",
+            sp.braking_level.front_n, sp.braking_level.rear_n
+        )?;
+        writeln!(
+            out,
+            "  Case 2 cornering          outer {:>9.1} N  inner {:>8.1} N",
+            sp.cornering.outer_n, sp.cornering.inner_n
+        )?;
+        writeln!(
+            out,
+            "  Case 3 downhill           front {:>9.1} N  rear {:>9.1} N",
+            sp.downhill.front_n, sp.downhill.rear_n
+        )?;
         println!(
             "  Case 4 braking, downhill  front {:>9.1} N  rear {:>9.1} N  (a = {:.3} m/s²)",
-            sp.downhill_braking.axles.front_n, sp.downhill_braking.axles.rear_n, sp.downhill_braking.deceleration_m_s2
+            sp.downhill_braking.axles.front_n,
+            sp.downhill_braking.axles.rear_n,
+            sp.downhill_braking.deceleration_m_s2
         );
-        writeln!(out, "  Front wheel G_dyn {:>9.1} N   S_dyn {:>9.1} N", sp.wheel.vertical_n, sp.wheel.lateral_n)?;
+        writeln!(
+            out,
+            "  Front wheel G_dyn {:>9.1} N   S_dyn {:>9.1} N",
+            sp.wheel.vertical_n, sp.wheel.lateral_n
+        )?;
         writeln!(out, "  Joint A  A_x {:>9.1} N  A_y {:>9.1} N", j.a_x, j.a_y)?;
         writeln!(out, "  Joint B  B_x {:>9.1} N  B_y {:>9.1} N", j.b_x, j.b_y)?;
-        writeln!(out, "  Link axial force (tension +)  upper {:>9.1} N  lower {:>9.1} N", j.upper_link_n(), j.lower_link_n())?;
+        writeln!(
+            out,
+            "  Link axial force (tension +)  upper {:>9.1} N  lower {:>9.1} N",
+            j.upper_link_n(),
+            j.lower_link_n()
+        )?;
     }
     Ok(())
 }

@@ -40,29 +40,47 @@ const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natur
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Vehicle loads, joint forces and link axial forces (thesis Ch. 2, §4.1).
-    #[command(after_help = "Example:\n  wishbone loads --json\n  wishbone loads --set vehicle.speeds_kmh=[60,90,120]")]
+    #[command(
+        after_help = "Example:\n  wishbone loads --json\n  wishbone loads --set vehicle.speeds_kmh=[60,90,120]"
+    )]
     Loads(loads::LoadsArgs),
     /// Natural frequencies and mode shapes of every model (thesis §3.5.1, Ch. 4).
-    #[command(after_help = "Example:\n  wishbone modes\n  wishbone modes --json --set links.elements_per_arm=8")]
+    #[command(
+        after_help = "Example:\n  wishbone modes\n  wishbone modes --json --set links.elements_per_arm=8"
+    )]
     Modes(modes::ModesArgs),
     /// Time response to the scene's road: body, wheel, suspension, tire (thesis §3.5.2, §4.2.2).
-    #[command(after_help = "Example:\n  wishbone simulate --json\n  wishbone simulate --model rigid --speed-kmh 80 --csv rigid80.csv\n  wishbone simulate --integrator rk45 --model rigid --duration-s 2")]
+    #[command(
+        after_help = "Example:\n  wishbone simulate --json\n  wishbone simulate --model rigid --speed-kmh 80 --csv rigid80.csv\n  wishbone simulate --integrator rk45 --model rigid --duration-s 2"
+    )]
     Simulate(simulate::SimulateArgs),
     /// The main job: simulate every model and stream 3-D, modes and plots to Rerun.
     #[cfg(feature = "viz")]
-    #[command(after_help = "Example:\n  wishbone run --save wishbone.rrd && rerun wishbone.rrd\n  wishbone run --connect rerun+http://127.0.0.1:9876/proxy --realtime")]
+    #[command(
+        after_help = "Example:\n  wishbone run --save wishbone.rrd && rerun wishbone.rrd\n  wishbone run --connect rerun+http://127.0.0.1:9876/proxy --realtime"
+    )]
     Run(run::RunArgs),
     /// Frequency response per unit road amplitude, natural frequencies marked, and the Rayleigh ξ(ω) curve (eqs 3.37, 3.40).
-    #[command(after_help = "Example:\n  wishbone frf --json --model rigid\n  wishbone frf --f-min-hz 0.5 --f-max-hz 50 --points 800 --csv frf.csv")]
+    #[command(
+        after_help = "Example:\n  wishbone frf --json --model rigid\n  wishbone frf --f-min-hz 0.5 --f-max-hz 50 --points 800 --csv frf.csv"
+    )]
     Frf(frf::FrfArgs),
     /// Steady-state amplitudes versus speed on the sine road, with the speed that excites each mode (eq 3.34).
-    #[command(name = "speed-map", after_help = "Example:\n  wishbone speed-map --json\n  wishbone speed-map --min-kmh 20 --max-kmh 160 --points 141 --csv map.csv\n  wishbone speed-map --speed-kmh 80 --speed-kmh 120 --model fe_loaded")]
+    #[command(
+        name = "speed-map",
+        after_help = "Example:\n  wishbone speed-map --json\n  wishbone speed-map --min-kmh 20 --max-kmh 160 --points 141 --csv map.csv\n  wishbone speed-map --speed-kmh 80 --speed-kmh 120 --model fe_loaded"
+    )]
     SpeedMap(speed_map::SpeedMapArgs),
     /// Natural frequencies of the FE model as each load case grows to linear buckling; λ_cr and each link's P/P_cr.
-    #[command(name = "load-sweep", after_help = "Example:\n  wishbone load-sweep\n  wishbone load-sweep --json --case combined --points 100\n  wishbone load-sweep scenes/reference/column.toml --json")]
+    #[command(
+        name = "load-sweep",
+        after_help = "Example:\n  wishbone load-sweep\n  wishbone load-sweep --json --case combined --points 100\n  wishbone load-sweep scenes/reference/column.toml --json"
+    )]
     LoadSweep(load_sweep::LoadSweepArgs),
     /// Ride comfort on an ISO 8608 road: W_k-weighted RMS body acceleration a_w and its ISO 2631-1 comfort band.
-    #[command(after_help = "Example:\n  wishbone comfort --class C --speed-kmh 80\n  wishbone comfort --json --class D --speed-kmh 120 --model fe_loaded")]
+    #[command(
+        after_help = "Example:\n  wishbone comfort --class C --speed-kmh 80\n  wishbone comfort --json --class D --speed-kmh 120 --model fe_loaded"
+    )]
     Comfort(comfort::ComfortArgs),
 }
 

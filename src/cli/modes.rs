@@ -1,8 +1,8 @@
 //! `wishbone modes`: natural frequencies, damping ratios and mode shapes of
 //! every model of a scene (thesis §3.5.1, §§4.2.1, 4.3.1, 4.4.1).
 
-use super::{json, output, SceneArgs};
-use crate::scene::build::{solve_scene, SolvedModel};
+use super::{SceneArgs, json, output};
+use crate::scene::build::{SolvedModel, solve_scene};
 use crate::scene::{Scene, SceneKind};
 use clap::Args;
 use serde_json::json;
@@ -35,7 +35,10 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
     let scene = args.scene.load()?;
     let models = solve_scene(&scene)?;
     if args.json {
-        let list: Vec<_> = models.iter().map(|m| json::model(m, reference(&scene, &m.model.name))).collect();
+        let list: Vec<_> = models
+            .iter()
+            .map(|m| json::model(m, reference(&scene, &m.model.name)))
+            .collect();
         output::print_json(&json!({ "models": list }))?;
     } else {
         let out = &mut std::io::stdout().lock();
@@ -47,21 +50,61 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn print_model(out: &mut dyn Write, m: &SolvedModel, reference: Option<&Vec<f64>>, all: bool) -> std::io::Result<()> {
+fn print_model(
+    out: &mut dyn Write,
+    m: &SolvedModel,
+    reference: Option<&Vec<f64>>,
+    all: bool,
+) -> std::io::Result<()> {
     let d = m.model.damping;
-    writeln!(out, "\nmodel `{}` ({}, {} coordinates), Rayleigh a₁ = {:.4} 1/s, a₂ = {:.6} s", m.model.name, m.model.kind.as_str(), m.model.dof_count(), d.a1_per_s, d.a2_s)?;
+    writeln!(
+        out,
+        "\nmodel `{}` ({}, {} coordinates), Rayleigh a₁ = {:.4} 1/s, a₂ = {:.6} s",
+        m.model.name,
+        m.model.kind.as_str(),
+        m.model.dof_count(),
+        d.a1_per_s,
+        d.a2_s
+    )?;
     if let Some(r) = m.rayleigh_from_ratio {
-        writeln!(out, "  (from the damping ratio and this model's ω₁, ω₂, eq 3.39: a₁ = {:.4} 1/s, a₂ = {:.6} s)", r.a1_per_s, r.a2_s)?;
+        writeln!(
+            out,
+            "  (from the damping ratio and this model's ω₁, ω₂, eq 3.39: a₁ = {:.4} 1/s, a₂ = {:.6} s)",
+            r.a1_per_s, r.a2_s
+        )?;
     }
-    writeln!(out, "  {:>4}  {:>14}  {:>12}  {:>8}  {:>12}", "mode", "ω (rad/s)", "f (Hz)", "ξ", "published")?;
-    let shown = if all { m.modes.omega_rad_s.len() } else { m.modes.omega_rad_s.len().min(6) };
+    writeln!(
+        out,
+        "  {:>4}  {:>14}  {:>12}  {:>8}  {:>12}",
+        "mode", "ω (rad/s)", "f (Hz)", "ξ", "published"
+    )?;
+    let shown = if all {
+        m.modes.omega_rad_s.len()
+    } else {
+        m.modes.omega_rad_s.len().min(6)
+    };
     let hz = m.modes.frequencies_hz();
     for (i, (&w, f)) in m.modes.omega_rad_s.iter().zip(&hz).enumerate().take(shown) {
-        let published = reference.and_then(|r| r.get(i)).map(|p| format!("{p:.3}")).unwrap_or_default();
-        writeln!(out, "  {:>4}  {:>14.4}  {:>12.4}  {:>8.4}  {:>12}", i + 1, w, f, d.ratio_at(w), published)?;
+        let published = reference
+            .and_then(|r| r.get(i))
+            .map(|p| format!("{p:.3}"))
+            .unwrap_or_default();
+        writeln!(
+            out,
+            "  {:>4}  {:>14.4}  {:>12.4}  {:>8.4}  {:>12}",
+            i + 1,
+            w,
+            f,
+            d.ratio_at(w),
+            published
+        )?;
     }
     if shown < m.modes.omega_rad_s.len() {
-        writeln!(out, "  … {} more (use --all)", m.modes.omega_rad_s.len() - shown)?;
+        writeln!(
+            out,
+            "  … {} more (use --all)",
+            m.modes.omega_rad_s.len() - shown
+        )?;
     }
     Ok(())
 }

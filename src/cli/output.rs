@@ -32,8 +32,17 @@ impl AtomicFile {
             .prefix(".wishbone-")
             .suffix(".part")
             .tempfile_in(dir)
-            .with_context(|| format!("cannot write {}: directory {} does not exist or is not writable", path.display(), dir.display()))?;
-        Ok(AtomicFile { path: path.to_path_buf(), writer: std::io::BufWriter::new(tmp) })
+            .with_context(|| {
+                format!(
+                    "cannot write {}: directory {} does not exist or is not writable",
+                    path.display(),
+                    dir.display()
+                )
+            })?;
+        Ok(AtomicFile {
+            path: path.to_path_buf(),
+            writer: std::io::BufWriter::new(tmp),
+        })
     }
 
     /// Where the bytes go.
@@ -44,8 +53,13 @@ impl AtomicFile {
     /// Flushes and renames the file into place.
     pub fn commit(self) -> anyhow::Result<()> {
         let path = self.path;
-        let tmp = self.writer.into_inner().map_err(|e| e.into_error()).with_context(|| format!("cannot write {}", path.display()))?;
-        tmp.persist(&path).with_context(|| format!("cannot write {}", path.display()))?;
+        let tmp = self
+            .writer
+            .into_inner()
+            .map_err(|e| e.into_error())
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        tmp.persist(&path)
+            .with_context(|| format!("cannot write {}", path.display()))?;
         Ok(())
     }
 }

@@ -10,15 +10,15 @@
 //! and 3 when the viewer went away; in the last two the `--save` file is
 //! finalised and holds everything simulated until then.
 
+use super::SceneArgs;
 use super::loads::wishbone_scene;
 use super::sinks::{self, SinkArgs, StopCheck, StopReason};
-use super::SceneArgs;
 use crate::analysis::suite::scene_analyses;
 use crate::dynamics::observer::Fanout;
-use crate::dynamics::{simulate, Observer, Sample};
-use crate::scene::build::{road_input, solve_scene, SolvedModel};
+use crate::dynamics::{Observer, Sample, simulate};
 use crate::scene::WishboneScene;
-use crate::vehicle::report::{load_report, LoadReport};
+use crate::scene::build::{SolvedModel, road_input, solve_scene};
+use crate::vehicle::report::{LoadReport, load_report};
 use crate::viz::{self, RerunObserver};
 use clap::Args;
 use std::ops::ControlFlow;
@@ -63,7 +63,13 @@ impl Observer for Pacer {
 
 /// Simulates every model at every speed, logging as it steps, until done or
 /// `stop` says so; returns the frames logged.
-fn simulate_all(rec: &rerun::RecordingStream, s: &WishboneScene, models: &[crate::scene::build::SolvedModel], args: &RunArgs, stop: &mut StopCheck) -> anyhow::Result<usize> {
+fn simulate_all(
+    rec: &rerun::RecordingStream,
+    s: &WishboneScene,
+    models: &[crate::scene::build::SolvedModel],
+    args: &RunArgs,
+    stop: &mut StopCheck,
+) -> anyhow::Result<usize> {
     let spec = super::simulate::spec(&s.simulation);
     let mut frames = 0;
     for &v in &s.speeds_kmh {
@@ -73,12 +79,16 @@ fn simulate_all(rec: &rerun::RecordingStream, s: &WishboneScene, models: &[crate
                 return Ok(frames);
             }
             let mut logger = RerunObserver::new(rec, s, m, i, v, &road, args.realtime);
-            let mut pacer = Pacer { start: Instant::now(), speed_factor: args.speed_factor };
+            let mut pacer = Pacer {
+                start: Instant::now(),
+                speed_factor: args.speed_factor,
+            };
             let mut observers: Vec<&mut dyn Observer> = vec![&mut *stop, &mut logger];
             if args.realtime {
                 observers.push(&mut pacer);
             }
-            simulate(&m.model, &road, &spec, &mut Fanout(observers)).map_err(|e| anyhow::anyhow!("model `{}` at {v} km/h: {e}", m.model.name))?;
+            simulate(&m.model, &road, &spec, &mut Fanout(observers))
+                .map_err(|e| anyhow::anyhow!("model `{}` at {v} km/h: {e}", m.model.name))?;
             // What was simulated is sent even when stopped early.
             frames += logger.finish()?;
         }
@@ -87,9 +97,17 @@ fn simulate_all(rec: &rerun::RecordingStream, s: &WishboneScene, models: &[crate
 }
 
 /// Logs what is known before the simulation: geometry, table, modes, analyses.
-fn log_before_simulation(rec: &rerun::RecordingStream, file: &str, title: &str, s: &WishboneScene, models: &[SolvedModel], loads: &LoadReport) -> anyhow::Result<()> {
+fn log_before_simulation(
+    rec: &rerun::RecordingStream,
+    file: &str,
+    title: &str,
+    s: &WishboneScene,
+    models: &[SolvedModel],
+    loads: &LoadReport,
+) -> anyhow::Result<()> {
     viz::log_setup(rec, title, s, models, loads)?;
-    let analyses = scene_analyses(s, models).map_err(|e| anyhow::anyhow!("{file}: analyses: {e}"))?;
+    let analyses =
+        scene_analyses(s, models).map_err(|e| anyhow::anyhow!("{file}: analyses: {e}"))?;
     viz::log_analyses(rec, s, models, &analyses)?;
     Ok(())
 }
@@ -106,7 +124,8 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     let names: Vec<&str> = models.iter().map(|m| m.model.name.as_str()).collect();
     let rec = sinks.stream("wishbone", viz::blueprint(&s.speeds_kmh, &names))?;
     let mut stop = sinks.stop_check();
-    let result = log_before_simulation(&rec, &scene.file, &scene.title, &s, &models, &loads).and_then(|()| simulate_all(&rec, &s, &models, args, &mut stop));
+    let result = log_before_simulation(&rec, &scene.file, &scene.title, &s, &models, &loads)
+        .and_then(|()| simulate_all(&rec, &s, &models, args, &mut stop));
     let flushed = rec.flush_blocking();
     // Dropping the last handle finalises the file sink (writes the footer).
     drop(rec);
@@ -117,11 +136,17 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
         flushed?;
     }
     let saved = sinks.save.take().map(|f| f.commit()).transpose()?;
-    let saved = saved.map(|p| format!("; saved {}", p.display())).unwrap_or_default();
+    let saved = saved
+        .map(|p| format!("; saved {}", p.display()))
+        .unwrap_or_default();
     let logged = format!("{frames} frames on `{}`{saved}", viz::paths::SIM_TIME);
     Ok(match reason {
         None => {
-            eprintln!("logged {} models × {} speeds, {logged}", models.len(), s.speeds_kmh.len());
+            eprintln!(
+                "logged {} models × {} speeds, {logged}",
+                models.len(),
+                s.speeds_kmh.len()
+            );
             ExitCode::SUCCESS
         }
         Some(StopReason::Interrupted) => {
@@ -129,7 +154,10 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
             ExitCode::from(EXIT_INTERRUPTED)
         }
         Some(StopReason::ViewerLost) => {
-            eprintln!("the viewer at {} went away: stopped after {logged}", sinks.live.as_deref().unwrap_or("?"));
+            eprintln!(
+                "the viewer at {} went away: stopped after {logged}",
+                sinks.live.as_deref().unwrap_or("?")
+            );
             ExitCode::from(EXIT_VIEWER_LOST)
         }
     })

@@ -2,17 +2,17 @@
 //! the scene's road (thesis §3.5.2, §§4.2.2, 4.3.2, 4.4.2), with a summary
 //! table or JSON, and optionally every output step as CSV.
 
-use super::output::{print_json, AtomicFile};
 use super::SceneArgs;
+use super::output::{AtomicFile, print_json};
 use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES};
 use crate::dynamics::observer::{Observer, Sample};
-use crate::dynamics::response::{run_response, ResponseSummary};
+use crate::dynamics::response::{ResponseSummary, run_response};
 use crate::dynamics::simulate::SimulationSpec;
-use crate::scene::build::{road_input, solve_scene, SolvedModel, WISHBONE_MODELS};
+use crate::scene::build::{SolvedModel, WISHBONE_MODELS, road_input, solve_scene};
 use crate::scene::{SimulationSettings, WishboneScene};
 use anyhow::Context;
 use clap::Args;
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 use std::io::Write;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -57,7 +57,10 @@ fn overrides(args: &SimulateArgs) -> Vec<String> {
         set.push(format!("simulation.output_hz={}", toml_float(f)));
     }
     if let Some(i) = &args.integrator {
-        set.push(format!("simulation.integrator={}", toml::Value::String(i.clone())));
+        set.push(format!(
+            "simulation.integrator={}",
+            toml::Value::String(i.clone())
+        ));
     }
     if !args.speeds_kmh.is_empty() {
         let list: Vec<String> = args.speeds_kmh.iter().map(|&v| toml_float(v)).collect();
@@ -71,7 +74,13 @@ fn overrides(args: &SimulateArgs) -> Vec<String> {
 fn toml_float(v: f64) -> String {
     match v {
         v if v.is_nan() => "nan".into(),
-        v if v.is_infinite() => if v > 0.0 { "inf".into() } else { "-inf".into() },
+        v if v.is_infinite() => {
+            if v > 0.0 {
+                "inf".into()
+            } else {
+                "-inf".into()
+            }
+        }
         v => format!("{v:?}"),
     }
 }
@@ -90,11 +99,22 @@ pub fn spec(s: &SimulationSettings) -> SimulationSpec {
 }
 
 /// The models named by `wanted` (all when empty), or an error naming the unknown one.
-pub fn select_models(file: &str, models: Vec<SolvedModel>, wanted: &[String]) -> anyhow::Result<Vec<SolvedModel>> {
+pub fn select_models(
+    file: &str,
+    models: Vec<SolvedModel>,
+    wanted: &[String],
+) -> anyhow::Result<Vec<SolvedModel>> {
     for w in wanted {
-        anyhow::ensure!(WISHBONE_MODELS.contains(&w.as_str()), "{file}: --model: unknown model `{w}`: expected one of {}", WISHBONE_MODELS.join(", "));
+        anyhow::ensure!(
+            WISHBONE_MODELS.contains(&w.as_str()),
+            "{file}: --model: unknown model `{w}`: expected one of {}",
+            WISHBONE_MODELS.join(", ")
+        );
     }
-    Ok(models.into_iter().filter(|m| wanted.is_empty() || wanted.contains(&m.model.name)).collect())
+    Ok(models
+        .into_iter()
+        .filter(|m| wanted.is_empty() || wanted.contains(&m.model.name))
+        .collect())
 }
 
 /// Runs the command.
@@ -109,16 +129,33 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
         write_csv_header(file.writer())?;
     }
     let spec = spec(&s.simulation);
-    let total = (models.len() * s.speeds_kmh.len()) as u64 * ((spec.duration_s * spec.output_hz) as u64 + 1);
+    let total = (models.len() * s.speeds_kmh.len()) as u64
+        * ((spec.duration_s * spec.output_hz) as u64 + 1);
     let progress = Progress::new(total);
-    progress.bar.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps {msg}").expect("valid template"));
+    progress.bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps {msg}")
+            .expect("valid template"),
+    );
     let mut runs = Vec::new();
     for m in &models {
         for &speed in &s.speeds_kmh {
-            progress.bar.set_message(format!("{} at {speed} km/h", m.model.name));
+            progress
+                .bar
+                .set_message(format!("{} at {speed} km/h", m.model.name));
             let road = road_input(&s.road, speed);
-            let mut sink = RunSink { csv: csv.as_mut().map(|f| f.writer()), model: m, speed_kmh: speed, progress: &progress, error: None };
-            let summary = run_response(&m.model, &road, &spec, &mut sink).with_context(|| format!("{}: simulation: simulating `{}` at {speed} km/h", scene.file, m.model.name))?;
+            let mut sink = RunSink {
+                csv: csv.as_mut().map(|f| f.writer()),
+                model: m,
+                speed_kmh: speed,
+                progress: &progress,
+                error: None,
+            };
+            let summary = run_response(&m.model, &road, &spec, &mut sink).with_context(|| {
+                format!(
+                    "{}: simulation: simulating `{}` at {speed} km/h",
+                    scene.file, m.model.name
+                )
+            })?;
             if let Some(e) = sink.error {
                 return Err(e).context("writing the CSV file");
             }
@@ -130,7 +167,9 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
         file.commit()?;
     }
     if args.json {
-        print_json(&json!({ "runs": runs.iter().map(|(m, v, r)| run_json(m, *v, spec.integrator.as_str(), r)).collect::<Vec<_>>() }))?;
+        print_json(
+            &json!({ "runs": runs.iter().map(|(m, v, r)| run_json(m, *v, spec.integrator.as_str(), r)).collect::<Vec<_>>() }),
+        )?;
     } else {
         print_table(&mut std::io::stdout().lock(), &s, &runs)?;
     }
@@ -138,10 +177,22 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
 }
 
 /// The summary keys of the JSON contract.
-const SUMMARY_KEYS: [&str; 6] = ["body_displacement_m", "body_velocity_m_s", "body_acceleration_m_s2", "wheel_displacement_m", "suspension_deflection_m", "tire_force_n"];
+const SUMMARY_KEYS: [&str; 6] = [
+    "body_displacement_m",
+    "body_velocity_m_s",
+    "body_acceleration_m_s2",
+    "wheel_displacement_m",
+    "suspension_deflection_m",
+    "tire_force_n",
+];
 
 fn run_json(model: &str, speed_kmh: f64, integrator: &str, r: &ResponseSummary) -> Value {
-    let pick = |f: &dyn Fn(&str) -> Option<f64>| SUMMARY_KEYS.iter().map(|k| (k.to_string(), json!(f(k)))).collect::<serde_json::Map<_, _>>();
+    let pick = |f: &dyn Fn(&str) -> Option<f64>| {
+        SUMMARY_KEYS
+            .iter()
+            .map(|k| (k.to_string(), json!(f(k))))
+            .collect::<serde_json::Map<_, _>>()
+    };
     json!({
         "model": model,
         "speed_kmh": speed_kmh,
@@ -177,8 +228,15 @@ impl Progress {
     const DELAY: std::time::Duration = std::time::Duration::from_millis(500);
 
     fn new(total: u64) -> Self {
-        let bar = indicatif::ProgressBar::with_draw_target(Some(total), indicatif::ProgressDrawTarget::hidden());
-        Progress { bar, started: std::time::Instant::now(), shown: std::cell::Cell::new(false) }
+        let bar = indicatif::ProgressBar::with_draw_target(
+            Some(total),
+            indicatif::ProgressDrawTarget::hidden(),
+        );
+        Progress {
+            bar,
+            started: std::time::Instant::now(),
+            shown: std::cell::Cell::new(false),
+        }
     }
 
     fn step(&self) {
@@ -186,7 +244,8 @@ impl Progress {
         if !self.shown.get() && self.started.elapsed() > Self::DELAY {
             self.shown.set(true);
             if std::io::IsTerminal::is_terminal(&std::io::stderr()) {
-                self.bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+                self.bar
+                    .set_draw_target(indicatif::ProgressDrawTarget::stderr());
             }
         }
     }
@@ -225,10 +284,28 @@ impl Observer for RunSink<'_> {
     }
 }
 
-fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[(String, f64, ResponseSummary)]) -> std::io::Result<()> {
-    writeln!(out, "Time response, road: {}; {} s at {} Hz ({})", s.road, s.simulation.duration_s, s.simulation.output_hz, s.simulation.integrator.as_str())?;
-    writeln!(out, "  {:<10} {:>7} {:>9} {:>7}   {:>11} {:>11} {:>11} {:>11}", "model", "km/h", "ω_e rad/s", "steps", "body mm", "wheel mm", "body m/s²", "tire N")?;
-    let mm = |v: Option<f64>| v.map(|x| format!("{:.4}", x * 1e3)).unwrap_or_else(|| "—".into());
+fn print_table(
+    out: &mut dyn Write,
+    s: &WishboneScene,
+    runs: &[(String, f64, ResponseSummary)],
+) -> std::io::Result<()> {
+    writeln!(
+        out,
+        "Time response, road: {}; {} s at {} Hz ({})",
+        s.road,
+        s.simulation.duration_s,
+        s.simulation.output_hz,
+        s.simulation.integrator.as_str()
+    )?;
+    writeln!(
+        out,
+        "  {:<10} {:>7} {:>9} {:>7}   {:>11} {:>11} {:>11} {:>11}",
+        "model", "km/h", "ω_e rad/s", "steps", "body mm", "wheel mm", "body m/s²", "tire N"
+    )?;
+    let mm = |v: Option<f64>| {
+        v.map(|x| format!("{:.4}", x * 1e3))
+            .unwrap_or_else(|| "—".into())
+    };
     let plain = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into());
     for (m, v, r) in runs {
         // amplitudes for a sinusoidal road, peaks otherwise
@@ -246,6 +323,9 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[(String, f64, Res
             plain(get("tire_force_n"))
         )?;
     }
-    writeln!(out, "  (steady-state amplitudes over the last whole periods for a sinusoidal road, peaks otherwise)")?;
+    writeln!(
+        out,
+        "  (steady-state amplitudes over the last whole periods for a sinusoidal road, peaks otherwise)"
+    )?;
     Ok(())
 }

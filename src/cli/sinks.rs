@@ -119,7 +119,11 @@ impl StopCheck {
 
 impl Observer for StopCheck {
     fn observe(&mut self, _: &Sample) -> ControlFlow<()> {
-        if self.reason().is_some() { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+        if self.reason().is_some() {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
     }
 }
 
@@ -172,7 +176,9 @@ impl PendingFile {
             Some(p) if !p.as_os_str().is_empty() => p,
             _ => Path::new("."),
         };
-        let name = path.file_name().with_context(|| format!("cannot save {}: not a file name", path.display()))?;
+        let name = path
+            .file_name()
+            .with_context(|| format!("cannot save {}: not a file name", path.display()))?;
         if path.is_dir() {
             anyhow::bail!("cannot save {}: it is a directory", path.display());
         }
@@ -184,15 +190,27 @@ impl PendingFile {
         builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
         let temp = builder
             .tempfile_in(dir)
-            .map_err(|e| anyhow::anyhow!("cannot save {}: directory {} does not exist or is not writable ({})", path.display(), dir.display(), std::io::Error::from(e.kind())))?
+            .map_err(|e| {
+                anyhow::anyhow!(
+                    "cannot save {}: directory {} does not exist or is not writable ({})",
+                    path.display(),
+                    dir.display(),
+                    std::io::Error::from(e.kind())
+                )
+            })?
             .into_temp_path();
-        Ok(PendingFile { path: path.to_path_buf(), temp })
+        Ok(PendingFile {
+            path: path.to_path_buf(),
+            temp,
+        })
     }
 
     /// Renames the finished file into place (call after the stream is dropped).
     pub fn commit(self) -> anyhow::Result<PathBuf> {
         let path = self.path;
-        self.temp.persist(&path).map_err(|e| anyhow::anyhow!("cannot save {}: {}", path.display(), e.error))?;
+        self.temp
+            .persist(&path)
+            .map_err(|e| anyhow::anyhow!("cannot save {}: {}", path.display(), e.error))?;
         Ok(path)
     }
 }
@@ -210,12 +228,16 @@ pub struct Sinks {
 
 fn viewer_on_path() -> bool {
     let exe = if cfg!(windows) { "rerun.exe" } else { "rerun" };
-    std::env::var_os("PATH").is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(exe).is_file()))
+    std::env::var_os("PATH")
+        .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(exe).is_file()))
 }
 
 /// Connects to the gRPC server at `url`, waiting at most `timeout` for it to answer.
 fn reach(url: &str, timeout: Duration) -> anyhow::Result<GrpcSink> {
-    let re_uri::RedapUri::Proxy(uri) = url.parse::<re_uri::RedapUri>().with_context(|| format!("bad --connect URL {url}"))? else {
+    let re_uri::RedapUri::Proxy(uri) = url
+        .parse::<re_uri::RedapUri>()
+        .with_context(|| format!("bad --connect URL {url}"))?
+    else {
         anyhow::bail!("bad --connect URL {url}: expected rerun+http://HOST:PORT/proxy");
     };
     let sink = GrpcSink::new(uri);
@@ -229,8 +251,15 @@ fn reach(url: &str, timeout: Duration) -> anyhow::Result<GrpcSink> {
     loop {
         match sink.status() {
             GrpcSinkConnectionState::Connected => return Ok(sink),
-            GrpcSinkConnectionState::Disconnected(e) => return give_up(sink, anyhow::anyhow!("cannot stream to {url}: the connection closed ({e:?})")),
-            GrpcSinkConnectionState::Connecting { .. } if interrupted() => return give_up(sink, Interrupted.into()),
+            GrpcSinkConnectionState::Disconnected(e) => {
+                return give_up(
+                    sink,
+                    anyhow::anyhow!("cannot stream to {url}: the connection closed ({e:?})"),
+                );
+            }
+            GrpcSinkConnectionState::Connecting { .. } if interrupted() => {
+                return give_up(sink, Interrupted.into());
+            }
             GrpcSinkConnectionState::Connecting { .. } if start.elapsed() >= timeout => {
                 let e = anyhow::anyhow!(
                     "cannot stream to {url}: no Rerun viewer or server answered within {} s (start one with `rerun` or `rerun --serve-grpc`, or use --save FILE)",
@@ -238,7 +267,9 @@ fn reach(url: &str, timeout: Duration) -> anyhow::Result<GrpcSink> {
                 );
                 return give_up(sink, e);
             }
-            GrpcSinkConnectionState::Connecting { .. } => std::thread::sleep(Duration::from_millis(20)),
+            GrpcSinkConnectionState::Connecting { .. } => {
+                std::thread::sleep(Duration::from_millis(20))
+            }
         }
     }
 }
@@ -247,14 +278,21 @@ impl SinkArgs {
     /// Checks and opens every sink asked for (or the default: spawn a viewer
     /// if one is on PATH, else save [`FALLBACK_RRD`]).
     pub fn open(&self) -> anyhow::Result<Sinks> {
-        anyhow::ensure!(self.connect_timeout_s.is_finite() && self.connect_timeout_s > 0.0, "--connect-timeout-s must be > 0 (got {})", self.connect_timeout_s);
+        anyhow::ensure!(
+            self.connect_timeout_s.is_finite() && self.connect_timeout_s > 0.0,
+            "--connect-timeout-s must be > 0 (got {})",
+            self.connect_timeout_s
+        );
         let timeout = Duration::from_secs_f64(self.connect_timeout_s.min(3600.0));
-        let none_given = !self.spawn && self.save.is_none() && !self.stdout && self.connect.is_none();
+        let none_given =
+            !self.spawn && self.save.is_none() && !self.stdout && self.connect.is_none();
         let spawn = self.spawn || (none_given && viewer_on_path());
         let save = match (&self.save, none_given && !spawn) {
             (Some(p), _) => Some(p.clone()),
             (None, true) => {
-                eprintln!("no `rerun` viewer on PATH: saving {FALLBACK_RRD}; view it with `pip install rerun-sdk==0.36.3` and `rerun {FALLBACK_RRD}`");
+                eprintln!(
+                    "no `rerun` viewer on PATH: saving {FALLBACK_RRD}; view it with `pip install rerun-sdk==0.36.3` and `rerun {FALLBACK_RRD}`"
+                );
                 Some(PathBuf::from(FALLBACK_RRD))
             }
             (None, false) => None,
@@ -264,31 +302,50 @@ impl SinkArgs {
         let viewer_lost = Arc::new(AtomicBool::new(false));
         let mut sinks: Vec<Box<dyn LogSink>> = Vec::new();
         if let Some(f) = &save {
-            let sink = FileSink::new(f.temp.to_path_buf()).map_err(|e| anyhow::anyhow!("cannot save {}: {e}", f.path.display()))?;
+            let sink = FileSink::new(f.temp.to_path_buf())
+                .map_err(|e| anyhow::anyhow!("cannot save {}: {e}", f.path.display()))?;
             sinks.push(Box::new(sink));
         }
         if self.stdout {
             use std::io::IsTerminal;
-            anyhow::ensure!(!std::io::stdout().is_terminal(), "--stdout writes a binary stream: pipe it into a viewer (`wishbone run --stdout | rerun -`)");
-            sinks.push(Box::new(FileSink::stdout().context("cannot log to standard output")?));
+            anyhow::ensure!(
+                !std::io::stdout().is_terminal(),
+                "--stdout writes a binary stream: pipe it into a viewer (`wishbone run --stdout | rerun -`)"
+            );
+            sinks.push(Box::new(
+                FileSink::stdout().context("cannot log to standard output")?,
+            ));
         }
         let live = if spawn {
-            let info = rerun::spawn(&rerun::SpawnOptions::default()).context("cannot spawn the Rerun viewer")?;
+            let info = rerun::spawn(&rerun::SpawnOptions::default())
+                .context("cannot spawn the Rerun viewer")?;
             Some(format!("rerun+http://127.0.0.1:{}/proxy", info.port))
         } else {
             self.connect.clone()
         };
         if let Some(url) = &live {
-            sinks.push(Box::new(LiveSink { grpc: reach(url, timeout)?, lost: viewer_lost.clone() }));
+            sinks.push(Box::new(LiveSink {
+                grpc: reach(url, timeout)?,
+                lost: viewer_lost.clone(),
+            }));
         }
-        Ok(Sinks { sinks, save, live, viewer_lost })
+        Ok(Sinks {
+            sinks,
+            save,
+            live,
+            viewer_lost,
+        })
     }
 }
 
 impl Sinks {
     /// The recording stream over every sink (a single sink keeps its own
     /// batching, e.g. low latency for a viewer).
-    pub fn stream(&mut self, app: &'static str, blueprint: rerun::blueprint::Blueprint) -> anyhow::Result<rerun::RecordingStream> {
+    pub fn stream(
+        &mut self,
+        app: &'static str,
+        blueprint: rerun::blueprint::Blueprint,
+    ) -> anyhow::Result<rerun::RecordingStream> {
         let builder = rerun::RecordingStreamBuilder::new(app).with_blueprint(blueprint);
         let sinks = std::mem::take(&mut self.sinks);
         let rec = if sinks.len() == 1 {
@@ -302,6 +359,8 @@ impl Sinks {
 
     /// An observer that stops the run on Ctrl-C or a lost viewer.
     pub fn stop_check(&self) -> StopCheck {
-        StopCheck { viewer_lost: self.viewer_lost.clone() }
+        StopCheck {
+            viewer_lost: self.viewer_lost.clone(),
+        }
     }
 }

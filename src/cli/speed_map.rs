@@ -3,14 +3,14 @@
 //! [`crate::analysis::speed_map`]), with the speed that excites each natural
 //! frequency.
 
-use super::analysis_args::{count, num, positive, OutputArgs, MAX_POINTS};
-use super::simulate::select_models;
 use super::SceneArgs;
-use crate::analysis::speed_map::{speed_grid_km_h, speed_map, SinusoidalRoad, SpeedMap};
-use crate::scene::build::solve_scene;
+use super::analysis_args::{MAX_POINTS, OutputArgs, count, num, positive};
+use super::simulate::select_models;
+use crate::analysis::speed_map::{SinusoidalRoad, SpeedMap, speed_grid_km_h, speed_map};
 use crate::dynamics::road::RoadProfile;
+use crate::scene::build::solve_scene;
 use clap::Args;
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -61,18 +61,45 @@ pub fn run(args: &SpeedMapArgs) -> anyhow::Result<ExitCode> {
     let scene = args.scene.load()?;
     let s = super::loads::wishbone_scene(&scene, "speed-map")?;
     let scene_sine = match s.road {
-        RoadProfile::Sine { wavelength_m, amplitude_m } => Some((wavelength_m, amplitude_m)),
+        RoadProfile::Sine {
+            wavelength_m,
+            amplitude_m,
+        } => Some((wavelength_m, amplitude_m)),
         _ => None,
     };
-    let need = |flag: &str| anyhow::anyhow!("{}: road.profile: the scene's road is not a sine; give {flag}", scene.file);
+    let need = |flag: &str| {
+        anyhow::anyhow!(
+            "{}: road.profile: the scene's road is not a sine; give {flag}",
+            scene.file
+        )
+    };
     let road = SinusoidalRoad {
-        wavelength_m: positive("--wavelength-m", args.wavelength_m.or(scene_sine.map(|r| r.0)).ok_or_else(|| need("--wavelength-m"))?)?,
-        amplitude_m: positive("--amplitude-m", args.amplitude_m.or(scene_sine.map(|r| r.1)).ok_or_else(|| need("--amplitude-m"))?)?,
+        wavelength_m: positive(
+            "--wavelength-m",
+            args.wavelength_m
+                .or(scene_sine.map(|r| r.0))
+                .ok_or_else(|| need("--wavelength-m"))?,
+        )?,
+        amplitude_m: positive(
+            "--amplitude-m",
+            args.amplitude_m
+                .or(scene_sine.map(|r| r.1))
+                .ok_or_else(|| need("--amplitude-m"))?,
+        )?,
     };
     let speeds = if args.speeds_kmh.is_empty() {
         positive("--min-kmh", args.min_kmh)?;
-        anyhow::ensure!(args.max_kmh.is_finite() && args.max_kmh > args.min_kmh, "--max-kmh: must be greater than --min-kmh = {}, got {}", args.min_kmh, args.max_kmh);
-        speed_grid_km_h(args.min_kmh, args.max_kmh, count("--points", args.points, 2, MAX_POINTS)?)?
+        anyhow::ensure!(
+            args.max_kmh.is_finite() && args.max_kmh > args.min_kmh,
+            "--max-kmh: must be greater than --min-kmh = {}, got {}",
+            args.min_kmh,
+            args.max_kmh
+        );
+        speed_grid_km_h(
+            args.min_kmh,
+            args.max_kmh,
+            count("--points", args.points, 2, MAX_POINTS)?,
+        )?
     } else {
         for v in &args.speeds_kmh {
             positive("--speed-kmh", *v)?;
@@ -84,12 +111,19 @@ pub fn run(args: &SpeedMapArgs) -> anyhow::Result<ExitCode> {
         let map = speed_map(&m.model, road, &speeds, &m.modes.omega_rad_s)?;
         maps.push((m.model.name.clone(), map));
     }
-    args.out.emit(|w| write_csv(w, &maps), || to_json(road, &speeds, &maps), |w| print_table(w, &maps))?;
+    args.out.emit(
+        |w| write_csv(w, &maps),
+        || to_json(road, &speeds, &maps),
+        |w| print_table(w, &maps),
+    )?;
     Ok(ExitCode::SUCCESS)
 }
 
 fn to_json(road: SinusoidalRoad, speeds: &[f64], maps: &[(String, SpeedMap)]) -> Value {
-    let (lo, hi) = (speeds.iter().copied().fold(f64::INFINITY, f64::min), speeds.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+    let (lo, hi) = (
+        speeds.iter().copied().fold(f64::INFINITY, f64::min),
+        speeds.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    );
     let models: Vec<Value> = maps
         .iter()
         .map(|(name, m)| {
@@ -119,7 +153,13 @@ fn write_csv(w: &mut dyn Write, maps: &[(String, SpeedMap)]) -> std::io::Result<
     for (name, m) in maps {
         for j in 0..m.speeds_km_h.len() {
             let values: Vec<String> = COLUMNS.iter().map(|(_, get)| num(get(m)[j])).collect();
-            writeln!(w, "{name},{},{},{}", num(m.speeds_km_h[j]), num(m.excitation_frequencies_rad_s[j]), values.join(","))?;
+            writeln!(
+                w,
+                "{name},{},{},{}",
+                num(m.speeds_km_h[j]),
+                num(m.excitation_frequencies_rad_s[j]),
+                values.join(",")
+            )?;
         }
     }
     Ok(())
@@ -128,17 +168,39 @@ fn write_csv(w: &mut dyn Write, maps: &[(String, SpeedMap)]) -> std::io::Result<
 fn print_table(w: &mut dyn Write, maps: &[(String, SpeedMap)]) -> std::io::Result<()> {
     for (name, m) in maps {
         let r = &m.road;
-        writeln!(w, "\nmodel `{name}` on a sine road L_r = {} m, Y = {} m", r.wavelength_m, r.amplitude_m)?;
+        writeln!(
+            w,
+            "\nmodel `{name}` on a sine road L_r = {} m, Y = {} m",
+            r.wavelength_m, r.amplitude_m
+        )?;
         let lo = m.speeds_km_h.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = m.speeds_km_h.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        for s in m.mode_speeds.iter().filter(|s| (lo..=hi).contains(&s.speed_km_h)) {
-            writeln!(w, "  mode {} (ω = {:.3} rad/s) is excited at {:.1} km/h", s.mode_index + 1, s.natural_frequency_rad_s, s.speed_km_h)?;
+        let hi = m
+            .speeds_km_h
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
+        for s in m
+            .mode_speeds
+            .iter()
+            .filter(|s| (lo..=hi).contains(&s.speed_km_h))
+        {
+            writeln!(
+                w,
+                "  mode {} (ω = {:.3} rad/s) is excited at {:.1} km/h",
+                s.mode_index + 1,
+                s.natural_frequency_rad_s,
+                s.speed_km_h
+            )?;
         }
         // The speeds where each amplitude peaks.
         for (key, get) in COLUMNS {
             let v = get(m);
             if let Some(j) = (0..v.len()).max_by(|&a, &b| v[a].total_cmp(&v[b])) {
-                writeln!(w, "  {key:<24} largest {:>12.5e} at {:>6.1} km/h", v[j], m.speeds_km_h[j])?;
+                writeln!(
+                    w,
+                    "  {key:<24} largest {:>12.5e} at {:>6.1} km/h",
+                    v[j], m.speeds_km_h[j]
+                )?;
             }
         }
     }

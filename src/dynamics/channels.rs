@@ -26,7 +26,12 @@ pub fn channel_names(outputs: &QuarterCarOutputs) -> Vec<String> {
     FIXED_CHANNEL_NAMES
         .iter()
         .map(|s| s.to_string())
-        .chain(outputs.link_axial_force_n.iter().map(|p| format!("link_axial_force_{}_n", p.name)))
+        .chain(
+            outputs
+                .link_axial_force_n
+                .iter()
+                .map(|p| format!("link_axial_force_{}_n", p.name)),
+        )
         .collect()
 }
 
@@ -66,7 +71,11 @@ impl ChannelSample {
             wheel_displacement_m: wheel,
             suspension_deflection_m: outputs.suspension_deflection.value(s.q),
             tire_force_n: outputs.tire_stiffness_n_per_m * (s.road_m - wheel),
-            link_axial_force_n: outputs.link_axial_force_n.iter().map(|p| p.value(s.q)).collect(),
+            link_axial_force_n: outputs
+                .link_axial_force_n
+                .iter()
+                .map(|p| p.value(s.q))
+                .collect(),
         }
     }
 
@@ -120,7 +129,11 @@ impl Channels {
     pub fn new(outputs: &QuarterCarOutputs) -> Channels {
         Channels {
             outputs: outputs.clone(),
-            link_names: outputs.link_axial_force_n.iter().map(|p| p.name.clone()).collect(),
+            link_names: outputs
+                .link_axial_force_n
+                .iter()
+                .map(|p| p.name.clone())
+                .collect(),
             time_s: vec![],
             road_m: vec![],
             body_displacement_m: vec![],

@@ -17,12 +17,41 @@ const A: [[f64; 6]; 7] = [
     [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
     [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
     [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
-    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
 ];
 /// b₅ − b₄: the embedded error estimate's weights.
-const E: [f64; 7] = [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0];
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
 
 /// Why an integration stopped.
 #[derive(Debug, Clone, PartialEq)]
@@ -103,23 +132,44 @@ impl DormandPrince {
 
     /// Hairer's initial step (HNW I, Section II.4): h from ‖y‖, ‖F‖ and a
     /// second-derivative estimate. Needs k[0] = F(t, y).
-    fn initial_step<F: FnMut(f64, &DVector<f64>, &mut DVector<f64>)>(&mut self, f: &mut F, t: f64, y: &DVector<f64>, span: f64) -> f64 {
+    fn initial_step<F: FnMut(f64, &DVector<f64>, &mut DVector<f64>)>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        y: &DVector<f64>,
+        span: f64,
+    ) -> f64 {
         let sc = y.map(|v| self.atol + self.rtol * v.abs());
         let rms = |v: &DVector<f64>| (v.component_div(&sc).norm_squared() / v.len() as f64).sqrt();
         let (d0, d1) = (rms(y), rms(&self.k[0]));
-        let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 }.min(span);
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        }
+        .min(span);
         self.y_stage.copy_from(y);
         self.y_stage.axpy(h0, &self.k[0], 1.0);
         let mut f1 = DVector::zeros(y.len());
         f(t + h0, &self.y_stage, &mut f1);
         self.rhs_evaluations += 1;
         let d2 = rms(&(&f1 - &self.k[0])) / h0;
-        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+        let h1 = if d1.max(d2) <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(0.2)
+        };
         (100.0 * h0).min(h1).min(span)
     }
 
     /// Advances `y` from `*t` to `t_end` (the last step clipped to land on it).
-    pub fn integrate_to<F: FnMut(f64, &DVector<f64>, &mut DVector<f64>)>(&mut self, f: &mut F, t: &mut f64, y: &mut DVector<f64>, t_end: f64) -> Result<(), DopriError> {
+    pub fn integrate_to<F: FnMut(f64, &DVector<f64>, &mut DVector<f64>)>(
+        &mut self,
+        f: &mut F,
+        t: &mut f64,
+        y: &mut DVector<f64>,
+        t_end: f64,
+    ) -> Result<(), DopriError> {
         if !self.fsal_valid {
             f(*t, y, &mut self.k[0]);
             self.rhs_evaluations += 1;
@@ -131,13 +181,19 @@ impl DormandPrince {
         };
         while *t < t_end {
             if self.accepted_steps + self.rejected_steps >= self.max_steps {
-                return Err(DopriError::StepBudgetExceeded { t_s: *t, max_steps: self.max_steps });
+                return Err(DopriError::StepBudgetExceeded {
+                    t_s: *t,
+                    max_steps: self.max_steps,
+                });
             }
             let remaining = t_end - *t;
             let clipped = h >= remaining;
             let h_try = if clipped { remaining } else { h };
             if h_try <= 4.0 * f64::EPSILON * t.abs().max(1e-300) {
-                return Err(DopriError::StepSizeTooSmall { t_s: *t, h_s: h_try });
+                return Err(DopriError::StepSizeTooSmall {
+                    t_s: *t,
+                    h_s: h_try,
+                });
             }
             // Indexing mirrors the Butcher tableau A[s][j].
             #[allow(clippy::needless_range_loop)]
@@ -161,15 +217,27 @@ impl DormandPrince {
             }
             let en = self.error_norm(y, &self.y_new, &err);
             if !en.is_finite() {
-                let index = self.y_new.iter().chain(self.k[6].iter()).position(|v| !v.is_finite()).unwrap_or(0) % y.len();
-                if self.y_new.iter().any(|v| !v.is_finite()) || self.rejected_steps > self.max_steps / 2 {
+                let index = self
+                    .y_new
+                    .iter()
+                    .chain(self.k[6].iter())
+                    .position(|v| !v.is_finite())
+                    .unwrap_or(0)
+                    % y.len();
+                if self.y_new.iter().any(|v| !v.is_finite())
+                    || self.rejected_steps > self.max_steps / 2
+                {
                     return Err(DopriError::NonFinite { t_s: *t, index });
                 }
                 self.rejected_steps += 1;
                 h = h_try * 0.2;
                 continue;
             }
-            let factor = if en == 0.0 { 5.0 } else { (0.9 * en.powf(-0.2)).clamp(0.2, 5.0) };
+            let factor = if en == 0.0 {
+                5.0
+            } else {
+                (0.9 * en.powf(-0.2)).clamp(0.2, 5.0)
+            };
             if en <= 1.0 {
                 *t = if clipped { t_end } else { *t + h_try };
                 y.copy_from(&self.y_new);
@@ -249,7 +317,10 @@ mod tests {
         let mut dp = DormandPrince::new(1, 1e-8, 1e-12, 500);
         let (mut t, mut y) = (0.0, DVector::from_vec(vec![1.0]));
         let err = dp.integrate_to(&mut f, &mut t, &mut y, 1.0).unwrap_err();
-        assert!(matches!(err, DopriError::StepBudgetExceeded { max_steps: 500, .. }), "{err:?}");
+        assert!(
+            matches!(err, DopriError::StepBudgetExceeded { max_steps: 500, .. }),
+            "{err:?}"
+        );
     }
 
     #[test]
@@ -259,6 +330,9 @@ mod tests {
         let (mut t, mut y) = (0.0, DVector::from_vec(vec![1.0]));
         // y = 1/(1 − t) blows up at t = 1.
         let err = dp.integrate_to(&mut f, &mut t, &mut y, 2.0).unwrap_err();
-        assert!(!matches!(err, DopriError::StepBudgetExceeded { .. }) || t > 0.99, "{err:?} at {t}");
+        assert!(
+            !matches!(err, DopriError::StepBudgetExceeded { .. }) || t > 0.99,
+            "{err:?} at {t}"
+        );
     }
 }

@@ -69,9 +69,17 @@ pub struct ModalState(Vec<Vector2<f64>>);
 
 impl ExactDiscretisation {
     /// Decomposes the system into modes and discretises each for step `step_s`.
-    pub fn new(system: &LinearSystem, a1_per_s: f64, a2_s: f64, step_s: f64) -> Result<ExactDiscretisation, String> {
+    pub fn new(
+        system: &LinearSystem,
+        a1_per_s: f64,
+        a2_s: f64,
+        step_s: f64,
+    ) -> Result<ExactDiscretisation, String> {
         let l = system.mass_cholesky.l();
-        let l_inv = l.clone().try_inverse().ok_or("mass Cholesky factor is singular")?;
+        let l_inv = l
+            .clone()
+            .try_inverse()
+            .ok_or("mass Cholesky factor is singular")?;
         let mut k_tilde = &l_inv * &system.stiffness * l_inv.transpose();
         k_tilde = (&k_tilde + k_tilde.transpose()) * 0.5;
         let eig = SymmetricEigen::new(k_tilde);
@@ -81,22 +89,45 @@ impl ExactDiscretisation {
         let mut steps = Vec::with_capacity(eig.eigenvalues.len());
         for (i, &lambda) in eig.eigenvalues.iter().enumerate() {
             let damping = a1_per_s + a2_s * lambda;
-            steps.push(Self::mode_step(lambda, damping, forces[i], step_s, lambda_scale)?);
+            steps.push(Self::mode_step(
+                lambda,
+                damping,
+                forces[i],
+                step_s,
+                lambda_scale,
+            )?);
         }
         let modes_t_mass = modes.transpose() * &system.mass;
-        Ok(ExactDiscretisation { step_s, modes, modes_t_mass, steps })
+        Ok(ExactDiscretisation {
+            step_s,
+            modes,
+            modes_t_mass,
+            steps,
+        })
     }
 
-    fn mode_step(lambda: f64, damping: f64, force: f64, h: f64, lambda_scale: f64) -> Result<ModeStep, String> {
+    fn mode_step(
+        lambda: f64,
+        damping: f64,
+        force: f64,
+        h: f64,
+        lambda_scale: f64,
+    ) -> Result<ModeStep, String> {
         // Rigid-body (λ ≈ 0) modes keep s = 1 to avoid dividing by ~0.
-        let scale = if lambda.abs() > 1e-14 * lambda_scale { lambda.abs().sqrt() } else { 1.0 };
+        let scale = if lambda.abs() > 1e-14 * lambda_scale {
+            lambda.abs().sqrt()
+        } else {
+            1.0
+        };
         let mut aug = DMatrix::<f64>::zeros(4, 4);
         aug[(0, 1)] = scale * h;
         aug[(1, 0)] = -lambda / scale * h;
         aug[(1, 1)] = -damping * h;
         aug[(1, 2)] = h; // unit input on η̇; scaled by fᵢ below
         aug[(2, 3)] = 1.0;
-        let e = expm(&aug).ok_or_else(|| format!("matrix exponential failed for the mode with ω² = {lambda:e} 1/s²"))?;
+        let e = expm(&aug).ok_or_else(|| {
+            format!("matrix exponential failed for the mode with ω² = {lambda:e} 1/s²")
+        })?;
         Ok(ModeStep {
             scale,
             lambda,
@@ -110,14 +141,23 @@ impl ExactDiscretisation {
 
     /// Undamped natural frequencies ωᵢ, rad/s, in eigen-solver order.
     pub fn natural_frequencies_rad_s(&self) -> Vec<f64> {
-        self.steps.iter().map(|m| m.lambda.max(0.0).sqrt()).collect()
+        self.steps
+            .iter()
+            .map(|m| m.lambda.max(0.0).sqrt())
+            .collect()
     }
 
     /// Projects physical initial conditions onto the modes (η = ΦᵀMq).
     pub fn modal_state(&self, q: &DVector<f64>, qd: &DVector<f64>) -> ModalState {
         let eta = &self.modes_t_mass * q;
         let eta_d = &self.modes_t_mass * qd;
-        ModalState(self.steps.iter().enumerate().map(|(i, m)| Vector2::new(m.scale * eta[i], eta_d[i])).collect())
+        ModalState(
+            self.steps
+                .iter()
+                .enumerate()
+                .map(|(i, m)| Vector2::new(m.scale * eta[i], eta_d[i]))
+                .collect(),
+        )
     }
 
     /// Advances one step h with the road input going linearly from `u0_m` to `u1_m`.
@@ -128,7 +168,15 @@ impl ExactDiscretisation {
     }
 
     /// Physical q, q̇ and q̈ (from the modal equations at road input `u_m`).
-    pub fn physical(&self, z: &ModalState, u_m: f64, q: &mut DVector<f64>, qd: &mut DVector<f64>, qdd: &mut DVector<f64>, work: &mut [DVector<f64>; 3]) {
+    pub fn physical(
+        &self,
+        z: &ModalState,
+        u_m: f64,
+        q: &mut DVector<f64>,
+        qd: &mut DVector<f64>,
+        qdd: &mut DVector<f64>,
+        work: &mut [DVector<f64>; 3],
+    ) {
         for (i, (zi, m)) in z.0.iter().zip(&self.steps).enumerate() {
             let eta = zi[0] / m.scale;
             work[0][i] = eta;

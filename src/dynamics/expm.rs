@@ -46,16 +46,28 @@ pub fn expm(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     }
     let n = a.nrows();
     let norm = norm_1(a);
-    let squarings = if norm > THETA_13 { (norm / THETA_13).log2().ceil() as i32 } else { 0 };
+    let squarings = if norm > THETA_13 {
+        (norm / THETA_13).log2().ceil() as i32
+    } else {
+        0
+    };
     let a = a * 2f64.powi(-squarings);
     let id = DMatrix::<f64>::identity(n, n);
     let a2 = &a * &a;
     let a4 = &a2 * &a2;
     let a6 = &a4 * &a2;
     let b = &B13;
-    let u_inner = &a6 * (&a6 * b[13] + &a4 * b[11] + &a2 * b[9]) + &a6 * b[7] + &a4 * b[5] + &a2 * b[3] + &id * b[1];
+    let u_inner = &a6 * (&a6 * b[13] + &a4 * b[11] + &a2 * b[9])
+        + &a6 * b[7]
+        + &a4 * b[5]
+        + &a2 * b[3]
+        + &id * b[1];
     let u = &a * u_inner;
-    let v = &a6 * (&a6 * b[12] + &a4 * b[10] + &a2 * b[8]) + &a6 * b[6] + &a4 * b[4] + &a2 * b[2] + &id * b[0];
+    let v = &a6 * (&a6 * b[12] + &a4 * b[10] + &a2 * b[8])
+        + &a6 * b[6]
+        + &a4 * b[4]
+        + &a2 * b[2]
+        + &id * b[0];
     let mut r = (&v - &u).lu().solve(&(&v + &u))?;
     for _ in 0..squarings {
         r = &r * &r;
@@ -79,7 +91,10 @@ mod tests {
             let a = DMatrix::from_row_slice(2, 2, &[0.0, theta, -theta, 0.0]);
             let (s, c) = f64::sin_cos(theta);
             let expected = DMatrix::from_row_slice(2, 2, &[c, s, -s, c]);
-            assert!(max_abs_diff(&expm(&a).unwrap(), &expected) < 1e-11 * theta.max(1.0), "θ = {theta}");
+            assert!(
+                max_abs_diff(&expm(&a).unwrap(), &expected) < 1e-11 * theta.max(1.0),
+                "θ = {theta}"
+            );
         }
     }
 
@@ -97,9 +112,13 @@ mod tests {
     fn symmetric_matrix_matches_eigen_decomposition() {
         // e^A = V e^Λ Vᵀ for symmetric A (an independent route).
         let n = 6;
-        let a = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j * 3) % 5) as f64 - 2.0 + ((j * 7 + i * 3) % 5) as f64 - 2.0) * 0.7;
+        let a = DMatrix::from_fn(n, n, |i, j| {
+            ((i * 7 + j * 3) % 5) as f64 - 2.0 + ((j * 7 + i * 3) % 5) as f64 - 2.0
+        }) * 0.7;
         let eig = SymmetricEigen::new(a.clone());
-        let expected = &eig.eigenvectors * DMatrix::from_diagonal(&eig.eigenvalues.map(f64::exp)) * eig.eigenvectors.transpose();
+        let expected = &eig.eigenvectors
+            * DMatrix::from_diagonal(&eig.eigenvalues.map(f64::exp))
+            * eig.eigenvectors.transpose();
         let got = expm(&a).unwrap();
         assert!(max_abs_diff(&got, &expected) < 1e-12 * expected.amax());
     }
@@ -113,7 +132,9 @@ mod tests {
         let t_inv = t.clone().try_inverse().unwrap();
         let d = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![-4e4, -0.2]));
         let a = &t * d * &t_inv;
-        let expected = &t * DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![0.0, (-0.2f64).exp()])) * &t_inv;
+        let expected = &t
+            * DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![0.0, (-0.2f64).exp()]))
+            * &t_inv;
         assert!(max_abs_diff(&expm(&a).unwrap(), &expected) < 1e-10);
     }
 }

@@ -47,7 +47,16 @@ pub enum Iso8608Class {
 
 impl Iso8608Class {
     /// All classes, A to H.
-    pub const ALL: [Iso8608Class; 8] = [Self::A, Self::B, Self::C, Self::D, Self::E, Self::F, Self::G, Self::H];
+    pub const ALL: [Iso8608Class; 8] = [
+        Self::A,
+        Self::B,
+        Self::C,
+        Self::D,
+        Self::E,
+        Self::F,
+        Self::G,
+        Self::H,
+    ];
 
     /// The class's reference displacement PSD G_d(n₀), m³ (geometric mean of
     /// the class bounds: 16·10⁻⁶ · 4^k for the k-th class from A).
@@ -59,7 +68,10 @@ impl Iso8608Class {
     /// The class from its letter (`"A"`…`"H"`, case-insensitive).
     pub fn from_letter(letter: &str) -> Option<Iso8608Class> {
         let names = ["A", "B", "C", "D", "E", "F", "G", "H"];
-        names.iter().position(|n| n.eq_ignore_ascii_case(letter)).map(|k| Self::ALL[k])
+        names
+            .iter()
+            .position(|n| n.eq_ignore_ascii_case(letter))
+            .map(|k| Self::ALL[k])
     }
 
     /// The displacement PSD G_d(n) = G_d(n₀)(n/n₀)^(−w), m³, at `n_cycles_per_m`.
@@ -92,14 +104,34 @@ impl Iso8608Road {
 
     /// A road whose harmonics cover [`n_min`, `n_max`] cycles/m in steps of
     /// `dn` cycles/m. Panics unless 0 < n_min < n_max and 0 < dn.
-    pub fn with_band(class: Iso8608Class, seed: u64, n_min: f64, n_max: f64, dn: f64) -> Iso8608Road {
-        assert!(n_min > 0.0 && n_max > n_min && dn > 0.0, "ISO 8608 band needs 0 < n_min < n_max, dn > 0");
+    pub fn with_band(
+        class: Iso8608Class,
+        seed: u64,
+        n_min: f64,
+        n_max: f64,
+        dn: f64,
+    ) -> Iso8608Road {
+        assert!(
+            n_min > 0.0 && n_max > n_min && dn > 0.0,
+            "ISO 8608 band needs 0 < n_min < n_max, dn > 0"
+        );
         let count = ((n_max - n_min) / dn).round().max(1.0) as usize;
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let frequencies: Vec<f64> = (0..count).map(|i| n_min + (i as f64 + 0.5) * dn).collect();
-        let amplitudes = frequencies.iter().map(|&n| (2.0 * class.psd_m3(n) * dn).sqrt()).collect();
-        let phases = (0..count).map(|_| rng.random_range(0.0..std::f64::consts::TAU)).collect();
-        Iso8608Road { class, seed, frequencies_cycles_per_m: frequencies, amplitudes_m: amplitudes, phases_rad: phases }
+        let amplitudes = frequencies
+            .iter()
+            .map(|&n| (2.0 * class.psd_m3(n) * dn).sqrt())
+            .collect();
+        let phases = (0..count)
+            .map(|_| rng.random_range(0.0..std::f64::consts::TAU))
+            .collect();
+        Iso8608Road {
+            class,
+            seed,
+            frequencies_cycles_per_m: frequencies,
+            amplitudes_m: amplitudes,
+            phases_rad: phases,
+        }
     }
 
     /// The road height at distance `x_m`, m.
@@ -164,7 +196,9 @@ mod tests {
 
     /// Welch one-sided PSD (Hann window, 50 % overlap), m³, at bins k·fs/len.
     fn welch(y: &[f64], dx_m: f64, len: usize) -> Vec<f64> {
-        let w: Vec<f64> = (0..len).map(|i| 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / len as f64).cos()).collect();
+        let w: Vec<f64> = (0..len)
+            .map(|i| 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / len as f64).cos())
+            .collect();
         let w2: f64 = w.iter().map(|v| v * v).sum();
         let mut psd = vec![0.0; len / 2];
         let mut segments = 0;
@@ -198,11 +232,20 @@ mod tests {
         let mut lo = 0.04;
         while lo < 2.0 {
             let hi = 2.0 * lo;
-            let bins: Vec<usize> = (1..len / 2).filter(|&k| (k as f64 * df) >= lo && (k as f64 * df) < hi).collect();
+            let bins: Vec<usize> = (1..len / 2)
+                .filter(|&k| (k as f64 * df) >= lo && (k as f64 * df) < hi)
+                .collect();
             let est: f64 = bins.iter().map(|&k| psd[k]).sum::<f64>() / bins.len() as f64;
-            let reference: f64 = bins.iter().map(|&k| class.psd_m3(k as f64 * df)).sum::<f64>() / bins.len() as f64;
+            let reference: f64 = bins
+                .iter()
+                .map(|&k| class.psd_m3(k as f64 * df))
+                .sum::<f64>()
+                / bins.len() as f64;
             let ratio = est / reference;
-            assert!((ratio - 1.0).abs() < 0.10, "band {lo:.3}–{hi:.3} cycles/m: PSD ratio {ratio:.3}");
+            assert!(
+                (ratio - 1.0).abs() < 0.10,
+                "band {lo:.3}–{hi:.3} cycles/m: PSD ratio {ratio:.3}"
+            );
             lo = hi;
         }
     }
@@ -214,7 +257,11 @@ mod tests {
         let road = Iso8608Road::new(Iso8608Class::B, 7);
         let g0 = Iso8608Class::B.reference_psd_m3();
         let closed = g0 * N0_CYCLES_PER_M.powi(2) * (1.0 / 0.011 - 1.0 / 2.83);
-        assert!((road.variance_m2() / closed - 1.0).abs() < 0.02, "{} vs {closed}", road.variance_m2());
+        assert!(
+            (road.variance_m2() / closed - 1.0).abs() < 0.02,
+            "{} vs {closed}",
+            road.variance_m2()
+        );
         // One full period (500 m) sampled finely: the sample variance is the
         // harmonic sum exactly.
         let n = 20_000;
@@ -222,7 +269,10 @@ mod tests {
         let y: Vec<f64> = (0..n).map(|i| road.height_m(i as f64 * dx)).collect();
         let mean = y.iter().sum::<f64>() / n as f64;
         let var = y.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n as f64;
-        assert!((var / closed - 1.0).abs() < 0.02, "sample variance {var} vs {closed}");
+        assert!(
+            (var / closed - 1.0).abs() < 0.02,
+            "sample variance {var} vs {closed}"
+        );
     }
 
     #[test]

@@ -23,13 +23,13 @@ pub mod steady_state;
 pub mod system;
 
 #[cfg(test)]
-mod tests;
-#[cfg(test)]
 mod fe_tests;
+#[cfg(test)]
+mod tests;
 
-pub use channels::{channel_names, ChannelSample, Channels};
+pub use channels::{ChannelSample, Channels, channel_names};
 pub use iso8608::{Iso8608Class, Iso8608Road};
 pub use observer::{Observer, Sample};
 pub use road::{RoadInput, RoadProfile};
-pub use simulate::{simulate, IntegratorKind, RunStats, SimulationError, SimulationSpec};
+pub use simulate::{IntegratorKind, RunStats, SimulationError, SimulationSpec, simulate};
 pub use steady_state::SteadyStateObserver;

@@ -33,16 +33,27 @@ impl Newmark {
     /// Factorises K̂ = K + γ/(βh)·C + 1/(βh²)·M.
     pub fn new(system: &LinearSystem, step_s: f64) -> Result<Newmark, String> {
         let h = step_s;
-        let k_hat = &system.stiffness + &system.damping * (GAMMA / (BETA * h)) + &system.mass * (1.0 / (BETA * h * h));
-        let k_hat = Cholesky::new(k_hat).ok_or("Newmark effective stiffness is not positive definite")?;
+        let k_hat = &system.stiffness
+            + &system.damping * (GAMMA / (BETA * h))
+            + &system.mass * (1.0 / (BETA * h * h));
+        let k_hat =
+            Cholesky::new(k_hat).ok_or("Newmark effective stiffness is not positive definite")?;
         Ok(Newmark { step_s, k_hat })
     }
 
     /// One step to a time where the road input is `u1_m`.
     pub fn step(&self, system: &LinearSystem, s: &mut NewmarkState, u1_m: f64) {
         let h = self.step_s;
-        let (a0, a1, a2) = (1.0 / (BETA * h * h), 1.0 / (BETA * h), 1.0 / (2.0 * BETA) - 1.0);
-        let (b0, b1, b2) = (GAMMA / (BETA * h), GAMMA / BETA - 1.0, h * (GAMMA / (2.0 * BETA) - 1.0));
+        let (a0, a1, a2) = (
+            1.0 / (BETA * h * h),
+            1.0 / (BETA * h),
+            1.0 / (2.0 * BETA) - 1.0,
+        );
+        let (b0, b1, b2) = (
+            GAMMA / (BETA * h),
+            GAMMA / BETA - 1.0,
+            h * (GAMMA / (2.0 * BETA) - 1.0),
+        );
         let m_part = &s.q * a0 + &s.qd * a1 + &s.qdd * a2;
         let c_part = &s.q * b0 + &s.qd * b1 + &s.qdd * b2;
         let mut p = &system.road_input * u1_m;

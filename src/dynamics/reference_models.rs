@@ -15,7 +15,10 @@ pub const SPRING_N_PER_M: f64 = 340e3;
 /// Tire stiffness k_t, N/m (Table 4.4).
 pub const TIRE_N_PER_M: f64 = 235e3;
 /// Rayleigh coefficients used for the thesis' time responses (Section 4.2.2).
-pub const THESIS_DAMPING: Rayleigh = Rayleigh { a1_per_s: 3.236, a2_s: 0.0045 };
+pub const THESIS_DAMPING: Rayleigh = Rayleigh {
+    a1_per_s: 3.236,
+    a2_s: 0.0045,
+};
 
 /// The thesis rigid model: M = diag(m_c, m_t), K = [[k/4, −k/4], [−k/4,
 /// k/4 + k_t]] (spring at the lower arm's middle), r = [0, k_t]; body dof 0,
@@ -35,7 +38,10 @@ pub fn thesis_rigid_2dof() -> Model {
         outputs: Some(QuarterCarOutputs {
             body_dof: 0,
             wheel_dof: 1,
-            suspension_deflection: Probe { name: "spring".into(), weights: DVector::from_vec(vec![-0.5, 0.5]) },
+            suspension_deflection: Probe {
+                name: "spring".into(),
+                weights: DVector::from_vec(vec![-0.5, 0.5]),
+            },
             tire_stiffness_n_per_m: kt,
             link_axial_force_n: vec![],
         }),
@@ -57,7 +63,8 @@ pub fn stiff_chain(stub_count: usize) -> Model {
     let mut m = DMatrix::zeros(n, n);
     let mut k = DMatrix::zeros(n, n);
     m.view_mut((0, 0), (2, 2)).copy_from(&base.mass);
-    k.view_mut((0, 0), (2, 2)).copy_from(&base.elastic_stiffness);
+    k.view_mut((0, 0), (2, 2))
+        .copy_from(&base.elastic_stiffness);
     for i in 2..n {
         m[(i, i)] = STUB_MASS_KG;
         let j = if i == 2 { 1 } else { i - 1 };
@@ -70,17 +77,28 @@ pub fn stiff_chain(stub_count: usize) -> Model {
     let mut r = DVector::zeros(n);
     r[1] = TIRE_N_PER_M;
     let mut outputs = base.outputs.clone().unwrap();
-    outputs.suspension_deflection.weights = DVector::from_fn(n, |i, _| [-0.5, 0.5].get(i).copied().unwrap_or(0.0));
+    outputs.suspension_deflection.weights =
+        DVector::from_fn(n, |i, _| [-0.5, 0.5].get(i).copied().unwrap_or(0.0));
     if stub_count > 0 {
         let mut w = DVector::zeros(n);
         w[2] = -STUB_SPRING_N_PER_M;
         w[1] = STUB_SPRING_N_PER_M;
-        outputs.link_axial_force_n = vec![Probe { name: "stub".into(), weights: w }];
+        outputs.link_axial_force_n = vec![Probe {
+            name: "stub".into(),
+            weights: w,
+        }];
     }
     Model {
         name: format!("stiff_chain_{n}dof"),
         kind: ModelKind::Frame,
-        dof_labels: (0..n).map(|i| ["body".to_string(), "wheel".to_string()].get(i).cloned().unwrap_or_else(|| format!("stub{}", i - 1))).collect(),
+        dof_labels: (0..n)
+            .map(|i| {
+                ["body".to_string(), "wheel".to_string()]
+                    .get(i)
+                    .cloned()
+                    .unwrap_or_else(|| format!("stub{}", i - 1))
+            })
+            .collect(),
         mass: m,
         geometric_stiffness: DMatrix::zeros(n, n),
         elastic_stiffness: k,

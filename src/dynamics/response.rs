@@ -5,8 +5,8 @@
 use super::channels::channel_names;
 use super::observer::{Fanout, Observer};
 use super::road::RoadInput;
-use super::simulate::{simulate, RunStats, SimulationError, SimulationSpec};
-use super::steady_state::{whole_period_window_start, SteadyStateObserver};
+use super::simulate::{RunStats, SimulationError, SimulationSpec, simulate};
+use super::steady_state::{SteadyStateObserver, whole_period_window_start};
 use crate::model::Model;
 
 /// The summary of one run.
@@ -27,12 +27,18 @@ pub struct ResponseSummary {
 impl ResponseSummary {
     /// Amplitude of channel `name`.
     pub fn amplitude(&self, name: &str) -> Option<f64> {
-        self.names.iter().position(|n| n == name).and_then(|i| self.amplitudes[i])
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .and_then(|i| self.amplitudes[i])
     }
 
     /// Peak of channel `name`.
     pub fn peak(&self, name: &str) -> Option<f64> {
-        self.names.iter().position(|n| n == name).and_then(|i| self.peaks[i])
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .and_then(|i| self.peaks[i])
     }
 }
 
@@ -41,17 +47,40 @@ impl ResponseSummary {
 pub const FIT_WINDOW_FRACTION: f64 = 0.5;
 
 /// Runs `model` over `road`, handing every sample also to `extra`.
-pub fn run_response(model: &Model, road: &RoadInput, spec: &SimulationSpec, extra: &mut dyn Observer) -> Result<ResponseSummary, SimulationError> {
+pub fn run_response(
+    model: &Model,
+    road: &RoadInput,
+    spec: &SimulationSpec,
+    extra: &mut dyn Observer,
+) -> Result<ResponseSummary, SimulationError> {
     let outputs = model
         .outputs
         .as_ref()
-        .ok_or_else(|| SimulationError::InvalidModel { model: model.name.clone(), reason: "it has no body or wheel to report".into() })?;
+        .ok_or_else(|| SimulationError::InvalidModel {
+            model: model.name.clone(),
+            reason: "it has no body or wheel to report".into(),
+        })?;
     let excitation = road.excitation_rad_s();
-    let window = excitation.and_then(|w| whole_period_window_start(w, spec.duration_s, FIT_WINDOW_FRACTION * spec.duration_s));
-    let mut fit = SteadyStateObserver::new(outputs, excitation.unwrap_or(1.0), window.unwrap_or(f64::INFINITY));
+    let window = excitation.and_then(|w| {
+        whole_period_window_start(w, spec.duration_s, FIT_WINDOW_FRACTION * spec.duration_s)
+    });
+    let mut fit = SteadyStateObserver::new(
+        outputs,
+        excitation.unwrap_or(1.0),
+        window.unwrap_or(f64::INFINITY),
+    );
     let stats = simulate(model, road, spec, &mut Fanout(vec![&mut fit, extra]))?;
     let names = channel_names(outputs);
-    let amplitudes = names.iter().map(|n| window.and_then(|_| fit.amplitude(n))).collect();
+    let amplitudes = names
+        .iter()
+        .map(|n| window.and_then(|_| fit.amplitude(n)))
+        .collect();
     let peaks = names.iter().map(|n| fit.peak(n)).collect();
-    Ok(ResponseSummary { stats, excitation_rad_s: excitation, names, amplitudes, peaks })
+    Ok(ResponseSummary {
+        stats,
+        excitation_rad_s: excitation,
+        names,
+        amplitudes,
+        peaks,
+    })
 }

@@ -43,10 +43,15 @@ impl RoadProfile {
     /// The road height at distance `x_m`, m.
     pub fn height_m(&self, x_m: f64) -> f64 {
         match self {
-            RoadProfile::Sine { wavelength_m, amplitude_m } => {
-                amplitude_m * (std::f64::consts::TAU * x_m / wavelength_m).sin()
-            }
-            RoadProfile::Bump { length_m, height_m, start_m } => {
+            RoadProfile::Sine {
+                wavelength_m,
+                amplitude_m,
+            } => amplitude_m * (std::f64::consts::TAU * x_m / wavelength_m).sin(),
+            RoadProfile::Bump {
+                length_m,
+                height_m,
+                start_m,
+            } => {
                 let s = (x_m - start_m) / length_m;
                 if (0.0..=1.0).contains(&s) {
                     0.5 * height_m * (1.0 - (std::f64::consts::TAU * s).cos())
@@ -68,14 +73,33 @@ impl RoadProfile {
     /// Checks that the profile's parameters are finite and lengths positive;
     /// the message names the offending parameter.
     pub fn validate(&self) -> Result<(), String> {
-        let finite = |name: &str, v: f64| if v.is_finite() { Ok(()) } else { Err(format!("road {name} = {v} must be finite")) };
-        let positive = |name: &str, v: f64| if v.is_finite() && v > 0.0 { Ok(()) } else { Err(format!("road {name} = {v} must be > 0")) };
+        let finite = |name: &str, v: f64| {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                Err(format!("road {name} = {v} must be finite"))
+            }
+        };
+        let positive = |name: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(format!("road {name} = {v} must be > 0"))
+            }
+        };
         match self {
-            RoadProfile::Sine { wavelength_m, amplitude_m } => {
+            RoadProfile::Sine {
+                wavelength_m,
+                amplitude_m,
+            } => {
                 positive("wavelength_m", *wavelength_m)?;
                 finite("amplitude_m", *amplitude_m)
             }
-            RoadProfile::Bump { length_m, height_m, start_m } => {
+            RoadProfile::Bump {
+                length_m,
+                height_m,
+                start_m,
+            } => {
                 positive("length_m", *length_m)?;
                 finite("height_m", *height_m)?;
                 finite("start_m", *start_m)
@@ -101,7 +125,10 @@ pub struct RoadInput {
 impl RoadInput {
     /// A road input from a speed in km/h.
     pub fn from_kmh(profile: RoadProfile, speed_kmh: f64) -> RoadInput {
-        RoadInput { profile, speed_m_s: speed_kmh / 3.6 }
+        RoadInput {
+            profile,
+            speed_m_s: speed_kmh / 3.6,
+        }
     }
 
     /// The road height under the tire at time `t_s`, y_g(t) = y(V·t), m.
@@ -113,7 +140,9 @@ impl RoadInput {
     /// (thesis eq 3.34); `None` for the other profiles.
     pub fn excitation_rad_s(&self) -> Option<f64> {
         match self.profile {
-            RoadProfile::Sine { wavelength_m, .. } => Some(std::f64::consts::TAU * self.speed_m_s / wavelength_m),
+            RoadProfile::Sine { wavelength_m, .. } => {
+                Some(std::f64::consts::TAU * self.speed_m_s / wavelength_m)
+            }
             _ => None,
         }
     }
@@ -121,7 +150,10 @@ impl RoadInput {
     /// Checks the speed and the profile; the message names the parameter.
     pub fn validate(&self) -> Result<(), String> {
         if !self.speed_m_s.is_finite() || self.speed_m_s < 0.0 {
-            return Err(format!("road speed_m_s = {} must be finite and ≥ 0", self.speed_m_s));
+            return Err(format!(
+                "road speed_m_s = {} must be finite and ≥ 0",
+                self.speed_m_s
+            ));
         }
         self.profile.validate()
     }
@@ -130,9 +162,21 @@ impl RoadInput {
 impl std::fmt::Display for RoadProfile {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            RoadProfile::Sine { wavelength_m, amplitude_m } => write!(f, "sine, L_r = {wavelength_m} m, Y = {amplitude_m} m"),
-            RoadProfile::Bump { length_m, height_m, start_m } => write!(f, "bump, {height_m} m high, {length_m} m long, at {start_m} m"),
-            RoadProfile::Step { height_m, start_m } => write!(f, "step, {height_m} m high, at {start_m} m"),
+            RoadProfile::Sine {
+                wavelength_m,
+                amplitude_m,
+            } => write!(f, "sine, L_r = {wavelength_m} m, Y = {amplitude_m} m"),
+            RoadProfile::Bump {
+                length_m,
+                height_m,
+                start_m,
+            } => write!(
+                f,
+                "bump, {height_m} m high, {length_m} m long, at {start_m} m"
+            ),
+            RoadProfile::Step { height_m, start_m } => {
+                write!(f, "step, {height_m} m high, at {start_m} m")
+            }
             RoadProfile::Random(r) => write!(f, "ISO 8608 class {:?}, seed {}", r.class, r.seed),
         }
     }
@@ -146,8 +190,13 @@ mod tests {
     fn thesis_excitation_frequencies() {
         // Thesis Section 4.2.2: ω_e = 23.272 and 34.908 rad/s for L_r = 6 m
         // (printed rounded; 2π·(80/3.6)/6 = 23.2711).
-        let sine = RoadProfile::Sine { wavelength_m: 6.0, amplitude_m: 0.02 };
-        let w80 = RoadInput::from_kmh(sine.clone(), 80.0).excitation_rad_s().unwrap();
+        let sine = RoadProfile::Sine {
+            wavelength_m: 6.0,
+            amplitude_m: 0.02,
+        };
+        let w80 = RoadInput::from_kmh(sine.clone(), 80.0)
+            .excitation_rad_s()
+            .unwrap();
         let w120 = RoadInput::from_kmh(sine, 120.0).excitation_rad_s().unwrap();
         assert!((w80 - 23.272).abs() < 2e-3, "{w80}");
         assert!((w120 - 34.908).abs() < 2e-3, "{w120}");
@@ -155,7 +204,13 @@ mod tests {
 
     #[test]
     fn sine_road_is_y_sin_omega_t() {
-        let road = RoadInput::from_kmh(RoadProfile::Sine { wavelength_m: 6.0, amplitude_m: 0.02 }, 80.0);
+        let road = RoadInput::from_kmh(
+            RoadProfile::Sine {
+                wavelength_m: 6.0,
+                amplitude_m: 0.02,
+            },
+            80.0,
+        );
         let w = road.excitation_rad_s().unwrap();
         for t in [0.0, 0.013, 0.4, 2.7] {
             assert!((road.height_at(t) - 0.02 * (w * t).sin()).abs() < 1e-15);
@@ -164,13 +219,28 @@ mod tests {
 
     #[test]
     fn bump_and_step_shapes() {
-        let bump = RoadProfile::Bump { length_m: 0.5, height_m: 0.1, start_m: 2.0 };
+        let bump = RoadProfile::Bump {
+            length_m: 0.5,
+            height_m: 0.1,
+            start_m: 2.0,
+        };
         assert_eq!(bump.height_m(1.99), 0.0);
         assert!((bump.height_m(2.25) - 0.1).abs() < 1e-15);
         assert!(bump.height_m(2.0).abs() < 1e-15 && bump.height_m(2.5).abs() < 1e-15);
         assert_eq!(bump.height_m(2.51), 0.0);
-        let step = RoadProfile::Step { height_m: 0.08, start_m: 1.0 };
+        let step = RoadProfile::Step {
+            height_m: 0.08,
+            start_m: 1.0,
+        };
         assert_eq!((step.height_m(0.999), step.height_m(1.0)), (0.0, 0.08));
-        assert!(RoadProfile::Sine { wavelength_m: 0.0, amplitude_m: 0.02 }.validate().unwrap_err().contains("wavelength_m"));
+        assert!(
+            RoadProfile::Sine {
+                wavelength_m: 0.0,
+                amplitude_m: 0.02
+            }
+            .validate()
+            .unwrap_err()
+            .contains("wavelength_m")
+        );
     }
 }

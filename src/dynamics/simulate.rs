@@ -42,7 +42,13 @@ impl IntegratorKind {
 
     /// Parses `exact`, `rk45` or `newmark`.
     pub fn parse(name: &str) -> Option<IntegratorKind> {
-        [IntegratorKind::Exact, IntegratorKind::Rk45, IntegratorKind::Newmark].into_iter().find(|k| k.as_str() == name)
+        [
+            IntegratorKind::Exact,
+            IntegratorKind::Rk45,
+            IntegratorKind::Newmark,
+        ]
+        .into_iter()
+        .find(|k| k.as_str() == name)
     }
 }
 
@@ -68,7 +74,15 @@ pub struct SimulationSpec {
 impl Default for SimulationSpec {
     /// 5 s at 1 kHz, exact, rtol 1e-6, atol 1e-9, 10⁷ steps, from rest.
     fn default() -> Self {
-        SimulationSpec { duration_s: 5.0, output_hz: 1000.0, integrator: IntegratorKind::Exact, rtol: 1e-6, atol: 1e-9, max_steps: 10_000_000, initial: None }
+        SimulationSpec {
+            duration_s: 5.0,
+            output_hz: 1000.0,
+            integrator: IntegratorKind::Exact,
+            rtol: 1e-6,
+            atol: 1e-9,
+            max_steps: 10_000_000,
+            initial: None,
+        }
     }
 }
 
@@ -135,14 +149,27 @@ impl fmt::Display for SimulationError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SimulationError::InvalidSpec(s) => write!(f, "invalid simulation spec: {s}"),
-            SimulationError::InvalidModel { model, reason } => write!(f, "model `{model}` cannot be simulated: {reason}"),
+            SimulationError::InvalidModel { model, reason } => {
+                write!(f, "model `{model}` cannot be simulated: {reason}")
+            }
             SimulationError::InvalidRoad(s) => write!(f, "invalid road input: {s}"),
-            SimulationError::NonFinite { model, t_s, channel } => write!(f, "model `{model}`: {channel} is not finite at t = {t_s} s"),
-            SimulationError::StepBudgetExceeded { model, t_s, max_steps } => write!(
+            SimulationError::NonFinite {
+                model,
+                t_s,
+                channel,
+            } => write!(f, "model `{model}`: {channel} is not finite at t = {t_s} s"),
+            SimulationError::StepBudgetExceeded {
+                model,
+                t_s,
+                max_steps,
+            } => write!(
                 f,
                 "model `{model}`: rk45 exceeded its budget of {max_steps} steps at t = {t_s} s (the system is probably stiff; use the exact integrator or raise simulation.max_steps)"
             ),
-            SimulationError::StepSizeTooSmall { model, t_s, h_s } => write!(f, "model `{model}`: rk45 step size {h_s:e} s too small at t = {t_s} s"),
+            SimulationError::StepSizeTooSmall { model, t_s, h_s } => write!(
+                f,
+                "model `{model}`: rk45 step size {h_s:e} s too small at t = {t_s} s"
+            ),
         }
     }
 }
@@ -153,21 +180,40 @@ impl std::error::Error for SimulationError {}
 fn check_spec(model: &Model, spec: &SimulationSpec) -> Result<u64, SimulationError> {
     let bad = |s: String| Err(SimulationError::InvalidSpec(s));
     if !(spec.duration_s.is_finite() && spec.duration_s > 0.0) {
-        return bad(format!("duration_s = {} must be finite and > 0", spec.duration_s));
+        return bad(format!(
+            "duration_s = {} must be finite and > 0",
+            spec.duration_s
+        ));
     }
     if !(spec.output_hz.is_finite() && spec.output_hz > 0.0 && spec.output_hz <= MAX_OUTPUT_HZ) {
-        return bad(format!("output_hz = {} must satisfy 0 < output_hz ≤ {MAX_OUTPUT_HZ:e}", spec.output_hz));
+        return bad(format!(
+            "output_hz = {} must satisfy 0 < output_hz ≤ {MAX_OUTPUT_HZ:e}",
+            spec.output_hz
+        ));
     }
     let steps = (spec.duration_s * spec.output_hz + 1e-9).floor();
     if steps < 1.0 {
-        return bad(format!("duration_s · output_hz = {} gives no output step; need ≥ 1", spec.duration_s * spec.output_hz));
+        return bad(format!(
+            "duration_s · output_hz = {} gives no output step; need ≥ 1",
+            spec.duration_s * spec.output_hz
+        ));
     }
     if steps > MAX_OUTPUT_STEPS {
-        return bad(format!("duration_s · output_hz = {steps:e} output steps exceeds the limit {MAX_OUTPUT_STEPS:e}"));
+        return bad(format!(
+            "duration_s · output_hz = {steps:e} output steps exceeds the limit {MAX_OUTPUT_STEPS:e}"
+        ));
     }
     if spec.integrator == IntegratorKind::Rk45 {
-        if !(spec.rtol.is_finite() && spec.rtol > 0.0 && spec.rtol < 1.0 && spec.atol.is_finite() && spec.atol > 0.0) {
-            return bad(format!("rk45 needs 0 < rtol < 1 and atol > 0 (got rtol = {}, atol = {})", spec.rtol, spec.atol));
+        if !(spec.rtol.is_finite()
+            && spec.rtol > 0.0
+            && spec.rtol < 1.0
+            && spec.atol.is_finite()
+            && spec.atol > 0.0)
+        {
+            return bad(format!(
+                "rk45 needs 0 < rtol < 1 and atol > 0 (got rtol = {}, atol = {})",
+                spec.rtol, spec.atol
+            ));
         }
         if spec.max_steps == 0 {
             return bad("rk45 needs max_steps ≥ 1".into());
@@ -176,7 +222,12 @@ fn check_spec(model: &Model, spec: &SimulationSpec) -> Result<u64, SimulationErr
     if let Some((q0, qd0)) = &spec.initial {
         let n = model.dof_count();
         if q0.len() != n || qd0.len() != n {
-            return bad(format!("initial conditions have {} and {} entries; model `{}` has {n} dofs", q0.len(), qd0.len(), model.name));
+            return bad(format!(
+                "initial conditions have {} and {} entries; model `{}` has {n} dofs",
+                q0.len(),
+                qd0.len(),
+                model.name
+            ));
         }
     }
     Ok(steps as u64)
@@ -184,20 +235,43 @@ fn check_spec(model: &Model, spec: &SimulationSpec) -> Result<u64, SimulationErr
 
 /// Finds the first non-finite entry of the sample, naming it.
 fn check_finite(model: &Model, s: &Sample) -> Result<(), SimulationError> {
-    let label = |i: usize| model.dof_labels.get(i).map(|l| format!(" ({l})")).unwrap_or_default();
+    let label = |i: usize| {
+        model
+            .dof_labels
+            .get(i)
+            .map(|l| format!(" ({l})"))
+            .unwrap_or_default()
+    };
     if !s.road_m.is_finite() {
-        return Err(SimulationError::NonFinite { model: model.name.clone(), t_s: s.t_s, channel: "road_m".into() });
+        return Err(SimulationError::NonFinite {
+            model: model.name.clone(),
+            t_s: s.t_s,
+            channel: "road_m".into(),
+        });
     }
-    for (what, v) in [("displacement", s.q), ("velocity", s.qd), ("acceleration", s.qdd)] {
+    for (what, v) in [
+        ("displacement", s.q),
+        ("velocity", s.qd),
+        ("acceleration", s.qdd),
+    ] {
         if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-            return Err(SimulationError::NonFinite { model: model.name.clone(), t_s: s.t_s, channel: format!("{what} of dof {i}{}", label(i)) });
+            return Err(SimulationError::NonFinite {
+                model: model.name.clone(),
+                t_s: s.t_s,
+                channel: format!("{what} of dof {i}{}", label(i)),
+            });
         }
     }
     Ok(())
 }
 
 /// Hands a sample to the observer after the finite check; `true` to stop.
-fn emit(model: &Model, observer: &mut dyn Observer, s: &Sample, stats: &mut RunStats) -> Result<bool, SimulationError> {
+fn emit(
+    model: &Model,
+    observer: &mut dyn Observer,
+    s: &Sample,
+    stats: &mut RunStats,
+) -> Result<bool, SimulationError> {
     check_finite(model, s)?;
     stats.output_steps += 1;
     Ok(observer.observe(s).is_break())
@@ -205,19 +279,35 @@ fn emit(model: &Model, observer: &mut dyn Observer, s: &Sample, stats: &mut RunS
 
 /// Simulates `model` driven by `road` as `spec` says, handing every output
 /// step to `observer`.
-pub fn simulate(model: &Model, road: &RoadInput, spec: &SimulationSpec, observer: &mut dyn Observer) -> Result<RunStats, SimulationError> {
+pub fn simulate(
+    model: &Model,
+    road: &RoadInput,
+    spec: &SimulationSpec,
+    observer: &mut dyn Observer,
+) -> Result<RunStats, SimulationError> {
     let steps = check_spec(model, spec)?;
     road.validate().map_err(SimulationError::InvalidRoad)?;
-    let system = LinearSystem::new(model).map_err(|reason| SimulationError::InvalidModel { model: model.name.clone(), reason })?;
+    let system = LinearSystem::new(model).map_err(|reason| SimulationError::InvalidModel {
+        model: model.name.clone(),
+        reason,
+    })?;
     let n = system.dof_count();
-    let (q0, qd0) = spec.initial.clone().unwrap_or_else(|| (DVector::zeros(n), DVector::zeros(n)));
+    let (q0, qd0) = spec
+        .initial
+        .clone()
+        .unwrap_or_else(|| (DVector::zeros(n), DVector::zeros(n)));
     let h = 1.0 / spec.output_hz;
     let time = |k: u64| k as f64 * h;
     let mut stats = RunStats::default();
     let (mut q, mut qd, mut qdd) = (q0.clone(), qd0.clone(), DVector::zeros(n));
     match spec.integrator {
         IntegratorKind::Exact => {
-            let exact = ExactDiscretisation::new(&system, model.damping.a1_per_s, model.damping.a2_s, h).map_err(|reason| SimulationError::InvalidModel { model: model.name.clone(), reason })?;
+            let exact =
+                ExactDiscretisation::new(&system, model.damping.a1_per_s, model.damping.a2_s, h)
+                    .map_err(|reason| SimulationError::InvalidModel {
+                        model: model.name.clone(),
+                        reason,
+                    })?;
             let mut z = exact.modal_state(&q0, &qd0);
             let mut work = [DVector::zeros(n), DVector::zeros(n), DVector::zeros(n)];
             let mut u = road.height_at(0.0);
@@ -229,7 +319,13 @@ pub fn simulate(model: &Model, road: &RoadInput, spec: &SimulationSpec, observer
                     stats.integrator_steps += 1;
                 }
                 exact.physical(&z, u, &mut q, &mut qd, &mut qdd, &mut work);
-                let s = Sample { t_s: time(k), road_m: u, q: &q, qd: &qd, qdd: &qdd };
+                let s = Sample {
+                    t_s: time(k),
+                    road_m: u,
+                    q: &q,
+                    qd: &qd,
+                    qdd: &qdd,
+                };
                 if emit(model, observer, &s, &mut stats)? && k < steps {
                     stats.stopped_early = true;
                     break;
@@ -237,16 +333,30 @@ pub fn simulate(model: &Model, road: &RoadInput, spec: &SimulationSpec, observer
             }
         }
         IntegratorKind::Newmark => {
-            let newmark = Newmark::new(&system, h).map_err(|reason| SimulationError::InvalidModel { model: model.name.clone(), reason })?;
+            let newmark =
+                Newmark::new(&system, h).map_err(|reason| SimulationError::InvalidModel {
+                    model: model.name.clone(),
+                    reason,
+                })?;
             system.acceleration(&q0, &qd0, road.height_at(0.0), &mut qdd);
-            let mut st = NewmarkState { q: q0, qd: qd0, qdd };
+            let mut st = NewmarkState {
+                q: q0,
+                qd: qd0,
+                qdd,
+            };
             for k in 0..=steps {
                 let u = road.height_at(time(k));
                 if k > 0 {
                     newmark.step(&system, &mut st, u);
                     stats.integrator_steps += 1;
                 }
-                let s = Sample { t_s: time(k), road_m: u, q: &st.q, qd: &st.qd, qdd: &st.qdd };
+                let s = Sample {
+                    t_s: time(k),
+                    road_m: u,
+                    q: &st.q,
+                    qd: &st.qd,
+                    qdd: &st.qdd,
+                };
                 if emit(model, observer, &s, &mut stats)? && k < steps {
                     stats.stopped_early = true;
                     break;
@@ -259,7 +369,15 @@ pub fn simulate(model: &Model, road: &RoadInput, spec: &SimulationSpec, observer
 }
 
 /// The Rk45 loop on the first-order form y = [q; q̇] (eqs 3.43–3.46).
-fn run_rk45(model: &Model, sys: &LinearSystem, road: &RoadInput, spec: &SimulationSpec, steps: u64, observer: &mut dyn Observer, stats: &mut RunStats) -> Result<(), SimulationError> {
+fn run_rk45(
+    model: &Model,
+    sys: &LinearSystem,
+    road: &RoadInput,
+    spec: &SimulationSpec,
+    steps: u64,
+    observer: &mut dyn Observer,
+    stats: &mut RunStats,
+) -> Result<(), SimulationError> {
     let n = sys.dof_count();
     let h = 1.0 / spec.output_hz;
     let mut rhs = |t: f64, y: &DVector<f64>, dy: &mut DVector<f64>| {
@@ -271,7 +389,10 @@ fn run_rk45(model: &Model, sys: &LinearSystem, road: &RoadInput, spec: &Simulati
         acc.gemv(-1.0, &sys.minv_k, &q, 1.0);
         acc.gemv(-1.0, &sys.minv_c, &qd, 1.0);
     };
-    let (q0, qd0) = spec.initial.clone().unwrap_or_else(|| (DVector::zeros(n), DVector::zeros(n)));
+    let (q0, qd0) = spec
+        .initial
+        .clone()
+        .unwrap_or_else(|| (DVector::zeros(n), DVector::zeros(n)));
     let mut y = DVector::zeros(2 * n);
     y.rows_mut(0, n).copy_from(&q0);
     y.rows_mut(n, n).copy_from(&qd0);
@@ -279,17 +400,41 @@ fn run_rk45(model: &Model, sys: &LinearSystem, road: &RoadInput, spec: &Simulati
     let (mut q, mut qd, mut qdd) = (DVector::zeros(n), DVector::zeros(n), DVector::zeros(n));
     let mut t = 0.0;
     let map_err = |e: DopriError| match e {
-        DopriError::StepBudgetExceeded { t_s, max_steps } => SimulationError::StepBudgetExceeded { model: model.name.clone(), t_s, max_steps },
-        DopriError::StepSizeTooSmall { t_s, h_s } => SimulationError::StepSizeTooSmall { model: model.name.clone(), t_s, h_s },
+        DopriError::StepBudgetExceeded { t_s, max_steps } => SimulationError::StepBudgetExceeded {
+            model: model.name.clone(),
+            t_s,
+            max_steps,
+        },
+        DopriError::StepSizeTooSmall { t_s, h_s } => SimulationError::StepSizeTooSmall {
+            model: model.name.clone(),
+            t_s,
+            h_s,
+        },
         DopriError::NonFinite { t_s, index } => {
-            let (what, i) = if index < n { ("displacement", index) } else { ("velocity", index - n) };
-            let label = model.dof_labels.get(i).map(|l| format!(" ({l})")).unwrap_or_default();
-            SimulationError::NonFinite { model: model.name.clone(), t_s, channel: format!("{what} of dof {i}{label}") }
+            let (what, i) = if index < n {
+                ("displacement", index)
+            } else {
+                ("velocity", index - n)
+            };
+            let label = model
+                .dof_labels
+                .get(i)
+                .map(|l| format!(" ({l})"))
+                .unwrap_or_default();
+            SimulationError::NonFinite {
+                model: model.name.clone(),
+                t_s,
+                channel: format!("{what} of dof {i}{label}"),
+            }
         }
     };
     for k in 0..=steps {
         let t_k = k as f64 * h;
-        let result = if k > 0 { dp.integrate_to(&mut rhs, &mut t, &mut y, t_k) } else { Ok(()) };
+        let result = if k > 0 {
+            dp.integrate_to(&mut rhs, &mut t, &mut y, t_k)
+        } else {
+            Ok(())
+        };
         stats.integrator_steps = dp.accepted_steps;
         stats.rejected_steps = dp.rejected_steps;
         stats.rhs_evaluations = dp.rhs_evaluations;
@@ -298,7 +443,13 @@ fn run_rk45(model: &Model, sys: &LinearSystem, road: &RoadInput, spec: &Simulati
         qd.copy_from(&y.rows(n, n));
         let u = road.height_at(t_k);
         sys.acceleration(&q, &qd, u, &mut qdd);
-        let s = Sample { t_s: t_k, road_m: u, q: &q, qd: &qd, qdd: &qdd };
+        let s = Sample {
+            t_s: t_k,
+            road_m: u,
+            q: &q,
+            qd: &qd,
+            qdd: &qdd,
+        };
         if emit(model, observer, &s, stats)? && k < steps {
             stats.stopped_early = true;
             break;

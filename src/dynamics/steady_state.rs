@@ -8,7 +8,7 @@
 //! 3×3 normal equations as samples arrive, so it needs O(1) memory per
 //! channel, whatever the run's length.
 
-use super::channels::{channel_names, ChannelSample};
+use super::channels::{ChannelSample, channel_names};
 use super::observer::{Observer, Sample};
 use crate::model::QuarterCarOutputs;
 use nalgebra::{Matrix3, Vector3};
@@ -30,7 +30,13 @@ pub struct HarmonicFit {
 impl HarmonicFit {
     /// An empty fit.
     pub fn new(omega_rad_s: f64, window_start_s: f64) -> HarmonicFit {
-        HarmonicFit { omega_rad_s, window_start_s, normal: Matrix3::zeros(), rhs: Vector3::zeros(), count: 0 }
+        HarmonicFit {
+            omega_rad_s,
+            window_start_s,
+            normal: Matrix3::zeros(),
+            rhs: Vector3::zeros(),
+            count: 0,
+        }
     }
 
     /// Adds one sample (ignored before the window).
@@ -84,10 +90,19 @@ pub struct SteadyStateObserver {
 
 impl SteadyStateObserver {
     /// Fits over the whole periods of ω_e in [`window_start_s`, end of run].
-    pub fn new(outputs: &QuarterCarOutputs, omega_rad_s: f64, window_start_s: f64) -> SteadyStateObserver {
+    pub fn new(
+        outputs: &QuarterCarOutputs,
+        omega_rad_s: f64,
+        window_start_s: f64,
+    ) -> SteadyStateObserver {
         let names = channel_names(outputs);
         let n = names.len();
-        SteadyStateObserver { outputs: outputs.clone(), names, fits: vec![HarmonicFit::new(omega_rad_s, window_start_s); n], peaks: vec![0.0; n] }
+        SteadyStateObserver {
+            outputs: outputs.clone(),
+            names,
+            fits: vec![HarmonicFit::new(omega_rad_s, window_start_s); n],
+            peaks: vec![0.0; n],
+        }
     }
 
     /// Fitted amplitude of a channel by name (e.g. `body_displacement_m`).
@@ -128,7 +143,10 @@ mod tests {
         let mut fit = HarmonicFit::new(w, start);
         for k in 0..=10_000 {
             let t = k as f64 * 1e-3;
-            fit.add(t, 0.0037 * (w * t + 0.4).sin() + 0.001 + if t < 5.0 { (-t).exp() } else { 0.0 });
+            fit.add(
+                t,
+                0.0037 * (w * t + 0.4).sin() + 0.001 + if t < 5.0 { (-t).exp() } else { 0.0 },
+            );
         }
         assert!((fit.amplitude().unwrap() - 0.0037).abs() < 1e-12);
         assert!((fit.coefficients().unwrap()[2] - 0.001).abs() < 1e-12);

@@ -40,32 +40,55 @@ impl LinearSystem {
         if n == 0 {
             return Err("the model has no degrees of freedom".into());
         }
-        let named = [("mass", &model.mass), ("elastic_stiffness", &model.elastic_stiffness), ("geometric_stiffness", &model.geometric_stiffness)];
+        let named = [
+            ("mass", &model.mass),
+            ("elastic_stiffness", &model.elastic_stiffness),
+            ("geometric_stiffness", &model.geometric_stiffness),
+        ];
         for (name, m) in named {
             if m.nrows() != n || m.ncols() != n {
-                return Err(format!("{name} matrix is {}×{}, expected {n}×{n}", m.nrows(), m.ncols()));
+                return Err(format!(
+                    "{name} matrix is {}×{}, expected {n}×{n}",
+                    m.nrows(),
+                    m.ncols()
+                ));
             }
             if m.iter().any(|x| !x.is_finite()) {
                 return Err(format!("{name} matrix has a non-finite entry"));
             }
             if asymmetry(m) > 1e-9 {
-                return Err(format!("{name} matrix is not symmetric (relative asymmetry {:.1e})", asymmetry(m)));
+                return Err(format!(
+                    "{name} matrix is not symmetric (relative asymmetry {:.1e})",
+                    asymmetry(m)
+                ));
             }
         }
-        if model.road_input_n_per_m.len() != n || model.road_input_n_per_m.iter().any(|x| !x.is_finite()) {
+        if model.road_input_n_per_m.len() != n
+            || model.road_input_n_per_m.iter().any(|x| !x.is_finite())
+        {
             return Err(format!("road input vector must have {n} finite entries"));
         }
         let d = model.damping;
         if !d.a1_per_s.is_finite() || !d.a2_s.is_finite() {
             return Err("Rayleigh coefficients must be finite".into());
         }
-        let mass_cholesky = Cholesky::new(model.mass.clone()).ok_or("mass matrix is not positive definite")?;
+        let mass_cholesky =
+            Cholesky::new(model.mass.clone()).ok_or("mass matrix is not positive definite")?;
         let stiffness = model.total_stiffness();
         let damping = model.damping_matrix();
         let minv_k = mass_cholesky.solve(&stiffness);
         let minv_c = mass_cholesky.solve(&damping);
         let minv_r = mass_cholesky.solve(&model.road_input_n_per_m);
-        Ok(LinearSystem { mass: model.mass.clone(), stiffness, damping, road_input: model.road_input_n_per_m.clone(), mass_cholesky, minv_k, minv_c, minv_r })
+        Ok(LinearSystem {
+            mass: model.mass.clone(),
+            stiffness,
+            damping,
+            road_input: model.road_input_n_per_m.clone(),
+            mass_cholesky,
+            minv_k,
+            minv_c,
+            minv_r,
+        })
     }
 
     /// Number of generalized coordinates.
@@ -74,7 +97,13 @@ impl LinearSystem {
     }
 
     /// q̈ = M⁻¹(r·y_g − C q̇ − (K + S) q), eq 3.43, written into `qdd`.
-    pub fn acceleration(&self, q: &DVector<f64>, qd: &DVector<f64>, road_m: f64, qdd: &mut DVector<f64>) {
+    pub fn acceleration(
+        &self,
+        q: &DVector<f64>,
+        qd: &DVector<f64>,
+        road_m: f64,
+        qdd: &mut DVector<f64>,
+    ) {
         qdd.copy_from(&self.minv_r);
         *qdd *= road_m;
         qdd.gemv(-1.0, &self.minv_k, q, 1.0);

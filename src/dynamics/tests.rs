@@ -14,11 +14,25 @@ const Y_M: f64 = 0.02;
 const L_R_M: f64 = 6.0;
 
 fn sine_road(speed_kmh: f64) -> RoadInput {
-    RoadInput::from_kmh(RoadProfile::Sine { wavelength_m: L_R_M, amplitude_m: Y_M }, speed_kmh)
+    RoadInput::from_kmh(
+        RoadProfile::Sine {
+            wavelength_m: L_R_M,
+            amplitude_m: Y_M,
+        },
+        speed_kmh,
+    )
 }
 
 fn spec(integrator: IntegratorKind, duration_s: f64, output_hz: f64) -> SimulationSpec {
-    SimulationSpec { duration_s, output_hz, integrator, rtol: 1e-10, atol: 1e-13, max_steps: 50_000_000, initial: None }
+    SimulationSpec {
+        duration_s,
+        output_hz,
+        integrator,
+        rtol: 1e-10,
+        atol: 1e-13,
+        max_steps: 50_000_000,
+        initial: None,
+    }
 }
 
 fn record(model: &Model, road: &RoadInput, spec: &SimulationSpec) -> (Channels, RunStats) {
@@ -41,13 +55,19 @@ fn fitted_amplitudes(model: &Model, speed_kmh: f64) -> (f64, f64) {
     let start = whole_period_window_start(w, 15.0, 5.0).unwrap();
     let mut obs = SteadyStateObserver::new(model.outputs.as_ref().unwrap(), w, start);
     simulate(model, &road, &s, &mut obs).unwrap();
-    (obs.amplitude("body_displacement_m").unwrap(), obs.amplitude("wheel_displacement_m").unwrap())
+    (
+        obs.amplitude("body_displacement_m").unwrap(),
+        obs.amplitude("wheel_displacement_m").unwrap(),
+    )
 }
 
 fn rel_max_diff(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
     let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / scale
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+        / scale
 }
 
 #[test]
@@ -61,11 +81,20 @@ fn two_dof_steady_state_matches_closed_form_transmissibility() {
         let w = sine_road(speed).excitation_rad_s().unwrap();
         let closed_body = closed_amplitude(&model, w, 0);
         let closed_wheel = closed_amplitude(&model, w, 1);
-        assert!((closed_body / Y_M - printed).abs() < 6e-5, "{speed} km/h: closed form {}", closed_body / Y_M);
+        assert!(
+            (closed_body / Y_M - printed).abs() < 6e-5,
+            "{speed} km/h: closed form {}",
+            closed_body / Y_M
+        );
         let (body, wheel) = fitted_amplitudes(&model, speed);
         let (eb, ew) = (body / closed_body - 1.0, wheel / closed_wheel - 1.0);
-        println!("{speed} km/h: body {body:.6e} m (closed {closed_body:.6e}, rel {eb:.1e}), wheel {wheel:.6e} m (closed {closed_wheel:.6e}, rel {ew:.1e})");
-        assert!(eb.abs() < 5e-4 && ew.abs() < 5e-4, "{speed} km/h: relative errors {eb:e}, {ew:e}");
+        println!(
+            "{speed} km/h: body {body:.6e} m (closed {closed_body:.6e}, rel {eb:.1e}), wheel {wheel:.6e} m (closed {closed_wheel:.6e}, rel {ew:.1e})"
+        );
+        assert!(
+            eb.abs() < 5e-4 && ew.abs() < 5e-4,
+            "{speed} km/h: relative errors {eb:e}, {ew:e}"
+        );
     }
 }
 
@@ -76,7 +105,10 @@ fn body_amplitude_falls_with_speed_and_stays_below_wheel() {
     let (b80, w80) = fitted_amplitudes(&model, 80.0);
     let (b120, w120) = fitted_amplitudes(&model, 120.0);
     assert!(b120 < b80, "body {b80} → {b120}");
-    assert!(b80 < w80 && b120 < w120, "body {b80}, {b120} vs wheel {w80}, {w120}");
+    assert!(
+        b80 < w80 && b120 < w120,
+        "body {b80}, {b120} vs wheel {w80}, {w120}"
+    );
 }
 
 /// Max |q_body − q_ss| over the last whole periods of a 15 s exact run.
@@ -95,7 +127,13 @@ fn hold_error(output_hz: f64) -> f64 {
         }
         ControlFlow::Continue(())
     };
-    simulate(&model, &road, &spec(IntegratorKind::Exact, 15.0, output_hz), &mut obs).unwrap();
+    simulate(
+        &model,
+        &road,
+        &spec(IntegratorKind::Exact, 15.0, output_hz),
+        &mut obs,
+    )
+    .unwrap();
     worst
 }
 
@@ -120,9 +158,18 @@ fn exact_and_dormand_prince_agree_on_two_dof() {
     let road = sine_road(80.0);
     let (a, _) = record(&model, &road, &spec(IntegratorKind::Exact, 5.0, 20_000.0));
     let (b, stats) = record(&model, &road, &spec(IntegratorKind::Rk45, 5.0, 20_000.0));
-    for name in ["body_displacement_m", "body_velocity_m_s", "body_acceleration_m_s2", "wheel_displacement_m", "tire_force_n"] {
+    for name in [
+        "body_displacement_m",
+        "body_velocity_m_s",
+        "body_acceleration_m_s2",
+        "wheel_displacement_m",
+        "tire_force_n",
+    ] {
         let d = rel_max_diff(a.series(name).unwrap(), b.series(name).unwrap());
-        println!("2-DOF {name}: exact vs rk45 {d:.2e} (rk45 {} steps, {} evaluations)", stats.integrator_steps, stats.rhs_evaluations);
+        println!(
+            "2-DOF {name}: exact vs rk45 {d:.2e} (rk45 {} steps, {} evaluations)",
+            stats.integrator_steps, stats.rhs_evaluations
+        );
         assert!(d < 1e-6, "{name}: {d:e}");
     }
 }
@@ -136,9 +183,19 @@ fn exact_and_dormand_prince_agree_on_stiff_chain() {
     let road = sine_road(80.0);
     let (a, _) = record(&model, &road, &spec(IntegratorKind::Exact, 2e-3, 1e5));
     let (b, stats) = record(&model, &road, &spec(IntegratorKind::Rk45, 2e-3, 1e5));
-    println!("stiff chain rk45: {} steps, {} rejected, {} evaluations over 2 ms", stats.integrator_steps, stats.rejected_steps, stats.rhs_evaluations);
-    assert!(stats.integrator_steps > 10_000, "rk45 should be stability-limited here");
-    for name in ["body_displacement_m", "wheel_displacement_m", "tire_force_n"] {
+    println!(
+        "stiff chain rk45: {} steps, {} rejected, {} evaluations over 2 ms",
+        stats.integrator_steps, stats.rejected_steps, stats.rhs_evaluations
+    );
+    assert!(
+        stats.integrator_steps > 10_000,
+        "rk45 should be stability-limited here"
+    );
+    for name in [
+        "body_displacement_m",
+        "wheel_displacement_m",
+        "tire_force_n",
+    ] {
         let d = rel_max_diff(a.series(name).unwrap(), b.series(name).unwrap());
         println!("stiff {name}: {d:.2e}");
         assert!(d < 1e-6, "{name}: {d:e}");
@@ -148,7 +205,13 @@ fn exact_and_dormand_prince_agree_on_stiff_chain() {
 
     let n = model.dof_count();
     let q0 = DVector::from_fn(n, |i, _| if i >= 2 { 1e-6 * (i as f64 - 1.0) } else { 0.0 });
-    let flat = RoadInput { profile: RoadProfile::Sine { wavelength_m: 1.0, amplitude_m: 0.0 }, speed_m_s: 0.0 };
+    let flat = RoadInput {
+        profile: RoadProfile::Sine {
+            wavelength_m: 1.0,
+            amplitude_m: 0.0,
+        },
+        speed_m_s: 0.0,
+    };
     let mut s_exact = spec(IntegratorKind::Exact, 1e-3, 1e5);
     s_exact.initial = Some((q0.clone(), DVector::zeros(n)));
     let mut s_rk = s_exact.clone();
@@ -165,9 +228,17 @@ fn exact_and_dormand_prince_agree_on_stiff_chain() {
 /// Max |Newmark − exact (at 16 kHz)| of the body displacement over 2 s.
 fn newmark_error(output_hz: f64, reference: &Channels) -> f64 {
     let model = thesis_rigid_2dof();
-    let (nm, _) = record(&model, &sine_road(80.0), &spec(IntegratorKind::Newmark, 2.0, output_hz));
+    let (nm, _) = record(
+        &model,
+        &sine_road(80.0),
+        &spec(IntegratorKind::Newmark, 2.0, output_hz),
+    );
     let stride = (16_000.0 / output_hz) as usize;
-    nm.body_displacement_m.iter().enumerate().map(|(k, v)| (v - reference.body_displacement_m[k * stride]).abs()).fold(0.0, f64::max)
+    nm.body_displacement_m
+        .iter()
+        .enumerate()
+        .map(|(k, v)| (v - reference.body_displacement_m[k * stride]).abs())
+        .fold(0.0, f64::max)
 }
 
 #[test]
@@ -175,10 +246,23 @@ fn newmark_converges_at_second_order_to_exact() {
     // Average acceleration is second order (Chopra, Section 5.4): halving
     // h divides the error by ≈ 4.
     let model = thesis_rigid_2dof();
-    let (reference, _) = record(&model, &sine_road(80.0), &spec(IntegratorKind::Exact, 2.0, 16_000.0));
-    let (e1, e2) = (newmark_error(500.0, &reference), newmark_error(1000.0, &reference));
-    let peak = reference.body_displacement_m.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    println!("newmark error: {e1:.3e} m at 500 Hz, {e2:.3e} m at 1 kHz (peak {peak:.3e}), ratio {:.3}", e1 / e2);
+    let (reference, _) = record(
+        &model,
+        &sine_road(80.0),
+        &spec(IntegratorKind::Exact, 2.0, 16_000.0),
+    );
+    let (e1, e2) = (
+        newmark_error(500.0, &reference),
+        newmark_error(1000.0, &reference),
+    );
+    let peak = reference
+        .body_displacement_m
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    println!(
+        "newmark error: {e1:.3e} m at 500 Hz, {e2:.3e} m at 1 kHz (peak {peak:.3e}), ratio {:.3}",
+        e1 / e2
+    );
     assert!((3.5..4.5).contains(&(e1 / e2)), "ratio {}", e1 / e2);
     assert!(e2 < 1e-3 * peak);
 }
@@ -190,26 +274,68 @@ fn rk45_step_budget_gives_clear_error() {
     s.max_steps = 2_000;
     let err = simulate(&model, &sine_road(80.0), &s, &mut observer::Discard).unwrap_err();
     let msg = err.to_string();
-    assert!(matches!(err, SimulationError::StepBudgetExceeded { max_steps: 2_000, .. }), "{err:?}");
-    assert!(msg.contains("stiff_chain_14dof") && msg.contains("2000 steps") && msg.contains("t = "), "{msg}");
+    assert!(
+        matches!(
+            err,
+            SimulationError::StepBudgetExceeded {
+                max_steps: 2_000,
+                ..
+            }
+        ),
+        "{err:?}"
+    );
+    assert!(
+        msg.contains("stiff_chain_14dof") && msg.contains("2000 steps") && msg.contains("t = "),
+        "{msg}"
+    );
 }
 
 #[test]
 fn unreasonable_specs_are_refused_with_the_parameter_named() {
     let model = thesis_rigid_2dof();
     let road = sine_road(80.0);
-    let cases = [(0.0, 1000.0, "duration_s"), (f64::NAN, 1000.0, "duration_s"), (1.0, 0.0, "output_hz"), (1.0, 1e12, "output_hz"), (1e6, 1e6, "output steps"), (1e-4, 10.0, "no output step")];
+    let cases = [
+        (0.0, 1000.0, "duration_s"),
+        (f64::NAN, 1000.0, "duration_s"),
+        (1.0, 0.0, "output_hz"),
+        (1.0, 1e12, "output_hz"),
+        (1e6, 1e6, "output steps"),
+        (1e-4, 10.0, "no output step"),
+    ];
     for (d, hz, what) in cases {
-        let err = simulate(&model, &road, &spec(IntegratorKind::Exact, d, hz), &mut observer::Discard).unwrap_err();
-        assert!(matches!(err, SimulationError::InvalidSpec(_)) && err.to_string().contains(what), "{d}, {hz}: {err}");
+        let err = simulate(
+            &model,
+            &road,
+            &spec(IntegratorKind::Exact, d, hz),
+            &mut observer::Discard,
+        )
+        .unwrap_err();
+        assert!(
+            matches!(err, SimulationError::InvalidSpec(_)) && err.to_string().contains(what),
+            "{d}, {hz}: {err}"
+        );
     }
     let mut s = spec(IntegratorKind::Exact, 1.0, 100.0);
     s.initial = Some((DVector::zeros(3), DVector::zeros(2)));
-    assert!(simulate(&model, &road, &s, &mut observer::Discard).unwrap_err().to_string().contains("rigid"));
+    assert!(
+        simulate(&model, &road, &s, &mut observer::Discard)
+            .unwrap_err()
+            .to_string()
+            .contains("rigid")
+    );
     let mut bad = model.clone();
     bad.mass[(1, 1)] = -1.0;
-    let err = simulate(&bad, &road, &spec(IntegratorKind::Exact, 1.0, 100.0), &mut observer::Discard).unwrap_err();
-    assert!(err.to_string().contains("rigid") && err.to_string().contains("positive definite"), "{err}");
+    let err = simulate(
+        &bad,
+        &road,
+        &spec(IntegratorKind::Exact, 1.0, 100.0),
+        &mut observer::Discard,
+    )
+    .unwrap_err();
+    assert!(
+        err.to_string().contains("rigid") && err.to_string().contains("positive definite"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -220,13 +346,21 @@ fn divergence_is_reported_with_time_model_and_channel() {
     model.name = "unstable".into();
     model.elastic_stiffness *= -1e3;
     model.damping = crate::model::Rayleigh::NONE;
-    for kind in [IntegratorKind::Exact, IntegratorKind::Newmark, IntegratorKind::Rk45] {
+    for kind in [
+        IntegratorKind::Exact,
+        IntegratorKind::Newmark,
+        IntegratorKind::Rk45,
+    ] {
         let mut s = spec(kind, 50.0, 1000.0);
         s.rtol = 1e-6;
         s.atol = 1e-9;
         let err = simulate(&model, &sine_road(80.0), &s, &mut observer::Discard).unwrap_err();
         let msg = err.to_string();
-        assert!(matches!(err, SimulationError::NonFinite { .. }) || matches!(err, SimulationError::InvalidModel { .. }), "{kind:?}: {msg}");
+        assert!(
+            matches!(err, SimulationError::NonFinite { .. })
+                || matches!(err, SimulationError::InvalidModel { .. }),
+            "{kind:?}: {msg}"
+        );
         assert!(msg.contains("unstable"), "{kind:?}: {msg}");
         if let SimulationError::NonFinite { channel, .. } = &err {
             assert!(channel.contains("dof") && msg.contains("t = "), "{msg}");
@@ -237,14 +371,25 @@ fn divergence_is_reported_with_time_model_and_channel() {
 #[test]
 fn observer_can_stop_the_run() {
     let model = thesis_rigid_2dof();
-    for kind in [IntegratorKind::Exact, IntegratorKind::Newmark, IntegratorKind::Rk45] {
+    for kind in [
+        IntegratorKind::Exact,
+        IntegratorKind::Newmark,
+        IntegratorKind::Rk45,
+    ] {
         let mut seen = 0;
         let mut obs = |_: &Sample| {
             seen += 1;
-            if seen == 10 { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+            if seen == 10 {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
         };
         let stats = simulate(&model, &sine_road(80.0), &spec(kind, 1.0, 1000.0), &mut obs).unwrap();
-        assert!(stats.stopped_early && stats.output_steps == 10, "{kind:?}: {stats:?}");
+        assert!(
+            stats.stopped_early && stats.output_steps == 10,
+            "{kind:?}: {stats:?}"
+        );
     }
 }
 
@@ -252,7 +397,11 @@ fn observer_can_stop_the_run() {
 fn channels_follow_their_definitions() {
     let model = thesis_rigid_2dof();
     let outputs = model.outputs.as_ref().unwrap();
-    let (ch, stats) = record(&model, &sine_road(120.0), &spec(IntegratorKind::Exact, 0.5, 200.0));
+    let (ch, stats) = record(
+        &model,
+        &sine_road(120.0),
+        &spec(IntegratorKind::Exact, 0.5, 200.0),
+    );
     assert_eq!(stats.output_steps as usize, ch.len());
     assert_eq!(ch.len(), 101);
     assert_eq!(channel_names(outputs).len(), FIXED_LEN);
@@ -266,7 +415,13 @@ fn channels_follow_their_definitions() {
     let h = 1.0 / 200.0;
     for k in 1..ch.len() - 1 {
         let fd = (ch.body_velocity_m_s[k + 1] - ch.body_velocity_m_s[k - 1]) / (2.0 * h);
-        assert!((fd - ch.body_acceleration_m_s2[k]).abs() < 0.02 * ch.body_acceleration_m_s2.iter().fold(0.0f64, |m, v| m.max(v.abs())));
+        assert!(
+            (fd - ch.body_acceleration_m_s2[k]).abs()
+                < 0.02
+                    * ch.body_acceleration_m_s2
+                        .iter()
+                        .fold(0.0f64, |m, v| m.max(v.abs()))
+        );
     }
 }
 
@@ -277,18 +432,38 @@ fn bump_step_and_random_roads_run_and_integrators_agree() {
     // Any profile goes through every integrator; exact vs rk45 on a smooth
     // bump (hold error O(h²) at 20 kHz) agree to 1e-5.
     let model = thesis_rigid_2dof();
-    let bump = RoadInput::from_kmh(RoadProfile::Bump { length_m: 0.5, height_m: 0.05, start_m: 1.0 }, 30.0);
+    let bump = RoadInput::from_kmh(
+        RoadProfile::Bump {
+            length_m: 0.5,
+            height_m: 0.05,
+            start_m: 1.0,
+        },
+        30.0,
+    );
     let (a, _) = record(&model, &bump, &spec(IntegratorKind::Exact, 1.0, 20_000.0));
     let (b, _) = record(&model, &bump, &spec(IntegratorKind::Rk45, 1.0, 20_000.0));
     let d = rel_max_diff(&a.body_displacement_m, &b.body_displacement_m);
     assert!(d < 1e-5, "bump: {d:e}");
-    let kerb = RoadInput::from_kmh(RoadProfile::Step { height_m: 0.05, start_m: 1.0 }, 30.0);
+    let kerb = RoadInput::from_kmh(
+        RoadProfile::Step {
+            height_m: 0.05,
+            start_m: 1.0,
+        },
+        30.0,
+    );
     let (k, _) = record(&model, &kerb, &spec(IntegratorKind::Exact, 6.0, 500.0));
     // After the kerb the car settles at the kerb height (static equilibrium).
     assert!((k.body_displacement_m.last().unwrap() - 0.05).abs() < 1e-4);
-    let random = RoadInput::from_kmh(RoadProfile::Random(Iso8608Road::new(Iso8608Class::C, 1)), 60.0);
+    let random = RoadInput::from_kmh(
+        RoadProfile::Random(Iso8608Road::new(Iso8608Class::C, 1)),
+        60.0,
+    );
     for kind in [IntegratorKind::Exact, IntegratorKind::Newmark] {
         let (r, _) = record(&model, &random, &spec(kind, 0.5, 1000.0));
-        assert!(r.body_displacement_m.iter().all(|v| v.is_finite() && v.abs() < 0.2));
+        assert!(
+            r.body_displacement_m
+                .iter()
+                .all(|v| v.is_finite() && v.abs() < 0.2)
+        );
     }
 }

@@ -63,7 +63,14 @@ fn raw_numbering(frame: &Frame) -> (usize, Vec<[usize; 6]>) {
         .members
         .iter()
         .map(|m| {
-            let mut ends = [3 * m.start, 3 * m.start + 1, 3 * m.start + 2, 3 * m.end, 3 * m.end + 1, 3 * m.end + 2];
+            let mut ends = [
+                3 * m.start,
+                3 * m.start + 1,
+                3 * m.start + 2,
+                3 * m.end,
+                3 * m.end + 1,
+                3 * m.end + 2,
+            ];
             for (released, slot) in [(m.hinge_start, 2), (m.hinge_end, 5)] {
                 if released {
                     ends[slot] = count;
@@ -78,14 +85,22 @@ fn raw_numbering(frame: &Frame) -> (usize, Vec<[usize; 6]>) {
 
 fn raw_label(frame: &Frame, raw: usize, member_raw: &[[usize; 6]]) -> String {
     if raw < 3 * frame.nodes.len() {
-        return format!("{}.{}", frame.nodes[raw / 3].name, Dof::ALL[raw % 3].as_str());
+        return format!(
+            "{}.{}",
+            frame.nodes[raw / 3].name,
+            Dof::ALL[raw % 3].as_str()
+        );
     }
     let (m, slot) = member_raw
         .iter()
         .enumerate()
         .find_map(|(m, ends)| ends.iter().position(|&r| r == raw).map(|s| (m, s)))
         .expect("every extra freedom belongs to a member end");
-    let node = if slot < 3 { frame.members[m].start } else { frame.members[m].end };
+    let node = if slot < 3 {
+        frame.members[m].start
+    } else {
+        frame.members[m].end
+    };
     format!("{}.rot@{}", frame.nodes[node].name, frame.members[m].name)
 }
 
@@ -111,9 +126,13 @@ pub fn assemble(frame: &Frame) -> AssembledFrame {
         }
     }
     let mut equation = |r: usize| equation_of_root[ties.root(r)];
-    let node_dofs: Vec<[Option<usize>; 3]> =
-        (0..frame.nodes.len()).map(|n| [equation(3 * n), equation(3 * n + 1), equation(3 * n + 2)]).collect();
-    let member_dofs: Vec<[Option<usize>; 6]> = member_raw.iter().map(|ends| ends.map(&mut equation)).collect();
+    let node_dofs: Vec<[Option<usize>; 3]> = (0..frame.nodes.len())
+        .map(|n| [equation(3 * n), equation(3 * n + 1), equation(3 * n + 2)])
+        .collect();
+    let member_dofs: Vec<[Option<usize>; 6]> = member_raw
+        .iter()
+        .map(|ends| ends.map(&mut equation))
+        .collect();
 
     let n = labels.len();
     let mut out = AssembledFrame {
@@ -145,8 +164,16 @@ fn add_members(frame: &Frame, out: &mut AssembledFrame) {
         let (length, angle) = frame.member_length_and_angle(i);
         let section: &Section = &member.section;
         let dofs = out.member_dofs[i];
-        scatter(&mut out.elastic, &dofs, &element::to_global(&element::local_elastic_stiffness(section, length), angle));
-        scatter(&mut out.mass, &dofs, &element::to_global(&element::local_consistent_mass(section, length), angle));
+        scatter(
+            &mut out.elastic,
+            &dofs,
+            &element::to_global(&element::local_elastic_stiffness(section, length), angle),
+        );
+        scatter(
+            &mut out.mass,
+            &dofs,
+            &element::to_global(&element::local_consistent_mass(section, length), angle),
+        );
         if member.axial_force_n != 0.0 {
             let s = element::local_geometric_stiffness(member.axial_force_n, length);
             scatter(&mut out.geometric, &dofs, &element::to_global(&s, angle));
@@ -175,7 +202,10 @@ fn add_springs_and_masses(frame: &Frame, out: &mut AssembledFrame) {
     }
     for mass in &frame.masses {
         for &dof in &mass.dofs {
-            if let Some(e) = out.equation(NodeDof { node: mass.node, dof }) {
+            if let Some(e) = out.equation(NodeDof {
+                node: mass.node,
+                dof,
+            }) {
                 out.mass[(e, e)] += mass.mass_kg;
             }
         }

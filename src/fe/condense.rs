@@ -64,9 +64,15 @@ fn row_is_zero(m: &DMatrix<f64>, i: usize) -> bool {
 pub fn reduce(frame: &AssembledFrame) -> Result<Reduced, CondenseError> {
     let n = frame.labels.len();
     let total = &frame.elastic + &frame.geometric;
-    let empty = |i: usize| row_is_zero(&frame.mass, i) && row_is_zero(&frame.elastic, i) && row_is_zero(&frame.geometric, i);
+    let empty = |i: usize| {
+        row_is_zero(&frame.mass, i)
+            && row_is_zero(&frame.elastic, i)
+            && row_is_zero(&frame.geometric, i)
+    };
     let kept: Vec<usize> = (0..n).filter(|&i| !row_is_zero(&frame.mass, i)).collect();
-    let massless: Vec<usize> = (0..n).filter(|&i| row_is_zero(&frame.mass, i) && !empty(i)).collect();
+    let massless: Vec<usize> = (0..n)
+        .filter(|&i| row_is_zero(&frame.mass, i) && !empty(i))
+        .collect();
 
     let mut expand = DMatrix::zeros(n, kept.len());
     for (j, &i) in kept.iter().enumerate() {
@@ -75,9 +81,11 @@ pub fn reduce(frame: &AssembledFrame) -> Result<Reduced, CondenseError> {
     if !massless.is_empty() {
         let k00 = select(&total, &massless, &massless);
         let k0m = select(&total, &massless, &kept);
-        let chol = k00.cholesky().ok_or_else(|| CondenseError::MasslessMechanism {
-            labels: massless.iter().map(|&i| frame.labels[i].clone()).collect(),
-        })?;
+        let chol = k00
+            .cholesky()
+            .ok_or_else(|| CondenseError::MasslessMechanism {
+                labels: massless.iter().map(|&i| frame.labels[i].clone()).collect(),
+            })?;
         let recover = -chol.solve(&k0m);
         for (r, &i) in massless.iter().enumerate() {
             for j in 0..kept.len() {

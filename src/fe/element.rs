@@ -122,7 +122,12 @@ mod tests {
 
     fn thesis_section() -> Section {
         // Table 4.5
-        Section { youngs_modulus_pa: 2.1e11, area_m2: 6.0e-4, second_moment_m4: 1.2e-7, density_kg_m3: 7830.0 }
+        Section {
+            youngs_modulus_pa: 2.1e11,
+            area_m2: 6.0e-4,
+            second_moment_m4: 1.2e-7,
+            density_kg_m3: 7830.0,
+        }
     }
 
     #[test]
@@ -145,7 +150,11 @@ mod tests {
             let k = to_global(&local_elastic_stiffness(&s, 0.25), angle);
             let eig = SymmetricEigen::new(k);
             let max = eig.eigenvalues.abs().max();
-            let zero = eig.eigenvalues.iter().filter(|l| l.abs() < 1e-9 * max).count();
+            let zero = eig
+                .eigenvalues
+                .iter()
+                .filter(|l| l.abs() < 1e-9 * max)
+                .count();
             assert_eq!(zero, 3, "eigenvalues {:?}", eig.eigenvalues);
         }
     }
@@ -167,7 +176,8 @@ mod tests {
         let angle: f64 = 0.6;
         // Stretch by δ along the member axis.
         let delta = 1e-5;
-        let d = nalgebra::Vector6::new(0.0, 0.0, 0.0, delta * angle.cos(), delta * angle.sin(), 0.0);
+        let d =
+            nalgebra::Vector6::new(0.0, 0.0, 0.0, delta * angle.cos(), delta * angle.sin(), 0.0);
         let p = (axial_force_weights(&s, 0.5, angle) * d)[0];
         assert!((p - s.axial_rigidity_n() * delta / 0.5).abs() < 1e-6);
     }

@@ -125,7 +125,10 @@ pub struct Frame {
 impl Frame {
     /// Adds a node and returns its index.
     pub fn add_node(&mut self, name: impl Into<String>, position_m: [f64; 2]) -> usize {
-        self.nodes.push(Node { name: name.into(), position_m });
+        self.nodes.push(Node {
+            name: name.into(),
+            position_m,
+        });
         self.nodes.len() - 1
     }
 
@@ -138,8 +141,16 @@ impl Frame {
     /// elements; the intermediate nodes are named `{node_prefix}.1`,
     /// `{node_prefix}.2`, … Hinges apply to the member's two ends only.
     /// Returns the node indices along the member, `start` and `end` included.
-    pub fn add_member(&mut self, template: Member, divisions: usize, node_prefix: &str) -> Vec<usize> {
-        let (a, b) = (self.nodes[template.start].position_m, self.nodes[template.end].position_m);
+    pub fn add_member(
+        &mut self,
+        template: Member,
+        divisions: usize,
+        node_prefix: &str,
+    ) -> Vec<usize> {
+        let (a, b) = (
+            self.nodes[template.start].position_m,
+            self.nodes[template.end].position_m,
+        );
         let mut chain = vec![template.start];
         for k in 1..divisions {
             let t = k as f64 / divisions as f64;

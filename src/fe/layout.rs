@@ -40,17 +40,34 @@ pub struct FrameLayout {
 impl FrameLayout {
     /// Builds the layout of `frame` whose assembly gave `node_dofs`,
     /// `member_dofs`, reduced with `expand`.
-    pub fn new(frame: &Frame, node_dofs: Vec<[Option<usize>; 3]>, member_dofs: &[[Option<usize>; 6]], expand: DMatrix<f64>) -> Self {
+    pub fn new(
+        frame: &Frame,
+        node_dofs: Vec<[Option<usize>; 3]>,
+        member_dofs: &[[Option<usize>; 6]],
+        expand: DMatrix<f64>,
+    ) -> Self {
         let elements = frame
             .members
             .iter()
             .enumerate()
             .map(|(i, m)| {
                 let (length_m, angle_rad) = frame.member_length_and_angle(i);
-                ElementLayout { member: m.name.clone(), start: m.start, end: m.end, length_m, angle_rad, dofs: member_dofs[i] }
+                ElementLayout {
+                    member: m.name.clone(),
+                    start: m.start,
+                    end: m.end,
+                    length_m,
+                    angle_rad,
+                    dofs: member_dofs[i],
+                }
             })
             .collect();
-        FrameLayout { nodes: frame.nodes.clone(), node_dofs, elements, expand }
+        FrameLayout {
+            nodes: frame.nodes.clone(),
+            node_dofs,
+            elements,
+            expand,
+        }
     }
 
     /// All assembled freedoms for model coordinates `q`.
@@ -65,18 +82,33 @@ impl FrameLayout {
 
     /// Global end displacements of element `element` for expanded freedoms.
     pub fn end_displacements(&self, element: usize, q_all: &DVector<f64>) -> [f64; 6] {
-        self.elements[element].dofs.map(|d| d.map_or(0.0, |e| q_all[e]))
+        self.elements[element]
+            .dofs
+            .map(|d| d.map_or(0.0, |e| q_all[e]))
     }
 
     /// Points along element `element`, bent by its shape functions: `samples`
     /// points (≥ 2) from start to end, each the undeformed position plus
     /// `magnification` times the interpolated displacement, m.
-    pub fn deflected_element(&self, element: usize, q_all: &DVector<f64>, samples: usize, magnification: f64) -> Vec<[f64; 2]> {
+    pub fn deflected_element(
+        &self,
+        element: usize,
+        q_all: &DVector<f64>,
+        samples: usize,
+        magnification: f64,
+    ) -> Vec<[f64; 2]> {
         let e = &self.elements[element];
         let d = self.end_displacements(element, q_all);
         let (s, c) = e.angle_rad.sin_cos();
         // Global -> local end displacements, eq 3.13.
-        let local = [c * d[0] + s * d[1], -s * d[0] + c * d[1], d[2], c * d[3] + s * d[4], -s * d[3] + c * d[4], d[5]];
+        let local = [
+            c * d[0] + s * d[1],
+            -s * d[0] + c * d[1],
+            d[2],
+            c * d[3] + s * d[4],
+            -s * d[3] + c * d[4],
+            d[5],
+        ];
         let p0 = self.nodes[e.start].position_m;
         (0..samples)
             .map(|k| {

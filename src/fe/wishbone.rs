@@ -85,15 +85,45 @@ pub fn frame(spec: &WishboneSpec, forces: LinkForces) -> Frame {
     f.add_member(member("upper", ui, uo, forces.upper_n), n, "upper");
     let inboard = ((n as f64 * s).round() as usize).clamp(1, n.max(2) - 1);
     let outboard = n.saturating_sub(inboard).max(1);
-    f.add_member(member("lower", li, seat, forces.lower_n), inboard, "lower_in");
-    f.add_member(member("lower", seat, lo, forces.lower_n), outboard, "lower_out");
+    f.add_member(
+        member("lower", li, seat, forces.lower_n),
+        inboard,
+        "lower_in",
+    );
+    f.add_member(
+        member("lower", seat, lo, forces.lower_n),
+        outboard,
+        "lower_out",
+    );
     let at = |node, dof| NodeDof { node, dof };
-    f.ties.extend([(at(ui, Dof::U), at(li, Dof::U)), (at(ui, Dof::V), at(li, Dof::V)), (at(uo, Dof::V), at(lo, Dof::V))]);
+    f.ties.extend([
+        (at(ui, Dof::U), at(li, Dof::U)),
+        (at(ui, Dof::V), at(li, Dof::V)),
+        (at(uo, Dof::V), at(lo, Dof::V)),
+    ]);
     f.supports.push(at(ui, Dof::U));
-    f.springs.push(Spring { from: at(seat, Dof::V), to: Some(at(ui, Dof::V)), stiffness_n_per_m: qc.spring_rate_n_per_m, road_driven: false });
-    f.springs.push(Spring { from: at(uo, Dof::V), to: None, stiffness_n_per_m: qc.tire_rate_n_per_m, road_driven: true });
-    f.masses.push(PointMass { node: ui, mass_kg: qc.body_mass_kg, dofs: vec![Dof::V] });
-    f.masses.push(PointMass { node: uo, mass_kg: qc.wheel_mass_kg, dofs: vec![Dof::V] });
+    f.springs.push(Spring {
+        from: at(seat, Dof::V),
+        to: Some(at(ui, Dof::V)),
+        stiffness_n_per_m: qc.spring_rate_n_per_m,
+        road_driven: false,
+    });
+    f.springs.push(Spring {
+        from: at(uo, Dof::V),
+        to: None,
+        stiffness_n_per_m: qc.tire_rate_n_per_m,
+        road_driven: true,
+    });
+    f.masses.push(PointMass {
+        node: ui,
+        mass_kg: qc.body_mass_kg,
+        dofs: vec![Dof::V],
+    });
+    f.masses.push(PointMass {
+        node: uo,
+        mass_kg: qc.wheel_mass_kg,
+        dofs: vec![Dof::V],
+    });
     f
 }
 
@@ -107,10 +137,19 @@ pub struct FrameModel {
 }
 
 /// Assembles and reduces a frame into a [`FrameModel`] without quarter-car outputs.
-pub fn frame_model(name: &str, f: &Frame, damping: Rayleigh) -> Result<(FrameModel, AssembledFrame), CondenseError> {
+pub fn frame_model(
+    name: &str,
+    f: &Frame,
+    damping: Rayleigh,
+) -> Result<(FrameModel, AssembledFrame), CondenseError> {
     let assembled = assembly::assemble(f);
     let reduced = condense::reduce(&assembled)?;
-    let layout = FrameLayout::new(f, assembled.node_dofs.clone(), &assembled.member_dofs, reduced.expand.clone());
+    let layout = FrameLayout::new(
+        f,
+        assembled.node_dofs.clone(),
+        &assembled.member_dofs,
+        reduced.expand.clone(),
+    );
     let model = Model {
         name: name.into(),
         kind: ModelKind::Frame,
@@ -126,7 +165,12 @@ pub fn frame_model(name: &str, f: &Frame, damping: Rayleigh) -> Result<(FrameMod
 }
 
 /// Builds the FE double wishbone model named `name`.
-pub fn wishbone_model(name: &str, spec: &WishboneSpec, forces: LinkForces, damping: Rayleigh) -> Result<FrameModel, CondenseError> {
+pub fn wishbone_model(
+    name: &str,
+    spec: &WishboneSpec,
+    forces: LinkForces,
+    damping: Rayleigh,
+) -> Result<FrameModel, CondenseError> {
     let f = frame(spec, forces);
     let (mut built, assembled) = frame_model(name, &f, damping)?;
     let node = |n: &str| f.node_index(n).expect("wishbone node");
@@ -139,22 +183,42 @@ pub fn wishbone_model(name: &str, spec: &WishboneSpec, forces: LinkForces, dampi
         }
         built.layout.expand.transpose() * w
     };
-    let body = NodeDof { node: node("upper_inner"), dof: Dof::V };
-    let wheel = NodeDof { node: node("upper_outer"), dof: Dof::V };
-    let seat = NodeDof { node: node("spring_seat"), dof: Dof::V };
+    let body = NodeDof {
+        node: node("upper_inner"),
+        dof: Dof::V,
+    };
+    let wheel = NodeDof {
+        node: node("upper_outer"),
+        dof: Dof::V,
+    };
+    let seat = NodeDof {
+        node: node("spring_seat"),
+        dof: Dof::V,
+    };
     let index_of = |at: NodeDof| {
         let label = &assembled.labels[assembled.equation(at).expect("free")];
-        built.model.dof_labels.iter().position(|l| l == label).expect("kept: carries mass")
+        built
+            .model
+            .dof_labels
+            .iter()
+            .position(|l| l == label)
+            .expect("kept: carries mass")
     };
     let (body_dof, wheel_dof) = (index_of(body), index_of(wheel));
     let deflection = full_weight(&[(seat, 1.0), (body, -1.0)]);
-    let link_axial_force_n = LINKS.iter().map(|link| link_force_probe(link, &f, &assembled, &built.layout)).collect();
+    let link_axial_force_n = LINKS
+        .iter()
+        .map(|link| link_force_probe(link, &f, &assembled, &built.layout))
+        .collect();
     built.model.dof_labels[body_dof] = "body.v".into();
     built.model.dof_labels[wheel_dof] = "wheel.v".into();
     built.model.outputs = Some(QuarterCarOutputs {
         body_dof,
         wheel_dof,
-        suspension_deflection: Probe { name: "suspension".into(), weights: deflection },
+        suspension_deflection: Probe {
+            name: "suspension".into(),
+            weights: deflection,
+        },
         tire_stiffness_n_per_m: spec.quarter_car.tire_rate_n_per_m,
         link_axial_force_n,
     });
@@ -162,9 +226,16 @@ pub fn wishbone_model(name: &str, spec: &WishboneSpec, forces: LinkForces, dampi
 }
 
 /// The mean axial force over the elements of `link`, tension positive.
-fn link_force_probe(link: &str, f: &Frame, assembled: &AssembledFrame, layout: &FrameLayout) -> Probe {
+fn link_force_probe(
+    link: &str,
+    f: &Frame,
+    assembled: &AssembledFrame,
+    layout: &FrameLayout,
+) -> Probe {
     let mut w = DVector::zeros(assembled.labels.len());
-    let members: Vec<usize> = (0..f.members.len()).filter(|&i| f.members[i].name == link).collect();
+    let members: Vec<usize> = (0..f.members.len())
+        .filter(|&i| f.members[i].name == link)
+        .collect();
     for &i in &members {
         let (length, angle) = f.member_length_and_angle(i);
         let row = element::axial_force_weights(&f.members[i].section, length, angle);
@@ -174,5 +245,8 @@ fn link_force_probe(link: &str, f: &Frame, assembled: &AssembledFrame, layout: &
             }
         }
     }
-    Probe { name: link.into(), weights: layout.expand.transpose() * w }
+    Probe {
+        name: link.into(),
+        weights: layout.expand.transpose() * w,
+    }
 }

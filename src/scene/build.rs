@@ -5,8 +5,8 @@
 
 use super::error::SceneError;
 use super::{DampingSpec, LinkLoadSource, Scene, SceneKind, WishboneScene};
-use crate::dynamics::road::{RoadInput, RoadProfile};
 use crate::damping::rayleigh_equal_ratio;
+use crate::dynamics::road::{RoadInput, RoadProfile};
 use crate::fe::layout::FrameLayout;
 use crate::fe::wishbone::{self, LinkForces, WishboneSpec};
 use crate::modal::{self, ModalError, Modes};
@@ -40,7 +40,12 @@ pub const WISHBONE_MODELS: [&str; 3] = ["rigid", "fe", "fe_loaded"];
 
 /// The FE spec of a wishbone scene.
 pub fn wishbone_spec(s: &WishboneScene) -> WishboneSpec {
-    WishboneSpec { quarter_car: s.quarter_car, section: s.section, elements_per_arm: s.elements_per_arm, hardpoints: s.hardpoints }
+    WishboneSpec {
+        quarter_car: s.quarter_car,
+        section: s.section,
+        elements_per_arm: s.elements_per_arm,
+        hardpoints: s.hardpoints,
+    }
 }
 
 /// The link forces `fe_loaded` carries.
@@ -49,23 +54,49 @@ pub fn loaded_link_forces(s: &WishboneScene) -> LinkForces {
         LinkLoadSource::Explicit(f) => f,
         LinkLoadSource::Vehicle { speed_kmh } => {
             let j = loads_at(&s.vehicle, &s.joints, speed_kmh).joints;
-            LinkForces { upper_n: j.upper_link_n(), lower_n: j.lower_link_n() }
+            LinkForces {
+                upper_n: j.upper_link_n(),
+                lower_n: j.lower_link_n(),
+            }
         }
     }
 }
 
 /// Builds and solves every model of `scene`.
 pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
-    let error = |key: &str, e: &dyn std::fmt::Display| SceneError { file: scene.file.clone(), key: key.into(), problem: e.to_string() };
+    let error = |key: &str, e: &dyn std::fmt::Display| SceneError {
+        file: scene.file.clone(),
+        key: key.into(),
+        problem: e.to_string(),
+    };
     match &scene.kind {
         SceneKind::DoubleWishbone(s) => {
             let spec = wishbone_spec(s);
             let rigid = rigid_model(&s.quarter_car, Rayleigh::NONE);
-            let mut out = vec![finish(rigid, None, None, Some(s.damping)).map_err(|e| error("quarter_car", &e))?];
-            for (name, forces, key) in [("fe", LinkForces::default(), "links"), ("fe_loaded", loaded_link_forces(s), "link_loads")] {
-                let built = wishbone::wishbone_model(name, &spec, forces, Rayleigh::NONE).map_err(|e| error("hardpoints", &e))?;
-                let solved = finish(built.model, Some(built.layout), Some(forces), Some(s.damping)).map_err(|e| match e {
-                    ModalError::Buckled { .. } => error(key, &format!("{e} (model `{name}`, upper {} N, lower {} N)", newtons(forces.upper_n), newtons(forces.lower_n))),
+            let mut out = vec![
+                finish(rigid, None, None, Some(s.damping)).map_err(|e| error("quarter_car", &e))?,
+            ];
+            for (name, forces, key) in [
+                ("fe", LinkForces::default(), "links"),
+                ("fe_loaded", loaded_link_forces(s), "link_loads"),
+            ] {
+                let built = wishbone::wishbone_model(name, &spec, forces, Rayleigh::NONE)
+                    .map_err(|e| error("hardpoints", &e))?;
+                let solved = finish(
+                    built.model,
+                    Some(built.layout),
+                    Some(forces),
+                    Some(s.damping),
+                )
+                .map_err(|e| match e {
+                    ModalError::Buckled { .. } => error(
+                        key,
+                        &format!(
+                            "{e} (model `{name}`, upper {} N, lower {} N)",
+                            newtons(forces.upper_n),
+                            newtons(forces.lower_n)
+                        ),
+                    ),
                     _ => error(key, &format!("{e} (model `{name}`)")),
                 })?;
                 out.push(solved);
@@ -73,7 +104,8 @@ pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
             Ok(out)
         }
         SceneKind::Frame(s) => {
-            let (built, _) = wishbone::frame_model(&s.model_name, &s.frame, Rayleigh::NONE).map_err(|e| error("supports", &e))?;
+            let (built, _) = wishbone::frame_model(&s.model_name, &s.frame, Rayleigh::NONE)
+                .map_err(|e| error("supports", &e))?;
             let solved = finish(built.model, Some(built.layout), None, s.damping).map_err(|e| {
                 let key = match e {
                     ModalError::MassNotPositiveDefinite | ModalError::NoMass => "masses",
@@ -90,17 +122,38 @@ pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
 
 /// A force for a message: plain up to 1e9 N, in exponent form beyond.
 fn newtons(v: f64) -> String {
-    if v.abs() < 1e9 { format!("{v}") } else { format!("{v:e}") }
+    if v.abs() < 1e9 {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
 }
 
 /// Solves the modes and sets the damping.
-fn finish(mut model: Model, layout: Option<FrameLayout>, link_forces: Option<LinkForces>, damping: Option<DampingSpec>) -> Result<SolvedModel, ModalError> {
+fn finish(
+    mut model: Model,
+    layout: Option<FrameLayout>,
+    link_forces: Option<LinkForces>,
+    damping: Option<DampingSpec>,
+) -> Result<SolvedModel, ModalError> {
     let modes = modal::solve(&model)?;
     let w = &modes.omega_rad_s;
     let from_ratio = damping.map(|d| match w.len() {
-        1 => Rayleigh { a1_per_s: 2.0 * d.ratio * w[0], a2_s: 0.0 },
+        1 => Rayleigh {
+            a1_per_s: 2.0 * d.ratio * w[0],
+            a2_s: 0.0,
+        },
         _ => rayleigh_equal_ratio(w[0], w[1], d.ratio),
     });
-    model.damping = damping.and_then(|d| d.explicit).or(from_ratio).unwrap_or(Rayleigh::NONE);
-    Ok(SolvedModel { model, modes, layout, rayleigh_from_ratio: from_ratio, link_forces })
+    model.damping = damping
+        .and_then(|d| d.explicit)
+        .or(from_ratio)
+        .unwrap_or(Rayleigh::NONE);
+    Ok(SolvedModel {
+        model,
+        modes,
+        layout,
+        rayleigh_from_ratio: from_ratio,
+        link_forces,
+    })
 }

@@ -34,28 +34,48 @@ pub struct Checker {
 impl Checker {
     /// An error at `key`.
     pub fn error(&self, key: &str, problem: impl Into<String>) -> SceneError {
-        SceneError { file: self.file.clone(), key: key.into(), problem: problem.into() }
+        SceneError {
+            file: self.file.clone(),
+            key: key.into(),
+            problem: problem.into(),
+        }
     }
 
     /// `value` must be finite.
     pub fn finite(&self, key: &str, value: f64) -> Result<f64, SceneError> {
-        if value.is_finite() { Ok(value) } else { Err(self.error(key, format!("must be a finite number, got {value}"))) }
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(self.error(key, format!("must be a finite number, got {value}")))
+        }
     }
 
     /// `value` must be finite and > 0.
     pub fn positive(&self, key: &str, value: f64) -> Result<f64, SceneError> {
-        if self.finite(key, value)? > 0.0 { Ok(value) } else { Err(self.error(key, format!("must be > 0, got {value}"))) }
+        if self.finite(key, value)? > 0.0 {
+            Ok(value)
+        } else {
+            Err(self.error(key, format!("must be > 0, got {value}")))
+        }
     }
 
     /// `value` must be finite and ≥ 0.
     pub fn non_negative(&self, key: &str, value: f64) -> Result<f64, SceneError> {
-        if self.finite(key, value)? >= 0.0 { Ok(value) } else { Err(self.error(key, format!("must be ≥ 0, got {value}"))) }
+        if self.finite(key, value)? >= 0.0 {
+            Ok(value)
+        } else {
+            Err(self.error(key, format!("must be ≥ 0, got {value}")))
+        }
     }
 
     /// `value` must lie in `[lo, hi]`.
     pub fn within(&self, key: &str, value: f64, lo: f64, hi: f64) -> Result<f64, SceneError> {
         let v = self.finite(key, value)?;
-        if (lo..=hi).contains(&v) { Ok(v) } else { Err(self.error(key, format!("must lie in [{lo}, {hi}], got {v}"))) }
+        if (lo..=hi).contains(&v) {
+            Ok(v)
+        } else {
+            Err(self.error(key, format!("must lie in [{lo}, {hi}], got {v}")))
+        }
     }
 
     /// `value` must be finite; converted from degrees to radians, within ±`max_deg`.
@@ -65,7 +85,14 @@ impl Checker {
 
     /// A whole count in `[lo, hi]`.
     pub fn count(&self, key: &str, value: i64, lo: i64, hi: i64) -> Result<usize, SceneError> {
-        if (lo..=hi).contains(&value) { Ok(value as usize) } else { Err(self.error(key, format!("must be a whole number in [{lo}, {hi}], got {value}"))) }
+        if (lo..=hi).contains(&value) {
+            Ok(value as usize)
+        } else {
+            Err(self.error(
+                key,
+                format!("must be a whole number in [{lo}, {hi}], got {value}"),
+            ))
+        }
     }
 
     /// A finite point.

@@ -2,7 +2,7 @@
 //! overrides, the template dispatch, serde with key paths, then validation.
 
 use super::error::SceneError;
-use super::{overrides, raw, raw_frame, validate, validate_frame, Scene};
+use super::{Scene, overrides, raw, raw_frame, validate, validate_frame};
 use serde::de::DeserializeOwned;
 use std::path::Path;
 
@@ -15,8 +15,11 @@ pub const EMBEDDED_NAME: &str = "<embedded scenes/thesis.toml>";
 /// Loads the scene at `path` with `overrides` (`dotted.key=value`).
 pub fn load(path: &Path, overrides: &[String]) -> Result<Scene, SceneError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| SceneError { file: file.clone(), key: String::new(), problem: format!("cannot read the scene file: {e}") })?;
+    let text = std::fs::read_to_string(path).map_err(|e| SceneError {
+        file: file.clone(),
+        key: String::new(),
+        problem: format!("cannot read the scene file: {e}"),
+    })?;
     parse(&file, &text, overrides)
 }
 
@@ -27,9 +30,17 @@ pub fn load_embedded_thesis(overrides: &[String]) -> Result<Scene, SceneError> {
 
 /// Parses scene text named `file`.
 pub fn parse(file: &str, text: &str, overrides: &[String]) -> Result<Scene, SceneError> {
-    let error = |key: &str, problem: String| SceneError { file: file.into(), key: key.into(), problem };
+    let error = |key: &str, problem: String| SceneError {
+        file: file.into(),
+        key: key.into(),
+        problem,
+    };
     let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
-        let place = e.span().map(|s| line_col(text, s.start)).map(|(l, c)| format!(" at line {l}, column {c}")).unwrap_or_default();
+        let place = e
+            .span()
+            .map(|s| line_col(text, s.start))
+            .map(|(l, c)| format!(" at line {l}, column {c}"))
+            .unwrap_or_default();
         error("", format!("not valid TOML{place}: {}", e.message()))
     })?;
     for o in overrides {
@@ -37,14 +48,29 @@ pub fn parse(file: &str, text: &str, overrides: &[String]) -> Result<Scene, Scen
     }
     let template = match table.remove("template") {
         Some(toml::Value::String(s)) => s,
-        Some(other) => return Err(error("template", format!("must be a string, got {}", other.type_str()))),
-        None => return Err(error("template", "missing: say `template = \"double_wishbone\"` or `template = \"frame\"`".into())),
+        Some(other) => {
+            return Err(error(
+                "template",
+                format!("must be a string, got {}", other.type_str()),
+            ));
+        }
+        None => {
+            return Err(error(
+                "template",
+                "missing: say `template = \"double_wishbone\"` or `template = \"frame\"`".into(),
+            ));
+        }
     };
     let value = toml::Value::Table(table);
     match template.as_str() {
-        "double_wishbone" => validate::wishbone(file, deserialize::<raw::RawWishbone>(file, value)?),
+        "double_wishbone" => {
+            validate::wishbone(file, deserialize::<raw::RawWishbone>(file, value)?)
+        }
         "frame" => validate_frame::frame(file, deserialize::<raw_frame::RawFrame>(file, value)?),
-        other => Err(error("template", format!("unknown template `{other}`: expected `double_wishbone` or `frame`"))),
+        other => Err(error(
+            "template",
+            format!("unknown template `{other}`: expected `double_wishbone` or `frame`"),
+        )),
     }
 }
 
@@ -55,10 +81,21 @@ fn deserialize<T: DeserializeOwned>(file: &str, value: toml::Value) -> Result<T,
         // toml's own message, without the "in `path`" it appends (the key says where)
         let problem = e.into_inner().message().trim().to_string();
         // `missing field `x`` is reported at the parent; name the missing key itself
-        if let Some(field) = problem.strip_prefix("missing field `").and_then(|r| r.strip_suffix('`')) {
-            key = if key.is_empty() { field.to_string() } else { format!("{key}.{field}") };
+        if let Some(field) = problem
+            .strip_prefix("missing field `")
+            .and_then(|r| r.strip_suffix('`'))
+        {
+            key = if key.is_empty() {
+                field.to_string()
+            } else {
+                format!("{key}.{field}")
+            };
         }
-        SceneError { file: file.into(), key, problem }
+        SceneError {
+            file: file.into(),
+            key,
+            problem,
+        }
     })
 }
 

@@ -17,17 +17,17 @@ pub mod validate;
 pub mod validate_frame;
 
 pub use error::SceneError;
-pub use load::{load, load_embedded_thesis, THESIS_SCENE};
+pub use load::{THESIS_SCENE, load, load_embedded_thesis};
 
+use crate::dynamics::road::RoadProfile;
+use crate::dynamics::simulate::IntegratorKind;
 use crate::fe::element::Section;
 use crate::fe::frame::Frame;
 use crate::fe::wishbone::{Hardpoints, LinkForces};
 use crate::model::Rayleigh;
-use crate::dynamics::road::RoadProfile;
-use crate::dynamics::simulate::IntegratorKind;
 use crate::rigid::QuarterCar;
-use crate::vehicle::joint_forces::JointGeometry;
 use crate::vehicle::Vehicle;
+use crate::vehicle::joint_forces::JointGeometry;
 use std::collections::BTreeMap;
 
 /// A validated scene.
@@ -137,7 +137,8 @@ pub struct CoilSpring {
 impl CoilSpring {
     /// Eq 3.12: k = G_s d⁴ / (64 n R_s³), N/m.
     pub fn rate_n_per_m(&self) -> f64 {
-        self.shear_modulus_pa * self.wire_diameter_m.powi(4) / (64.0 * self.active_coils * self.coil_radius_m.powi(3))
+        self.shear_modulus_pa * self.wire_diameter_m.powi(4)
+            / (64.0 * self.active_coils * self.coil_radius_m.powi(3))
     }
 }
 

@@ -5,7 +5,9 @@
 
 /// Applies one override to the scene table; the error says what is wrong.
 pub fn apply(table: &mut toml::Table, assignment: &str) -> Result<(), String> {
-    let (path, text) = assignment.split_once('=').ok_or("expected `dotted.key=value`")?;
+    let (path, text) = assignment
+        .split_once('=')
+        .ok_or("expected `dotted.key=value`")?;
     let keys: Vec<&str> = path.trim().split('.').collect();
     if keys.iter().any(|k| k.is_empty()) {
         return Err(format!("`{path}` is not a dotted key path"));
@@ -35,13 +37,18 @@ enum TableOrArray<'a> {
 impl<'a> TableOrArray<'a> {
     fn child(self, key: &str) -> Result<TableOrArray<'a>, String> {
         let slot = match self {
-            TableOrArray::Table(t) => t.entry(key.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new())),
+            TableOrArray::Table(t) => t
+                .entry(key.to_string())
+                .or_insert_with(|| toml::Value::Table(toml::Table::new())),
             TableOrArray::Array(a) => index(a, key)?,
         };
         match slot {
             toml::Value::Table(t) => Ok(TableOrArray::Table(t)),
             toml::Value::Array(a) => Ok(TableOrArray::Array(a)),
-            other => Err(format!("`{key}` is a {}, not a table or array", other.type_str())),
+            other => Err(format!(
+                "`{key}` is a {}, not a table or array",
+                other.type_str()
+            )),
         }
     }
 
@@ -58,8 +65,12 @@ impl<'a> TableOrArray<'a> {
 
 fn index<'a>(array: &'a mut [toml::Value], key: &str) -> Result<&'a mut toml::Value, String> {
     let len = array.len();
-    let i: usize = key.parse().map_err(|_| format!("`{key}` is not an index into an array"))?;
-    array.get_mut(i).ok_or(format!("index {i} is out of range (the array has {len} entries)"))
+    let i: usize = key
+        .parse()
+        .map_err(|_| format!("`{key}` is not an index into an array"))?;
+    array.get_mut(i).ok_or(format!(
+        "index {i} is out of range (the array has {len} entries)"
+    ))
 }
 
 #[cfg(test)]
@@ -68,7 +79,9 @@ mod tests {
 
     #[test]
     fn sets_nested_keys_and_array_entries() {
-        let mut t: toml::Table = "a = { b = 1 }\nlist = [{ x = 1 }, { x = 2 }]".parse().unwrap();
+        let mut t: toml::Table = "a = { b = 1 }\nlist = [{ x = 1 }, { x = 2 }]"
+            .parse()
+            .unwrap();
         apply(&mut t, "a.b=2.5").unwrap();
         apply(&mut t, "list.1.x=7").unwrap();
         apply(&mut t, "name=rk45").unwrap();
@@ -81,8 +94,20 @@ mod tests {
     fn reports_bad_paths() {
         let mut t: toml::Table = "a = 1\nlist = [1]".parse().unwrap();
         assert!(apply(&mut t, "a.b=1").unwrap_err().contains("not a table"));
-        assert!(apply(&mut t, "list.5=1").unwrap_err().contains("out of range"));
-        assert!(apply(&mut t, "novalue").unwrap_err().contains("dotted.key=value"));
-        assert!(apply(&mut t, "a..b=1").unwrap_err().contains("not a dotted key path"));
+        assert!(
+            apply(&mut t, "list.5=1")
+                .unwrap_err()
+                .contains("out of range")
+        );
+        assert!(
+            apply(&mut t, "novalue")
+                .unwrap_err()
+                .contains("dotted.key=value")
+        );
+        assert!(
+            apply(&mut t, "a..b=1")
+                .unwrap_err()
+                .contains("not a dotted key path")
+        );
     }
 }

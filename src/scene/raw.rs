@@ -149,10 +149,23 @@ pub enum RawLinkLoads {
 #[derive(Debug, Deserialize)]
 #[serde(tag = "profile", rename_all = "snake_case", deny_unknown_fields)]
 pub enum RawRoad {
-    Sine { wavelength_m: f64, amplitude_m: f64 },
-    Bump { length_m: f64, height_m: f64, start_m: f64 },
-    Step { height_m: f64, start_m: f64 },
-    Iso8608 { class: String, seed: u64 },
+    Sine {
+        wavelength_m: f64,
+        amplitude_m: f64,
+    },
+    Bump {
+        length_m: f64,
+        height_m: f64,
+        start_m: f64,
+    },
+    Step {
+        height_m: f64,
+        start_m: f64,
+    },
+    Iso8608 {
+        class: String,
+        seed: u64,
+    },
 }
 
 #[derive(Debug, Deserialize)]
@@ -223,7 +236,14 @@ pub struct RawView {
 
 impl Default for RawView {
     fn default() -> Self {
-        RawView { magnification: magnification(), mode_cycles: mode_cycles(), mode_period_s: mode_period_s(), model_spacing_m: model_spacing_m(), frame_hz: frame_hz(), plot_hz: plot_hz() }
+        RawView {
+            magnification: magnification(),
+            mode_cycles: mode_cycles(),
+            mode_period_s: mode_period_s(),
+            model_spacing_m: model_spacing_m(),
+            frame_hz: frame_hz(),
+            plot_hz: plot_hz(),
+        }
     }
 }
 

@@ -18,15 +18,25 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         b_m: c.finite("joint_geometry.b_m", j.b_m)?,
         c_m: c.positive("joint_geometry.c_m", j.c_m)?,
         d_m: c.finite("joint_geometry.d_m", j.d_m)?,
-        upper_link_angle_rad: c.angle_deg("joint_geometry.upper_link_angle_deg", j.upper_link_angle_deg, 80.0)?,
+        upper_link_angle_rad: c.angle_deg(
+            "joint_geometry.upper_link_angle_deg",
+            j.upper_link_angle_deg,
+            80.0,
+        )?,
     };
     let q = &raw.quarter_car;
     let quarter_car = QuarterCar {
         body_mass_kg: c.positive("quarter_car.body_mass_kg", q.body_mass_kg)?,
         wheel_mass_kg: c.positive("quarter_car.wheel_mass_kg", q.wheel_mass_kg)?,
-        spring_rate_n_per_m: c.positive("quarter_car.spring_rate_n_per_m", q.spring_rate_n_per_m)?,
+        spring_rate_n_per_m: c
+            .positive("quarter_car.spring_rate_n_per_m", q.spring_rate_n_per_m)?,
         tire_rate_n_per_m: c.positive("quarter_car.tire_rate_n_per_m", q.tire_rate_n_per_m)?,
-        spring_seat_fraction: c.within("quarter_car.spring_seat_fraction", q.spring_seat_fraction, 0.05, 0.95)?,
+        spring_seat_fraction: c.within(
+            "quarter_car.spring_seat_fraction",
+            q.spring_seat_fraction,
+            0.05,
+            0.95,
+        )?,
     };
     let coil = raw.coil_spring.as_ref().map(|s| coil(&c, s)).transpose()?;
     let section = section(&c, "links.section", &raw.links.section)?;
@@ -38,19 +48,25 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
             upper_n: c.finite("link_loads.upper_n", upper_n)?,
             lower_n: c.finite("link_loads.lower_n", lower_n)?,
         }),
-        raw::RawLinkLoads::Vehicle { speed_kmh } => {
-            LinkLoadSource::Vehicle { speed_kmh: c.within("link_loads.speed_kmh", speed_kmh, 0.0, 400.0)? }
-        }
+        raw::RawLinkLoads::Vehicle { speed_kmh } => LinkLoadSource::Vehicle {
+            speed_kmh: c.within("link_loads.speed_kmh", speed_kmh, 0.0, 400.0)?,
+        },
     };
     let road = road(&c, &raw.road)?;
     let simulation = simulation(&c, &raw.simulation)?;
     let view = view(&c, &raw.view)?;
     for (model, values) in &raw.reference.natural_frequencies_rad_s {
         for (i, w) in values.iter().enumerate() {
-            c.positive(&format!("reference.natural_frequencies_rad_s.{model}[{i}]"), *w)?;
+            c.positive(
+                &format!("reference.natural_frequencies_rad_s.{model}[{i}]"),
+                *w,
+            )?;
         }
     }
-    let reference = Reference { source: raw.reference.source, natural_frequencies_rad_s: raw.reference.natural_frequencies_rad_s };
+    let reference = Reference {
+        source: raw.reference.source,
+        natural_frequencies_rad_s: raw.reference.natural_frequencies_rad_s,
+    };
     let scene = WishboneScene {
         vehicle,
         speeds_kmh,
@@ -68,7 +84,11 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         view,
         reference,
     };
-    Ok(Scene { file: file.into(), title: raw.title.unwrap_or_else(|| "double wishbone".into()), kind: SceneKind::DoubleWishbone(Box::new(scene)) })
+    Ok(Scene {
+        file: file.into(),
+        title: raw.title.unwrap_or_else(|| "double wishbone".into()),
+        kind: SceneKind::DoubleWishbone(Box::new(scene)),
+    })
 }
 
 fn vehicle(c: &Checker, v: &raw::RawVehicle) -> Result<Vehicle, SceneError> {
@@ -90,14 +110,23 @@ fn vehicle(c: &Checker, v: &raw::RawVehicle) -> Result<Vehicle, SceneError> {
         rolling_resistance: c.within(&k("rolling_resistance"), v.rolling_resistance, 0.0, 1.0)?,
         drag_coefficient: c.within(&k("drag_coefficient"), v.drag_coefficient, 0.0, 3.0)?,
         air_density_kg_m3: c.non_negative(&k("air_density_kg_m3"), v.air_density_kg_m3)?,
-        frontal_area_fraction: c.within(&k("frontal_area_fraction"), v.frontal_area_fraction, 0.0, 1.0)?,
-        braking_deceleration_m_s2: c.non_negative(&k("braking_deceleration_m_s2"), v.braking_deceleration_m_s2)?,
+        frontal_area_fraction: c.within(
+            &k("frontal_area_fraction"),
+            v.frontal_area_fraction,
+            0.0,
+            1.0,
+        )?,
+        braking_deceleration_m_s2: c
+            .non_negative(&k("braking_deceleration_m_s2"), v.braking_deceleration_m_s2)?,
     };
     let sum = out.cg_to_front_axle_m + out.cg_to_rear_axle_m;
     if (sum - out.wheelbase_m).abs() > 1e-6 * out.wheelbase_m {
         return Err(c.error(
             &k("wheelbase_m"),
-            format!("must equal cg_to_front_axle_m + cg_to_rear_axle_m = {sum} m, got {} m", out.wheelbase_m),
+            format!(
+                "must equal cg_to_front_axle_m + cg_to_rear_axle_m = {sum} m, got {} m",
+                out.wheelbase_m
+            ),
         ));
     }
     Ok(out)
@@ -108,7 +137,11 @@ pub fn speeds(c: &Checker, key: &str, values: &[f64]) -> Result<Vec<f64>, SceneE
     if values.is_empty() {
         return Err(c.error(key, "must list at least one speed"));
     }
-    values.iter().enumerate().map(|(i, &v)| c.within(&format!("{key}[{i}]"), v, 0.0, 400.0)).collect()
+    values
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| c.within(&format!("{key}[{i}]"), v, 0.0, 400.0))
+        .collect()
 }
 
 fn coil(c: &Checker, s: &raw::RawCoilSpring) -> Result<CoilSpring, SceneError> {
@@ -130,7 +163,10 @@ pub fn section(c: &Checker, key: &str, s: &raw::RawSection) -> Result<Section, S
     })
 }
 
-fn hardpoints(c: &Checker, h: &raw::RawHardpoints) -> Result<(Hardpoints, DrawingGeometry), SceneError> {
+fn hardpoints(
+    c: &Checker,
+    h: &raw::RawHardpoints,
+) -> Result<(Hardpoints, DrawingGeometry), SceneError> {
     let p = |name: &str, v| c.point(&format!("hardpoints.{name}"), v);
     let hp = Hardpoints {
         upper_inner_m: p("upper_inner_m", h.upper_inner_m)?,
@@ -138,10 +174,16 @@ fn hardpoints(c: &Checker, h: &raw::RawHardpoints) -> Result<(Hardpoints, Drawin
         lower_inner_m: p("lower_inner_m", h.lower_inner_m)?,
         lower_outer_m: p("lower_outer_m", h.lower_outer_m)?,
     };
-    for (name, a, b) in [("upper_outer_m", hp.upper_inner_m, hp.upper_outer_m), ("lower_outer_m", hp.lower_inner_m, hp.lower_outer_m)] {
+    for (name, a, b) in [
+        ("upper_outer_m", hp.upper_inner_m, hp.upper_outer_m),
+        ("lower_outer_m", hp.lower_inner_m, hp.lower_outer_m),
+    ] {
         let length = (b[0] - a[0]).hypot(b[1] - a[1]);
         if length < 1e-3 {
-            return Err(c.error(&format!("hardpoints.{name}"), format!("the arm must be at least 1 mm long, got {length} m")));
+            return Err(c.error(
+                &format!("hardpoints.{name}"),
+                format!("the arm must be at least 1 mm long, got {length} m"),
+            ));
         }
     }
     let drawing = DrawingGeometry {
@@ -163,19 +205,36 @@ pub fn damping(c: &Checker, key: &str, d: &raw::RawDamping) -> Result<DampingSpe
             a1_per_s: c.non_negative(&format!("{key}.a1_per_s"), a1)?,
             a2_s: c.non_negative(&format!("{key}.a2_s"), a2)?,
         }),
-        (Some(_), None) => return Err(c.error(&format!("{key}.a2_s"), "missing: give both a1_per_s and a2_s, or neither")),
-        (None, Some(_)) => return Err(c.error(&format!("{key}.a1_per_s"), "missing: give both a1_per_s and a2_s, or neither")),
+        (Some(_), None) => {
+            return Err(c.error(
+                &format!("{key}.a2_s"),
+                "missing: give both a1_per_s and a2_s, or neither",
+            ));
+        }
+        (None, Some(_)) => {
+            return Err(c.error(
+                &format!("{key}.a1_per_s"),
+                "missing: give both a1_per_s and a2_s, or neither",
+            ));
+        }
     };
     Ok(DampingSpec { ratio, explicit })
 }
 
 fn road(c: &Checker, r: &raw::RawRoad) -> Result<RoadProfile, SceneError> {
     Ok(match *r {
-        raw::RawRoad::Sine { wavelength_m, amplitude_m } => RoadProfile::Sine {
+        raw::RawRoad::Sine {
+            wavelength_m,
+            amplitude_m,
+        } => RoadProfile::Sine {
             wavelength_m: c.positive("road.wavelength_m", wavelength_m)?,
             amplitude_m: c.within("road.amplitude_m", amplitude_m, 0.0, 1.0)?,
         },
-        raw::RawRoad::Bump { length_m, height_m, start_m } => RoadProfile::Bump {
+        raw::RawRoad::Bump {
+            length_m,
+            height_m,
+            start_m,
+        } => RoadProfile::Bump {
             length_m: c.positive("road.length_m", length_m)?,
             height_m: c.within("road.height_m", height_m, -1.0, 1.0)?,
             start_m: c.non_negative("road.start_m", start_m)?,
@@ -185,7 +244,9 @@ fn road(c: &Checker, r: &raw::RawRoad) -> Result<RoadProfile, SceneError> {
             start_m: c.non_negative("road.start_m", start_m)?,
         },
         raw::RawRoad::Iso8608 { ref class, seed } => {
-            let class = Iso8608Class::from_letter(class).ok_or_else(|| c.error("road.class", format!("must be one of A–H, got `{class}`")))?;
+            let class = Iso8608Class::from_letter(class).ok_or_else(|| {
+                c.error("road.class", format!("must be one of A–H, got `{class}`"))
+            })?;
             RoadProfile::Random(Iso8608Road::new(class, seed))
         }
     })
@@ -199,7 +260,13 @@ pub const MAX_OUTPUT_HZ: f64 = 100_000.0;
 pub const MAX_OUTPUT_SAMPLES: f64 = 10_000_000.0;
 
 /// Checks duration, output rate and their product.
-pub fn time_grid(c: &Checker, duration_key: &str, duration_s: f64, rate_key: &str, output_hz: f64) -> Result<(), SceneError> {
+pub fn time_grid(
+    c: &Checker,
+    duration_key: &str,
+    duration_s: f64,
+    rate_key: &str,
+    output_hz: f64,
+) -> Result<(), SceneError> {
     c.within(duration_key, duration_s, 1e-6, MAX_DURATION_S)?;
     c.within(rate_key, output_hz, 1e-3, MAX_OUTPUT_HZ)?;
     let samples = duration_s * output_hz;
@@ -210,15 +277,38 @@ pub fn time_grid(c: &Checker, duration_key: &str, duration_s: f64, rate_key: &st
 }
 
 fn simulation(c: &Checker, s: &raw::RawSimulation) -> Result<SimulationSettings, SceneError> {
-    time_grid(c, "simulation.duration_s", s.duration_s, "simulation.output_hz", s.output_hz)?;
-    let integrator = IntegratorKind::parse(&s.integrator)
-        .ok_or_else(|| c.error("simulation.integrator", format!("must be `exact`, `rk45` or `newmark`, got `{}`", s.integrator)))?;
+    time_grid(
+        c,
+        "simulation.duration_s",
+        s.duration_s,
+        "simulation.output_hz",
+        s.output_hz,
+    )?;
+    let integrator = IntegratorKind::parse(&s.integrator).ok_or_else(|| {
+        c.error(
+            "simulation.integrator",
+            format!(
+                "must be `exact`, `rk45` or `newmark`, got `{}`",
+                s.integrator
+            ),
+        )
+    })?;
     Ok(SimulationSettings {
         duration_s: s.duration_s,
         output_hz: s.output_hz,
         integrator,
-        relative_tolerance: c.within("simulation.relative_tolerance", s.relative_tolerance, 1e-14, 1e-1)?,
-        absolute_tolerance: c.within("simulation.absolute_tolerance", s.absolute_tolerance, 1e-20, 1.0)?,
+        relative_tolerance: c.within(
+            "simulation.relative_tolerance",
+            s.relative_tolerance,
+            1e-14,
+            1e-1,
+        )?,
+        absolute_tolerance: c.within(
+            "simulation.absolute_tolerance",
+            s.absolute_tolerance,
+            1e-20,
+            1.0,
+        )?,
         max_steps: c.count("simulation.max_steps", s.max_steps, 1, 1_000_000_000)?,
     })
 }
@@ -234,4 +324,3 @@ pub fn view(c: &Checker, v: &raw::RawView) -> Result<ViewSettings, SceneError> {
         plot_hz: c.within("view.plot_hz", v.plot_hz, 1.0, 100_000.0)?,
     })
 }
-

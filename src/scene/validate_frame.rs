@@ -9,7 +9,10 @@ use crate::fe::frame::{Dof, Frame, Member, NodeDof, PointMass, Spring};
 use std::collections::BTreeMap;
 
 fn dof(c: &Checker, key: &str, name: &str) -> Result<Dof, SceneError> {
-    Dof::ALL.into_iter().find(|d| d.as_str() == name).ok_or_else(|| c.error(key, format!("must be `u`, `v` or `rot`, got `{name}`")))
+    Dof::ALL
+        .into_iter()
+        .find(|d| d.as_str() == name)
+        .ok_or_else(|| c.error(key, format!("must be `u`, `v` or `rot`, got `{name}`")))
 }
 
 /// The most finite elements a frame may have, all divisions together: about
@@ -26,12 +29,18 @@ pub fn frame(file: &str, raw: RawFrame) -> Result<Scene, SceneError> {
     }
     for (i, n) in raw.nodes.iter().enumerate() {
         if f.node_index(&n.name).is_some() {
-            return Err(c.error(&format!("nodes[{i}].name"), format!("`{}` is used by an earlier node", n.name)));
+            return Err(c.error(
+                &format!("nodes[{i}].name"),
+                format!("`{}` is used by an earlier node", n.name),
+            ));
         }
         let at = c.point(&format!("nodes[{i}].at_m"), n.at_m)?;
         f.add_node(n.name.clone(), at);
     }
-    let node = |key: &str, name: &str, f: &Frame| f.node_index(name).ok_or_else(|| c.error(key, format!("no node is named `{name}`")));
+    let node = |key: &str, name: &str, f: &Frame| {
+        f.node_index(name)
+            .ok_or_else(|| c.error(key, format!("no node is named `{name}`")))
+    };
     let mut sections = BTreeMap::new();
     for (name, s) in &raw.sections {
         sections.insert(name.clone(), section(&c, &format!("sections.{name}"), s)?);
@@ -48,9 +57,20 @@ pub fn frame(file: &str, raw: RawFrame) -> Result<Scene, SceneError> {
         let (a, b) = (f.nodes[start].position_m, f.nodes[end].position_m);
         let length = (b[0] - a[0]).hypot(b[1] - a[1]);
         if length <= 1e-9 {
-            return Err(c.error(&key("to"), format!("the element from `{}` to `{}` has zero length", e.from, e.to)));
+            return Err(c.error(
+                &key("to"),
+                format!(
+                    "the element from `{}` to `{}` has zero length",
+                    e.from, e.to
+                ),
+            ));
         }
-        let section = *sections.get(&e.section).ok_or_else(|| c.error(&key("section"), format!("no section is named `{}`", e.section)))?;
+        let section = *sections.get(&e.section).ok_or_else(|| {
+            c.error(
+                &key("section"),
+                format!("no section is named `{}`", e.section),
+            )
+        })?;
         let divisions = c.count(&key("divisions"), e.divisions, 1, MAX_FRAME_ELEMENTS as i64)?;
         total_elements += divisions;
         if total_elements > MAX_FRAME_ELEMENTS {
@@ -85,31 +105,68 @@ pub fn frame(file: &str, raw: RawFrame) -> Result<Scene, SceneError> {
         let b = node(&format!("ties[{i}].nodes[1]"), &t.nodes[1], &f)?;
         for (j, d) in t.dofs.iter().enumerate() {
             let d = dof(&c, &format!("ties[{i}].dofs[{j}]"), d)?;
-            f.ties.push((NodeDof { node: a, dof: d }, NodeDof { node: b, dof: d }));
+            f.ties
+                .push((NodeDof { node: a, dof: d }, NodeDof { node: b, dof: d }));
         }
         used[a] = true;
         used[b] = true;
     }
     for (i, s) in raw.springs.iter().enumerate() {
         let key = |k: &str| format!("springs[{i}].{k}");
-        let from = NodeDof { node: node(&key("node"), &s.node, &f)?, dof: dof(&c, &key("dof"), &s.dof)? };
+        let from = NodeDof {
+            node: node(&key("node"), &s.node, &f)?,
+            dof: dof(&c, &key("dof"), &s.dof)?,
+        };
         let to = match (&s.to_node, &s.to_dof) {
             (None, None) => None,
-            (Some(n), d) => Some(NodeDof { node: node(&key("to_node"), n, &f)?, dof: dof(&c, &key("to_dof"), d.as_deref().unwrap_or(&s.dof))? }),
+            (Some(n), d) => Some(NodeDof {
+                node: node(&key("to_node"), n, &f)?,
+                dof: dof(&c, &key("to_dof"), d.as_deref().unwrap_or(&s.dof))?,
+            }),
             (None, Some(_)) => return Err(c.error(&key("to_dof"), "needs `to_node`")),
         };
-        f.springs.push(Spring { from, to, stiffness_n_per_m: c.positive(&key("stiffness_n_per_m"), s.stiffness_n_per_m)?, road_driven: false });
+        f.springs.push(Spring {
+            from,
+            to,
+            stiffness_n_per_m: c.positive(&key("stiffness_n_per_m"), s.stiffness_n_per_m)?,
+            road_driven: false,
+        });
     }
     for (i, m) in raw.masses.iter().enumerate() {
         let key = |k: &str| format!("masses[{i}].{k}");
         let n = node(&key("node"), &m.node, &f)?;
-        let dofs = m.dofs.iter().enumerate().map(|(j, d)| dof(&c, &format!("masses[{i}].dofs[{j}]"), d)).collect::<Result<_, _>>()?;
-        f.masses.push(PointMass { node: n, mass_kg: c.positive(&key("mass_kg"), m.mass_kg)?, dofs });
+        let dofs = m
+            .dofs
+            .iter()
+            .enumerate()
+            .map(|(j, d)| dof(&c, &format!("masses[{i}].dofs[{j}]"), d))
+            .collect::<Result<_, _>>()?;
+        f.masses.push(PointMass {
+            node: n,
+            mass_kg: c.positive(&key("mass_kg"), m.mass_kg)?,
+            dofs,
+        });
     }
     if let Some(i) = used.iter().position(|u| !u) {
-        return Err(c.error(&format!("nodes[{i}]"), format!("node `{}` is connected to no element", raw.nodes[i].name)));
+        return Err(c.error(
+            &format!("nodes[{i}]"),
+            format!("node `{}` is connected to no element", raw.nodes[i].name),
+        ));
     }
-    let damping = raw.damping.as_ref().map(|d| damping(&c, "damping", d)).transpose()?;
-    let scene = FrameScene { model_name: raw.model_name, frame: f, damping, view: view(&c, &raw.view)? };
-    Ok(Scene { file: file.into(), title: raw.title.unwrap_or_else(|| "plane frame".into()), kind: SceneKind::Frame(Box::new(scene)) })
+    let damping = raw
+        .damping
+        .as_ref()
+        .map(|d| damping(&c, "damping", d))
+        .transpose()?;
+    let scene = FrameScene {
+        model_name: raw.model_name,
+        frame: f,
+        damping,
+        view: view(&c, &raw.view)?,
+    };
+    Ok(Scene {
+        file: file.into(),
+        title: raw.title.unwrap_or_else(|| "plane frame".into()),
+        kind: SceneKind::Frame(Box::new(scene)),
+    })
 }

@@ -51,7 +51,13 @@ impl JointForces {
 /// Eqs 2.24 (corrected) – 2.26.
 pub fn joint_forces(load: &WheelLoad, geo: &JointGeometry) -> JointForces {
     let (s, c) = geo.upper_link_angle_rad.sin_cos();
-    let f_a = (load.lateral_n * geo.d_m - load.vertical_n * geo.b_m) / (geo.c_m * c + (geo.a_m - geo.b_m) * s);
+    let f_a = (load.lateral_n * geo.d_m - load.vertical_n * geo.b_m)
+        / (geo.c_m * c + (geo.a_m - geo.b_m) * s);
     let (a_x, a_y) = (f_a * c, f_a * s);
-    JointForces { a_x, a_y, b_x: load.lateral_n + a_x, b_y: load.vertical_n - a_y }
+    JointForces {
+        a_x,
+        a_y,
+        b_x: load.lateral_n + a_x,
+        b_y: load.vertical_n - a_y,
+    }
 }

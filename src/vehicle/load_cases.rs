@@ -26,7 +26,10 @@ pub struct SideLoads {
 pub fn braking_level(v: &Vehicle, deceleration_m_s2: f64) -> AxleLoads {
     let (g, l) = (v.weight_n(), v.wheelbase_m);
     let transfer = v.mass_kg * deceleration_m_s2 * v.cg_height_m;
-    AxleLoads { front_n: (g * v.cg_to_rear_axle_m + transfer) / l, rear_n: (g * v.cg_to_front_axle_m - transfer) / l }
+    AxleLoads {
+        front_n: (g * v.cg_to_rear_axle_m + transfer) / l,
+        rear_n: (g * v.cg_to_front_axle_m - transfer) / l,
+    }
 }
 
 /// Case 2, steady cornering at `speed_m_s` on a bank β, eqs 2.8–2.11.
@@ -36,14 +39,21 @@ pub fn cornering(v: &Vehicle, speed_m_s: f64) -> SideLoads {
     let lateral = speed_m_s * speed_m_s / (v.gravity_m_s2 * v.curve_radius_m);
     let outer = g / b * (lateral * (h * cb + b / 2.0 * sb) + b / 2.0 * cb - h * sb);
     let inner = g / b * (lateral * (b / 2.0 * sb - h * cb) + b / 2.0 * cb + h * sb);
-    SideLoads { outer_n: outer, inner_n: inner, cornering_force_n: v.friction * g }
+    SideLoads {
+        outer_n: outer,
+        inner_n: inner,
+        cornering_force_n: v.friction * g,
+    }
 }
 
 /// Case 3, standing on a downhill grade α, eqs 2.13–2.14.
 pub fn downhill(v: &Vehicle) -> AxleLoads {
     let (g, l, h) = (v.weight_n(), v.wheelbase_m, v.cg_height_m);
     let (sa, ca) = v.grade_rad.sin_cos();
-    AxleLoads { front_n: g / l * (h * sa + v.cg_to_rear_axle_m * ca), rear_n: g / l * (v.cg_to_front_axle_m * ca - h * sa) }
+    AxleLoads {
+        front_n: g / l * (h * sa + v.cg_to_rear_axle_m * ca),
+        rear_n: g / l * (v.cg_to_front_axle_m * ca - h * sa),
+    }
 }
 
 /// Aerodynamic drag F_D = c_D·A·ρ_a/2·V², A = fraction·b·h, N (eqs 2.19–2.20).
@@ -81,7 +91,10 @@ pub fn downhill_braking(v: &Vehicle, speed_m_s: f64) -> DownhillBraking {
     let front = (g * (h * sa + v.cg_to_rear_axle_m * ca) + inertia * h - drag * drag_height_m) / l;
     let rear = (g * (v.cg_to_front_axle_m * ca - h * sa) + drag * drag_height_m - inertia * h) / l;
     DownhillBraking {
-        axles: AxleLoads { front_n: front, rear_n: rear },
+        axles: AxleLoads {
+            front_n: front,
+            rear_n: rear,
+        },
         inertia_force_n: inertia,
         deceleration_m_s2: inertia / v.mass_kg,
         drag_n: drag,

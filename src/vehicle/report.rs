@@ -2,11 +2,11 @@
 //! speed the four load cases, G_dyn and S_dyn, the joint forces and the link
 //! axial forces (thesis Section 4.1, Tables 4.2–4.3).
 
-use super::joint_forces::{joint_forces, JointForces, JointGeometry};
+use super::joint_forces::{JointForces, JointGeometry, joint_forces};
 use super::load_cases::{self, AxleLoads, DownhillBraking, SideLoads};
-use super::static_loads::{static_loads, StaticLoads};
-use super::wheel_load::{dynamic_wheel_load, WheelLoad};
-use super::{kmh_to_m_s, Vehicle};
+use super::static_loads::{StaticLoads, static_loads};
+use super::wheel_load::{WheelLoad, dynamic_wheel_load};
+use super::{Vehicle, kmh_to_m_s};
 
 /// Loads at one speed.
 #[derive(Debug, Clone, PartialEq)]
@@ -53,5 +53,11 @@ pub fn loads_at(vehicle: &Vehicle, joints: &JointGeometry, speed_kmh: f64) -> Sp
 
 /// The whole load analysis.
 pub fn load_report(vehicle: &Vehicle, joints: &JointGeometry, speeds_kmh: &[f64]) -> LoadReport {
-    LoadReport { static_loads: static_loads(vehicle), speeds: speeds_kmh.iter().map(|&s| loads_at(vehicle, joints, s)).collect() }
+    LoadReport {
+        static_loads: static_loads(vehicle),
+        speeds: speeds_kmh
+            .iter()
+            .map(|&s| loads_at(vehicle, joints, s))
+            .collect(),
+    }
 }

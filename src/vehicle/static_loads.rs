@@ -17,5 +17,9 @@ pub struct StaticLoads {
 pub fn static_loads(v: &Vehicle) -> StaticLoads {
     let g = v.weight_n();
     let front = g * v.cg_to_rear_axle_m / v.wheelbase_m;
-    StaticLoads { front_axle_n: front, rear_axle_n: g * v.cg_to_front_axle_m / v.wheelbase_m, front_wheel_n: front / 2.0 }
+    StaticLoads {
+        front_axle_n: front,
+        rear_axle_n: g * v.cg_to_front_axle_m / v.wheelbase_m,
+        front_wheel_n: front / 2.0,
+    }
 }

@@ -9,7 +9,7 @@
 //! speeds, which no printed formula gives — the difference is reported, not
 //! tuned away.
 
-use super::{load_cases, Vehicle};
+use super::{Vehicle, load_cases};
 
 /// Vertical and lateral load on the outer front wheel, N.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -25,5 +25,8 @@ pub fn dynamic_wheel_load(v: &Vehicle, speed_m_s: f64) -> WheelLoad {
     let front_axle = load_cases::downhill_braking(v, speed_m_s).axles.front_n;
     let outer_share = load_cases::cornering(v, speed_m_s).outer_n / v.weight_n();
     let vertical = front_axle * outer_share;
-    WheelLoad { vertical_n: vertical, lateral_n: v.friction * vertical }
+    WheelLoad {
+        vertical_n: vertical,
+        lateral_n: v.friction * vertical,
+    }
 }

@@ -16,12 +16,17 @@ mod rayleigh;
 mod speed_map;
 
 use crate::analysis::suite::SceneAnalyses;
-use crate::scene::build::SolvedModel;
 use crate::scene::WishboneScene;
+use crate::scene::build::SolvedModel;
 use rerun::{RecordingStream, RecordingStreamResult};
 
 /// Logs every analysis of `a` (computed for scene `s` and its solved `models`).
-pub fn log_analyses(rec: &RecordingStream, s: &WishboneScene, models: &[SolvedModel], a: &SceneAnalyses) -> RecordingStreamResult<()> {
+pub fn log_analyses(
+    rec: &RecordingStream,
+    s: &WishboneScene,
+    models: &[SolvedModel],
+    a: &SceneAnalyses,
+) -> RecordingStreamResult<()> {
     frf::log_frf(rec, &a.models)?;
     rayleigh::log_rayleigh(rec, &a.models)?;
     comfort::log_psd(rec, &a.models)?;

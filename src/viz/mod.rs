@@ -31,4 +31,4 @@ pub mod table;
 
 pub use analyses::log_analyses;
 pub use blueprint::blueprint;
-pub use recording::{log_setup, RerunObserver};
+pub use recording::{RerunObserver, log_setup};

@@ -68,7 +68,10 @@ pub const QUANTITIES: [(&str, &str); 5] = [
     (DISPLACEMENT, "Road, wheel and body displacement (m)"),
     ("body_velocity", "Body velocity (m/s)"),
     ("body_acceleration", "Body acceleration (m/s²)"),
-    ("suspension_deflection", "Suspension deflection (m, compression +)"),
+    (
+        "suspension_deflection",
+        "Suspension deflection (m, compression +)",
+    ),
     ("tire_force", "Dynamic tire force (N, compression +)"),
 ];
 /// The displacement plot's path segment.
@@ -156,8 +159,14 @@ pub mod analysis {
     /// Frequency response channels: key (as in `analysis::frequency_response`)
     /// and the quantity with its unit per metre of road amplitude.
     pub const FRF_CHANNELS: [(&str, &str); 5] = [
-        ("body_displacement", "Body displacement transmissibility |X_body| (m/m)"),
-        ("wheel_displacement", "Wheel displacement transmissibility |X_wheel| (m/m)"),
+        (
+            "body_displacement",
+            "Body displacement transmissibility |X_body| (m/m)",
+        ),
+        (
+            "wheel_displacement",
+            "Wheel displacement transmissibility |X_wheel| (m/m)",
+        ),
         ("body_acceleration", "Body acceleration |a_body| ((m/s²)/m)"),
         ("suspension_deflection", "Suspension deflection |Δ| (m/m)"),
         ("tire_force", "Dynamic tire force |F_t| (N/m)"),

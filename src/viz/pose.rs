@@ -3,10 +3,10 @@
 //! types). Rigid models move their arms straight between body and wheel
 //! (thesis eq 3.26); FE models bend them through the element shape functions.
 
-use super::geometry::{fe_profile, lerp2, profile_at, rigid_profile, Profile};
+use super::geometry::{Profile, fe_profile, lerp2, profile_at, rigid_profile};
 use crate::model::ModelKind;
-use crate::scene::build::SolvedModel;
 use crate::scene::WishboneScene;
+use crate::scene::build::SolvedModel;
 use nalgebra::DVector;
 
 /// Shape-function samples drawn per element.
@@ -85,21 +85,60 @@ pub struct Pose {
 
 /// The pose of `m` at coordinates `q`: rigid-body motion scaled by
 /// `rigid_scale`, link bending and stretching by `bend_scale`.
-pub fn pose(m: &SolvedModel, rig: &Rig, q: &DVector<f64>, rigid_scale: f64, bend_scale: f64) -> Pose {
-    let out = m.model.outputs.as_ref().expect("a quarter-car model has outputs");
-    let (body, wheel) = (rigid_scale * q[out.body_dof], rigid_scale * q[out.wheel_dof]);
+pub fn pose(
+    m: &SolvedModel,
+    rig: &Rig,
+    q: &DVector<f64>,
+    rigid_scale: f64,
+    bend_scale: f64,
+) -> Pose {
+    let out = m
+        .model
+        .outputs
+        .as_ref()
+        .expect("a quarter-car model has outputs");
+    let (body, wheel) = (
+        rigid_scale * q[out.body_dof],
+        rigid_scale * q[out.wheel_dof],
+    );
     match (&m.layout, m.model.kind) {
         (Some(layout), ModelKind::Frame) => {
             let q_all = layout.expand(q);
-            let upper = fe_profile(layout, "upper", &q_all, SAMPLES_PER_ELEMENT, rigid_scale, bend_scale);
-            let lower = fe_profile(layout, "lower", &q_all, SAMPLES_PER_ELEMENT, rigid_scale, bend_scale);
+            let upper = fe_profile(
+                layout,
+                "upper",
+                &q_all,
+                SAMPLES_PER_ELEMENT,
+                rigid_scale,
+                bend_scale,
+            );
+            let lower = fe_profile(
+                layout,
+                "lower",
+                &q_all,
+                SAMPLES_PER_ELEMENT,
+                rigid_scale,
+                bend_scale,
+            );
             let seat_d_m = profile_at(&lower, rig.seat_fraction);
-            Pose { body_dz_m: body, wheel_dz_m: wheel, upper, lower, seat_d_m }
+            Pose {
+                body_dz_m: body,
+                wheel_dz_m: wheel,
+                upper,
+                lower,
+                seat_d_m,
+            }
         }
         _ => {
             let arm = rigid_profile([0.0, body], [0.0, wheel]);
             let seat_d_m = profile_at(&arm, rig.seat_fraction);
-            Pose { body_dz_m: body, wheel_dz_m: wheel, upper: arm.clone(), lower: arm, seat_d_m }
+            Pose {
+                body_dz_m: body,
+                wheel_dz_m: wheel,
+                upper: arm.clone(),
+                lower: arm,
+                seat_d_m,
+            }
         }
     }
 }

@@ -5,12 +5,12 @@
 //! on `sim_time`. The viewer only reads results; nothing here feeds back.
 
 use super::paths::{self, SIM_TIME};
-use super::pose::{pose, Rig};
-use super::scene3d::{log_pose, log_rig, log_road, Lifetime};
+use super::pose::{Rig, pose};
+use super::scene3d::{Lifetime, log_pose, log_rig, log_road};
 use super::{modes, series, table};
 use crate::dynamics::{ChannelSample, Channels, Observer, RoadInput, Sample};
-use crate::scene::build::SolvedModel;
 use crate::scene::WishboneScene;
+use crate::scene::build::SolvedModel;
 use crate::vehicle::report::LoadReport;
 use rerun::{RecordingStream, RecordingStreamError, RecordingStreamResult};
 use std::ops::ControlFlow;
@@ -25,25 +25,48 @@ pub fn model_x_m(index: usize, count: usize, spacing_m: f64) -> f64 {
 pub fn model_label(m: &SolvedModel) -> String {
     match (m.model.name.as_str(), m.link_forces) {
         ("rigid", _) => "rigid: rigid links, 2 DOF".into(),
-        (name, Some(f)) if f.upper_n != 0.0 || f.lower_n != 0.0 => format!("{name}: flexible links, axial {:+.0} N / {:+.0} N", f.upper_n, f.lower_n),
+        (name, Some(f)) if f.upper_n != 0.0 || f.lower_n != 0.0 => format!(
+            "{name}: flexible links, axial {:+.0} N / {:+.0} N",
+            f.upper_n, f.lower_n
+        ),
         (name, _) => format!("{name}: flexible links, {} DOF", m.model.dof_count()),
     }
 }
 
 /// Logs everything that does not depend on the simulation.
-pub fn log_setup(rec: &RecordingStream, title: &str, s: &WishboneScene, models: &[SolvedModel], loads: &LoadReport) -> RecordingStreamResult<()> {
+pub fn log_setup(
+    rec: &RecordingStream,
+    title: &str,
+    s: &WishboneScene,
+    models: &[SolvedModel],
+    loads: &LoadReport,
+) -> RecordingStreamResult<()> {
     let rig = Rig::new(s);
     for &v in &s.speeds_kmh {
         rec.log_static(paths::sim_speed(v), &rerun::ViewCoordinates::FLU())?;
         for (i, m) in models.iter().enumerate() {
             let x = model_x_m(i, models.len(), s.view.model_spacing_m);
-            log_rig(rec, &paths::sim_model(v, &m.model.name), &rig, x, &model_label(m), i + 1 == models.len(), Lifetime::Static)?;
+            log_rig(
+                rec,
+                &paths::sim_model(v, &m.model.name),
+                &rig,
+                x,
+                &model_label(m),
+                i + 1 == models.len(),
+                Lifetime::Static,
+            )?;
             series::log_styles(rec, v, &m.model.name, i)?;
         }
     }
     table::log_table(rec, title, s, models, loads)?;
     for m in models {
-        modes::log_modes(rec, m, &rig, &s.view, s.reference.natural_frequencies_rad_s.get(&m.model.name))?;
+        modes::log_modes(
+            rec,
+            m,
+            &rig,
+            &s.view,
+            s.reference.natural_frequencies_rad_s.get(&m.model.name),
+        )?;
     }
     Ok(())
 }
@@ -57,13 +80,20 @@ struct RateGate {
 
 impl RateGate {
     fn new(rate_hz: f64) -> Self {
-        RateGate { period_s: 1.0 / rate_hz, next_s: 0.0 }
+        RateGate {
+            period_s: 1.0 / rate_hz,
+            next_s: 0.0,
+        }
     }
 
     fn due(&mut self, t_s: f64) -> bool {
         let due = t_s >= self.next_s - 1e-9 * self.period_s;
         if due {
-            self.next_s += self.period_s * ((t_s - self.next_s) / self.period_s + 1e-9).floor().max(0.0) + self.period_s;
+            self.next_s += self.period_s
+                * ((t_s - self.next_s) / self.period_s + 1e-9)
+                    .floor()
+                    .max(0.0)
+                + self.period_s;
         }
         due
     }
@@ -97,8 +127,20 @@ impl<'a> RerunObserver<'a> {
     /// An observer for model `index` of the scene at `speed_kmh` over `road`;
     /// `live` logs the plots step by step, otherwise they are sent whole by
     /// [`finish`](Self::finish).
-    pub fn new(rec: &'a RecordingStream, s: &WishboneScene, model: &'a SolvedModel, index: usize, speed_kmh: f64, road: &'a RoadInput, live: bool) -> Self {
-        let outputs = model.model.outputs.as_ref().expect("a quarter-car model has outputs");
+    pub fn new(
+        rec: &'a RecordingStream,
+        s: &WishboneScene,
+        model: &'a SolvedModel,
+        index: usize,
+        speed_kmh: f64,
+        road: &'a RoadInput,
+        live: bool,
+    ) -> Self {
+        let outputs = model
+            .model
+            .outputs
+            .as_ref()
+            .expect("a quarter-car model has outputs");
         RerunObserver {
             rec,
             model,
@@ -121,8 +163,19 @@ impl<'a> RerunObserver<'a> {
         self.rec.set_duration_secs(SIM_TIME, s.t_s);
         // The 3-D view at `view.frame_hz`, the plots at `view.plot_hz`.
         if self.frame_gate.due(s.t_s) {
-            log_pose(self.rec, &self.root, &self.rig, &pose(self.model, &self.rig, s.q, 1.0, self.magnification))?;
-            log_road(self.rec, &self.root, &self.rig, self.road.speed_m_s * s.t_s, |x| self.road.profile.height_m(x))?;
+            log_pose(
+                self.rec,
+                &self.root,
+                &self.rig,
+                &pose(self.model, &self.rig, s.q, 1.0, self.magnification),
+            )?;
+            log_road(
+                self.rec,
+                &self.root,
+                &self.rig,
+                self.road.speed_m_s * s.t_s,
+                |x| self.road.profile.height_m(x),
+            )?;
             self.frames += 1;
             // Bounded memory on long runs: let the sink catch up now and then
             // instead of queueing the whole run.
@@ -138,13 +191,25 @@ impl<'a> RerunObserver<'a> {
         let outputs = self.model.model.outputs.as_ref().expect("outputs");
         let c = ChannelSample::new(outputs, s);
         if self.live {
-            series::log_step(self.rec, self.speed_kmh, &self.model.model.name, self.with_road_series, &c)?;
+            series::log_step(
+                self.rec,
+                self.speed_kmh,
+                &self.model.model.name,
+                self.with_road_series,
+                &c,
+            )?;
         } else {
             self.channels.push(c);
             // Bounded memory on long runs: send the series in chunks.
             if self.channels.len() >= SERIES_CHUNK {
                 let full = std::mem::replace(&mut self.channels, Channels::new(outputs));
-                series::send_run(self.rec, self.speed_kmh, &self.model.model.name, self.with_road_series, &full)?;
+                series::send_run(
+                    self.rec,
+                    self.speed_kmh,
+                    &self.model.model.name,
+                    self.with_road_series,
+                    &full,
+                )?;
             }
         }
         Ok(())
@@ -156,7 +221,13 @@ impl<'a> RerunObserver<'a> {
             return Err(e);
         }
         if !self.live {
-            series::send_run(self.rec, self.speed_kmh, &self.model.model.name, self.with_road_series, &self.channels)?;
+            series::send_run(
+                self.rec,
+                self.speed_kmh,
+                &self.model.model.name,
+                self.with_road_series,
+                &self.channels,
+            )?;
         }
         self.rec.reset_time();
         Ok(self.frames)

@@ -6,11 +6,15 @@
 
 use super::paths::{self, DISPLACEMENT};
 use crate::dynamics::{ChannelSample, Channels};
-use rerun::{datatypes::Rgba32, Color, RecordingStream, RecordingStreamResult};
+use rerun::{Color, RecordingStream, RecordingStreamResult, datatypes::Rgba32};
 
 /// Series colour of each model (body; the wheel is drawn lighter).
 pub fn model_colour(model_index: usize) -> Color {
-    [Color(Rgba32::from_rgb(60, 130, 230)), Color::from_rgb(240, 140, 30), Color::from_rgb(60, 190, 90)][model_index % 3]
+    [
+        Color(Rgba32::from_rgb(60, 130, 230)),
+        Color::from_rgb(240, 140, 30),
+        Color::from_rgb(60, 190, 90),
+    ][model_index % 3]
 }
 
 fn lighter(c: Color) -> Color {
@@ -33,7 +37,9 @@ fn series(speed_kmh: f64, model: &str) -> [(String, Reader); 6] {
         (p(DISPLACEMENT, "/body"), |c| c.body_displacement_m),
         (p("body_velocity", ""), |c| c.body_velocity_m_s),
         (p("body_acceleration", ""), |c| c.body_acceleration_m_s2),
-        (p("suspension_deflection", ""), |c| c.suspension_deflection_m),
+        (p("suspension_deflection", ""), |c| {
+            c.suspension_deflection_m
+        }),
         (p("tire_force", ""), |c| c.tire_force_n),
     ]
 }
@@ -44,7 +50,12 @@ fn road_path(speed_kmh: f64) -> String {
 
 /// Logs the static names and colours of every series of one model at one
 /// speed (the road too for the first model).
-pub fn log_styles(rec: &RecordingStream, speed_kmh: f64, model: &str, model_index: usize) -> RecordingStreamResult<()> {
+pub fn log_styles(
+    rec: &RecordingStream,
+    speed_kmh: f64,
+    model: &str,
+    model_index: usize,
+) -> RecordingStreamResult<()> {
     let c = model_colour(model_index);
     let kmh = speed_kmh.round();
     let names = [
@@ -56,16 +67,34 @@ pub fn log_styles(rec: &RecordingStream, speed_kmh: f64, model: &str, model_inde
         (format!("{model} tire force (N)"), c),
     ];
     for ((path, _), (name, colour)) in series(speed_kmh, model).into_iter().zip(names) {
-        rec.log_static(path, &rerun::SeriesLines::new().with_names([name]).with_colors([colour]).with_widths([1.5]))?;
+        rec.log_static(
+            path,
+            &rerun::SeriesLines::new()
+                .with_names([name])
+                .with_colors([colour])
+                .with_widths([1.5]),
+        )?;
     }
     if model_index == 0 {
-        rec.log_static(road_path(speed_kmh), &rerun::SeriesLines::new().with_names([format!("road (m), {kmh} km/h")]).with_colors([ROAD]).with_widths([2.0]))?;
+        rec.log_static(
+            road_path(speed_kmh),
+            &rerun::SeriesLines::new()
+                .with_names([format!("road (m), {kmh} km/h")])
+                .with_colors([ROAD])
+                .with_widths([2.0]),
+        )?;
     }
     Ok(())
 }
 
 /// Logs one step at the stream's current `sim_time`.
-pub fn log_step(rec: &RecordingStream, speed_kmh: f64, model: &str, with_road: bool, c: &ChannelSample) -> RecordingStreamResult<()> {
+pub fn log_step(
+    rec: &RecordingStream,
+    speed_kmh: f64,
+    model: &str,
+    with_road: bool,
+    c: &ChannelSample,
+) -> RecordingStreamResult<()> {
     for (path, value) in series(speed_kmh, model) {
         rec.log(path, &rerun::Scalars::single(value(c)))?;
     }
@@ -76,7 +105,13 @@ pub fn log_step(rec: &RecordingStream, speed_kmh: f64, model: &str, with_road: b
 }
 
 /// Sends a whole run's series at once.
-pub fn send_run(rec: &RecordingStream, speed_kmh: f64, model: &str, with_road: bool, ch: &Channels) -> RecordingStreamResult<()> {
+pub fn send_run(
+    rec: &RecordingStream,
+    speed_kmh: f64,
+    model: &str,
+    with_road: bool,
+    ch: &Channels,
+) -> RecordingStreamResult<()> {
     let time = || rerun::TimeColumn::new_duration_secs(paths::SIM_TIME, ch.time_s.iter().copied());
     let values: [&[f64]; 6] = [
         &ch.wheel_displacement_m,
@@ -86,10 +121,17 @@ pub fn send_run(rec: &RecordingStream, speed_kmh: f64, model: &str, with_road: b
         &ch.suspension_deflection_m,
         &ch.tire_force_n,
     ];
-    let columns = series(speed_kmh, model).into_iter().map(|(path, _)| path).zip(values);
+    let columns = series(speed_kmh, model)
+        .into_iter()
+        .map(|(path, _)| path)
+        .zip(values);
     let road = with_road.then(|| (road_path(speed_kmh), ch.road_m.as_slice()));
     for (path, values) in columns.into_iter().chain(road) {
-        rec.send_columns(path, [time()], rerun::Scalars::new(values.iter().copied()).columns_of_unit_batches()?)?;
+        rec.send_columns(
+            path,
+            [time()],
+            rerun::Scalars::new(values.iter().copied()).columns_of_unit_batches()?,
+        )?;
     }
     Ok(())
 }

@@ -43,7 +43,17 @@ fn check_recording(rerun: &std::path::Path, dir: &std::path::Path, rrd: &str) {
     for e in ENTITIES.iter().chain(&ANALYSIS_ENTITIES) {
         assert!(stats.contains(&format!("{e}:")), "{rrd} lacks {e}");
     }
-    for t in ["sim_time:", "mode_rigid_1:", "mode_fe_1:", "mode_fe_loaded_1:", "frequency_hz:", "speed_kmh:", "load_factor:", "buckling_load_percent:", "buckling_fe_loaded:"] {
+    for t in [
+        "sim_time:",
+        "mode_rigid_1:",
+        "mode_fe_1:",
+        "mode_fe_loaded_1:",
+        "frequency_hz:",
+        "speed_kmh:",
+        "load_factor:",
+        "buckling_load_percent:",
+        "buckling_fe_loaded:",
+    ] {
         assert!(stats.contains(t), "{rrd} lacks timeline {t}");
     }
     let (ok, print) = rerun_out(rerun, &["rrd", "print", rrd], dir);
@@ -58,9 +68,18 @@ fn check_recording(rerun: &std::path::Path, dir: &std::path::Path, rrd: &str) {
     assert_eq!(rows_of(&print, "/modes/fe_loaded/buckling/spring"), 91);
     // A whole curve: its static style row plus one scalar per grid point
     // (400 frequencies, 196 speeds, 50 load factors and λ = 1).
-    assert_eq!(rows_of(&print, "/analyses/frf/tire_force/magnitude/fe"), 1 + 400);
-    assert_eq!(rows_of(&print, "/analyses/speed_map/tire_force/fe"), 1 + 196);
-    assert_eq!(rows_of(&print, "/analyses/load_sweep/mode_1/fe_loaded"), 1 + 51);
+    assert_eq!(
+        rows_of(&print, "/analyses/frf/tire_force/magnitude/fe"),
+        1 + 400
+    );
+    assert_eq!(
+        rows_of(&print, "/analyses/speed_map/tire_force/fe"),
+        1 + 196
+    );
+    assert_eq!(
+        rows_of(&print, "/analyses/load_sweep/mode_1/fe_loaded"),
+        1 + 51
+    );
 }
 
 #[test]
@@ -68,7 +87,11 @@ fn a_saved_recording_verifies_and_holds_every_entity_timeline_and_frame() {
     let rerun = rerun_cli();
     let dir = tempfile::tempdir().unwrap();
     let out = run_in(dir.path(), &["run", "--save", "out.rrd"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let (ok, text) = rerun_out(&rerun, &["rrd", "verify", "out.rrd"], dir.path());
     assert!(ok, "rrd verify: {text}");
     check_recording(&rerun, dir.path(), "out.rrd");
@@ -80,7 +103,13 @@ fn a_live_stream_reaches_a_grpc_server() {
     let dir = tempfile::tempdir().unwrap();
     let port = 19000 + (std::process::id() % 1000) as u16;
     let mut server = Command::new(&rerun)
-        .args(["--serve-grpc", "--port", &port.to_string(), "--save", "live.rrd"])
+        .args([
+            "--serve-grpc",
+            "--port",
+            &port.to_string(),
+            "--save",
+            "live.rrd",
+        ])
         .current_dir(dir.path())
         .stdout(Stdio::null())
         .stderr(Stdio::null())
@@ -89,10 +118,16 @@ fn a_live_stream_reaches_a_grpc_server() {
     std::thread::sleep(Duration::from_secs(2));
     let url = format!("rerun+http://127.0.0.1:{port}/proxy");
     let out = run_in(dir.path(), &["run", "--connect", &url]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     std::thread::sleep(Duration::from_secs(2));
     // SIGINT lets the server finish writing live.rrd.
-    let _ = Command::new("kill").args(["-INT", &server.id().to_string()]).status();
+    let _ = Command::new("kill")
+        .args(["-INT", &server.id().to_string()])
+        .status();
     let deadline = Instant::now() + Duration::from_secs(20);
     while server.try_wait().unwrap().is_none() && Instant::now() < deadline {
         std::thread::sleep(Duration::from_millis(100));
@@ -104,13 +139,28 @@ fn a_live_stream_reaches_a_grpc_server() {
 #[test]
 fn a_screenshot_of_the_default_layout_shows_geometry() {
     let rerun = rerun_cli();
-    assert!(Command::new("xvfb-run").arg("--help").output().is_ok(), "the screenshot test needs xvfb-run: run `bash .ci/run`");
+    assert!(
+        Command::new("xvfb-run").arg("--help").output().is_ok(),
+        "the screenshot test needs xvfb-run: run `bash .ci/run`"
+    );
     let dir = tempfile::tempdir().unwrap();
-    assert!(run_in(dir.path(), &["run", "--save", "out.rrd"]).status.success());
+    assert!(
+        run_in(dir.path(), &["run", "--save", "out.rrd"])
+            .status
+            .success()
+    );
     // The viewer exits non-zero after saving the screenshot; judge the file.
     let _display = super::XVFB.lock().unwrap_or_else(|e| e.into_inner());
     let _ = Command::new("xvfb-run")
-        .args(["-a", rerun.to_str().unwrap(), "out.rrd", "--screenshot-to", "shot.png", "--window-size", "1600x900"])
+        .args([
+            "-a",
+            rerun.to_str().unwrap(),
+            "out.rrd",
+            "--screenshot-to",
+            "shot.png",
+            "--window-size",
+            "1600x900",
+        ])
         .current_dir(dir.path())
         .output()
         .unwrap();
@@ -120,5 +170,9 @@ fn a_screenshot_of_the_default_layout_shows_geometry() {
     // geometry: many colours, none covering most of it.
     let (colours, commonest) = colour_stats(&png, 0.02..0.60, 0.12..0.95);
     assert!(colours > 500, "the 3-D view has only {colours} colours");
-    assert!(commonest < 0.3, "one colour covers {:.0} % of the 3-D view", commonest * 100.0);
+    assert!(
+        commonest < 0.3,
+        "one colour covers {:.0} % of the 3-D view",
+        commonest * 100.0
+    );
 }

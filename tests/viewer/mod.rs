@@ -15,16 +15,24 @@ use std::process::Command;
 
 /// The pinned viewer CLI; panics with how to install it when it is missing.
 pub fn rerun_cli() -> PathBuf {
-    let found = std::env::var_os("WISHBONE_RERUN").map(PathBuf::from).or_else(|| {
-        let path = std::env::var_os("PATH")?;
-        std::env::split_paths(&path).map(|d| d.join("rerun")).find(|p| p.is_file())
-    });
+    let found = std::env::var_os("WISHBONE_RERUN")
+        .map(PathBuf::from)
+        .or_else(|| {
+            let path = std::env::var_os("PATH")?;
+            std::env::split_paths(&path)
+                .map(|d| d.join("rerun"))
+                .find(|p| p.is_file())
+        });
     found.expect("the viewer tests need the Rerun CLI 0.36.3: run `bash .ci/run`, or `pip install rerun-sdk==0.36.3` and put `rerun` on PATH (or set WISHBONE_RERUN)")
 }
 
 /// Runs `rerun args…` and returns stdout (stderr appended on failure).
 pub fn rerun_out(rerun: &Path, args: &[&str], dir: &Path) -> (bool, String) {
-    let out = Command::new(rerun).args(args).current_dir(dir).output().expect("rerun runs");
+    let out = Command::new(rerun)
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("rerun runs");
     let mut text = String::from_utf8_lossy(&out.stdout).into_owned();
     if !out.status.success() {
         text.push_str(&String::from_utf8_lossy(&out.stderr));
@@ -37,7 +45,14 @@ pub fn rows_of(print: &str, entity: &str) -> usize {
     print
         .lines()
         .filter(|l| l.contains(&format!(" - {entity} - ")))
-        .filter_map(|l| l.split(" with ").nth(1)?.split(' ').next()?.parse::<usize>().ok())
+        .filter_map(|l| {
+            l.split(" with ")
+                .nth(1)?
+                .split(' ')
+                .next()?
+                .parse::<usize>()
+                .ok()
+        })
         .sum()
 }
 
@@ -56,7 +71,9 @@ pub fn colour_stats(png: &[u8], x: std::ops::Range<f64>, y: std::ops::Range<f64>
     for row in (y.start * h as f64) as usize..(y.end * h as f64) as usize {
         for col in (x.start * w as f64) as usize..(x.end * w as f64) as usize {
             let i = (row * w + col) * channels;
-            *counts.entry([buf[i], buf[i + 1], buf[i + 2]]).or_insert(0usize) += 1;
+            *counts
+                .entry([buf[i], buf[i + 1], buf[i + 2]])
+                .or_insert(0usize) += 1;
             total += 1;
         }
     }

@@ -4,7 +4,7 @@
 
 use super::curves;
 use crate::analysis::suite::{ModelAnalyses, SceneAnalyses};
-use crate::viz::paths::analysis::{series, COMFORT_PSD, COMFORT_TABLE, FREQUENCY_HZ};
+use crate::viz::paths::analysis::{COMFORT_PSD, COMFORT_TABLE, FREQUENCY_HZ, series};
 use crate::viz::series::model_colour;
 use rerun::{RecordingStream, RecordingStreamResult};
 use std::fmt::Write;
@@ -14,24 +14,45 @@ pub fn log_psd(rec: &RecordingStream, models: &[ModelAnalyses]) -> RecordingStre
     for (i, m) in models.iter().enumerate() {
         let r = &m.comfort;
         let label = format!("{}: a_w = {:.3} m/s²", m.name, r.weighted_rms_m_per_s2);
-        curves::line(rec, &series(COMFORT_PSD, &m.name), &label, model_colour(i), FREQUENCY_HZ, &r.frequencies_hz, r.weighted_psd_m2_per_s4_per_hz.iter().copied())?;
+        curves::line(
+            rec,
+            &series(COMFORT_PSD, &m.name),
+            &label,
+            model_colour(i),
+            FREQUENCY_HZ,
+            &r.frequencies_hz,
+            r.weighted_psd_m2_per_s4_per_hz.iter().copied(),
+        )?;
     }
     Ok(())
 }
 
 /// The comfort table (pure).
 pub fn comfort_table(a: &SceneAnalyses) -> String {
-    let mut md = format!("## Ride comfort\n\nISO 8608 class {:?} road at {} km/h; body acceleration weighted by W_k (ISO 2631-1 Annex A), integrated spectrally.\n\n", a.comfort_class, a.comfort_speed_kmh);
+    let mut md = format!(
+        "## Ride comfort\n\nISO 8608 class {:?} road at {} km/h; body acceleration weighted by W_k (ISO 2631-1 Annex A), integrated spectrally.\n\n",
+        a.comfort_class, a.comfort_speed_kmh
+    );
     md.push_str("| model | a_w (m/s²) | unweighted RMS (m/s²) | comfort (ISO 2631-1 Annex C) |\n|---|---:|---:|---|\n");
     for m in &a.models {
         let c = &m.comfort;
         let bands: Vec<&str> = c.comfort_bands.iter().map(|b| b.label()).collect();
-        let _ = writeln!(md, "| {} | {:.4} | {:.4} | {} |", m.name, c.weighted_rms_m_per_s2, c.unweighted_rms_m_per_s2, bands.join(" / "));
+        let _ = writeln!(
+            md,
+            "| {} | {:.4} | {:.4} | {} |",
+            m.name,
+            c.weighted_rms_m_per_s2,
+            c.unweighted_rms_m_per_s2,
+            bands.join(" / ")
+        );
     }
     md
 }
 
 /// Logs the comfort table.
 pub fn log_table(rec: &RecordingStream, a: &SceneAnalyses) -> RecordingStreamResult<()> {
-    rec.log_static(COMFORT_TABLE, &rerun::TextDocument::from_markdown(comfort_table(a)))
+    rec.log_static(
+        COMFORT_TABLE,
+        &rerun::TextDocument::from_markdown(comfort_table(a)),
+    )
 }

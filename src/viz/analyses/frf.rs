@@ -7,7 +7,7 @@
 use super::curves;
 use crate::analysis::frequency_response::QuarterCarResponse;
 use crate::analysis::suite::ModelAnalyses;
-use crate::viz::paths::analysis::{frf, series, Part, FREQUENCY_HZ, FRF_CHANNELS, MARKS};
+use crate::viz::paths::analysis::{FREQUENCY_HZ, FRF_CHANNELS, MARKS, Part, frf, series};
 use crate::viz::series::model_colour;
 use nalgebra::Complex;
 use rerun::{RecordingStream, RecordingStreamResult};
@@ -30,14 +30,44 @@ pub fn log_frf(rec: &RecordingStream, models: &[ModelAnalyses]) -> RecordingStre
         let magnitude = frf(key, Part::Magnitude);
         for (i, m) in models.iter().enumerate() {
             let (name, colour, f) = (&m.name, model_colour(i), &m.frf.frequencies_hz);
-            let c = m.frf.channel(key).expect("the frequency response has every quarter-car channel");
-            curves::line(rec, &series(&magnitude, name), name, colour, FREQUENCY_HZ, f, c.magnitudes())?;
+            let c = m
+                .frf
+                .channel(key)
+                .expect("the frequency response has every quarter-car channel");
+            curves::line(
+                rec,
+                &series(&magnitude, name),
+                name,
+                colour,
+                FREQUENCY_HZ,
+                f,
+                c.magnitudes(),
+            )?;
             let phase = series(&frf(key, Part::Phase), name);
             curves::marker_style(rec, &phase, name, colour, 1.5)?;
-            curves::send(rec, &phase, FREQUENCY_HZ, f, c.phases_rad().into_iter().map(f64::to_degrees))?;
+            curves::send(
+                rec,
+                &phase,
+                FREQUENCY_HZ,
+                f,
+                c.phases_rad().into_iter().map(f64::to_degrees),
+            )?;
         }
-        let at = models.iter().flat_map(|m| m.resonances.iter().map(|r| (r.omega_rad_s / TAU, pick(&r.response, key).norm()))).collect();
-        curves::marks(rec, &series(&magnitude, MARKS), "natural frequencies", FREQUENCY_HZ, at)?;
+        let at = models
+            .iter()
+            .flat_map(|m| {
+                m.resonances
+                    .iter()
+                    .map(|r| (r.omega_rad_s / TAU, pick(&r.response, key).norm()))
+            })
+            .collect();
+        curves::marks(
+            rec,
+            &series(&magnitude, MARKS),
+            "natural frequencies",
+            FREQUENCY_HZ,
+            at,
+        )?;
     }
     Ok(())
 }

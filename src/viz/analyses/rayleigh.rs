@@ -4,7 +4,7 @@
 
 use super::curves;
 use crate::analysis::suite::ModelAnalyses;
-use crate::viz::paths::analysis::{series, FREQUENCY_HZ, MARKS, RAYLEIGH};
+use crate::viz::paths::analysis::{FREQUENCY_HZ, MARKS, RAYLEIGH, series};
 use crate::viz::series::model_colour;
 use rerun::{RecordingStream, RecordingStreamResult};
 use std::f64::consts::TAU;
@@ -15,10 +15,35 @@ pub fn log_rayleigh(rec: &RecordingStream, models: &[ModelAnalyses]) -> Recordin
     for (i, m) in models.iter().enumerate() {
         let c = &m.rayleigh;
         let f: Vec<f64> = c.frequencies_rad_s.iter().map(|w| w / TAU).collect();
-        let label = format!("{}: a₁ = {:.4} 1/s, a₂ = {:.6} s", m.name, c.damping.a1_per_s, c.damping.a2_s);
-        curves::line(rec, &series(RAYLEIGH, &m.name), &label, model_colour(i), FREQUENCY_HZ, &f, c.damping_ratios.iter().copied())?;
-        let (lo, hi) = (f.first().copied().unwrap_or(0.0), f.last().copied().unwrap_or(0.0));
-        at.extend(c.modes.iter().map(|d| (d.natural_frequency_rad_s / TAU, d.damping_ratio)).filter(|(f, _)| (lo..=hi).contains(f)));
+        let label = format!(
+            "{}: a₁ = {:.4} 1/s, a₂ = {:.6} s",
+            m.name, c.damping.a1_per_s, c.damping.a2_s
+        );
+        curves::line(
+            rec,
+            &series(RAYLEIGH, &m.name),
+            &label,
+            model_colour(i),
+            FREQUENCY_HZ,
+            &f,
+            c.damping_ratios.iter().copied(),
+        )?;
+        let (lo, hi) = (
+            f.first().copied().unwrap_or(0.0),
+            f.last().copied().unwrap_or(0.0),
+        );
+        at.extend(
+            c.modes
+                .iter()
+                .map(|d| (d.natural_frequency_rad_s / TAU, d.damping_ratio))
+                .filter(|(f, _)| (lo..=hi).contains(f)),
+        );
     }
-    curves::marks(rec, &series(RAYLEIGH, MARKS), "modes' damping ratios", FREQUENCY_HZ, at)
+    curves::marks(
+        rec,
+        &series(RAYLEIGH, MARKS),
+        "modes' damping ratios",
+        FREQUENCY_HZ,
+        at,
+    )
 }
