@@ -11,7 +11,7 @@
 //! - [`table`]: the markdown frequency/loads/scene summary.
 //! - [`analyses`]: frequency response, speed map, load sweep, damping curve,
 //!   ride comfort and the buckling mode, each on its own abscissa timeline.
-//! - [`blueprint`]: the default layout.
+//! - [`mod@blueprint`]: the default layout.
 //! - [`recording`]: the entry — setup logging and the simulation observer.
 //!
 //! Frame: ISO 8855 vehicle axes, x forward, y left, z up

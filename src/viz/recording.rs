@@ -1,7 +1,7 @@
 //! The one entry to the viewer: [`log_setup`] logs what is known before the
 //! simulation (fixed shapes, series styles, the table, every mode
 //! animation), and a [`RerunObserver`] per model and speed plugs into
-//! [`crate::dynamics::simulate`] and logs the moving suspension step by step
+//! [`crate::dynamics::simulate()`] and logs the moving suspension step by step
 //! on `sim_time`. The viewer only reads results; nothing here feeds back.
 
 use super::paths::{self, SIM_TIME};
