@@ -80,9 +80,8 @@ fn mean_ms<T>(reps: usize, mut f: impl FnMut() -> T) -> f64 {
 
 fn analyses() {
     use wishbone::analysis::frequency_response::{frequency_response, log_grid};
-    use wishbone::analysis::load_cases::{
-        SweepSettings, sweep_case, wishbone_load_cases, wishbone_unit_load_model,
-    };
+    use wishbone::analysis::link_load_cases::{wishbone_load_cases, wishbone_unit_load_model};
+    use wishbone::analysis::load_sweep::{SweepSettings, sweep_case};
     use wishbone::analysis::rayleigh_curve::rayleigh_curve;
     use wishbone::analysis::ride_comfort::{RoadClass, ride_comfort_of_model};
     use wishbone::analysis::speed_map::{SinusoidalRoad, speed_grid_km_h, speed_map};

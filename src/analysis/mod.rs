@@ -9,8 +9,8 @@
 //! | [`frequency_response`] | complex response per unit road amplitude | (K + S − ω²M + iωC)X = r, thesis eq 3.40 |
 //! | [`speed_map`] | response amplitudes versus vehicle speed | ω_e = 2πV/L_r, thesis eq 3.34 |
 //! | [`generalized_eigen`] | symmetric generalized eigenproblems by Cholesky, for buckling | (K + λS)φ = 0 |
-//! | [`load_cases`] | the thesis load cases as link forces, swept to buckling | eqs 2.5–2.26, 3.8 |
-//! | [`load_sweep`] | natural frequencies versus load factor, linear buckling | (K + λS)φ = 0 |
+//! | [`link_load_cases`] | the thesis load cases as link axial forces, unit-load geometric stiffness per link | eqs 2.5–2.26, 3.8 |
+//! | [`load_sweep`] | natural frequencies versus load factor up to linear buckling, link utilisation | (K + λS₁)φ = 0, eq 3.41, P_E = π²EI/L² |
 //! | [`rayleigh_curve`] | damping ratio versus frequency | thesis eq 3.37 |
 //! | [`iso2631`] | the W_k weighting, weighted RMS, comfort bands | ISO 2631-1:1997 Annex A, Annex C |
 //! | [`ride_comfort`] | a_w on an ISO 8608 random road, spectrally | ISO 8608, ISO 2631-1 |
@@ -23,7 +23,7 @@ pub mod error;
 pub mod frequency_response;
 pub mod generalized_eigen;
 pub mod iso2631;
-pub mod load_cases;
+pub mod link_load_cases;
 pub mod load_sweep;
 pub mod rayleigh_curve;
 pub mod ride_comfort;

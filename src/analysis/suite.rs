@@ -14,12 +14,12 @@ use std::f64::consts::TAU;
 
 use nalgebra::DVector;
 
+use super::AnalysisError;
 use super::frequency_response::{
     FrequencyResponse, QuarterCarResponse, frequency_response, log_grid, quarter_car_response,
 };
-use super::load_cases::{
-    CaseSweep, SweepSettings, sweep_case, wishbone_load_cases, wishbone_unit_load_model,
-};
+use super::link_load_cases::{LinkLoadError, wishbone_load_cases, wishbone_unit_load_model};
+use super::load_sweep::{CaseSweep, SweepSettings, sweep_case};
 use super::rayleigh_curve::{RayleighCurve, rayleigh_curve};
 use super::ride_comfort::{RideComfort, RoadClass, ride_comfort_of_model};
 use super::speed_map::{SinusoidalRoad, SpeedMap, speed_grid_km_h, speed_map};
@@ -123,8 +123,49 @@ pub struct SceneAnalyses {
     pub comfort_speed_kmh: f64,
 }
 
+/// Why the analyses of a scene could not be run; each names where.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SuiteError {
+    /// The scene has no speed (comfort is computed at the first one).
+    #[error("the scene has no speeds")]
+    NoSpeeds,
+    /// One of the grids above is invalid (a constant of this module).
+    #[error("grid: {0}")]
+    Grid(AnalysisError),
+    /// An analysis of one model failed.
+    #[error("model `{model}`: {error}")]
+    Model {
+        /// The model's name.
+        model: String,
+        /// What failed.
+        error: AnalysisError,
+    },
+    /// The unit-load model of the load sweep cannot be built.
+    #[error("load sweep: {0}")]
+    LoadSweep(LinkLoadError),
+    /// The sweep of one load case failed.
+    #[error("load case `{case}`: {error}")]
+    LoadCase {
+        /// The load case's name.
+        case: String,
+        /// What failed.
+        error: AnalysisError,
+    },
+    /// A coordinate of the buckling model is missing from the sweep's model.
+    #[error(
+        "buckling mode: coordinate `{label}` of `{BUCKLING_MODEL}` is not in the load sweep's model"
+    )]
+    BucklingCoordinate {
+        /// The coordinate's label.
+        label: String,
+    },
+}
+
 /// Runs every analysis of `s` on its solved `models`.
-pub fn scene_analyses(s: &WishboneScene, models: &[SolvedModel]) -> Result<SceneAnalyses, String> {
+pub fn scene_analyses(
+    s: &WishboneScene,
+    models: &[SolvedModel],
+) -> Result<SceneAnalyses, SuiteError> {
     let road = match s.road {
         RoadProfile::Sine {
             wavelength_m,
@@ -139,13 +180,13 @@ pub fn scene_analyses(s: &WishboneScene, models: &[SolvedModel]) -> Result<Scene
         RoadProfile::Random(r) => r.class,
         _ => RoadClass::C,
     };
-    let comfort_speed_kmh = *s.speeds_kmh.first().ok_or("the scene has no speeds")?;
-    let frf_grid = log_grid(FRF_F_MIN_HZ, FRF_F_MAX_HZ, FRF_POINTS).map_err(|e| e.to_string())?;
+    let comfort_speed_kmh = *s.speeds_kmh.first().ok_or(SuiteError::NoSpeeds)?;
+    let frf_grid = log_grid(FRF_F_MIN_HZ, FRF_F_MAX_HZ, FRF_POINTS).map_err(SuiteError::Grid)?;
     let comfort_grid =
-        log_grid(COMFORT_F_MIN_HZ, COMFORT_F_MAX_HZ, COMFORT_POINTS).map_err(|e| e.to_string())?;
+        log_grid(COMFORT_F_MIN_HZ, COMFORT_F_MAX_HZ, COMFORT_POINTS).map_err(SuiteError::Grid)?;
     let speeds =
-        speed_grid_km_h(SPEED_MIN_KMH, SPEED_MAX_KMH, SPEED_POINTS).map_err(|e| e.to_string())?;
-    let per_model = |m: &SolvedModel| -> Result<ModelAnalyses, super::AnalysisError> {
+        speed_grid_km_h(SPEED_MIN_KMH, SPEED_MAX_KMH, SPEED_POINTS).map_err(SuiteError::Grid)?;
+    let per_model = |m: &SolvedModel| -> Result<ModelAnalyses, AnalysisError> {
         let omegas = &m.modes.omega_rad_s;
         let mut resonances = Vec::new();
         for (i, &w) in omegas.iter().enumerate() {
@@ -190,12 +231,22 @@ pub fn scene_analyses(s: &WishboneScene, models: &[SolvedModel]) -> Result<Scene
     };
     let models_out = models
         .iter()
-        .map(|m| per_model(m).map_err(|e| format!("model `{}`: {e}", m.model.name)))
+        .map(|m| {
+            per_model(m).map_err(|error| SuiteError::Model {
+                model: m.model.name.clone(),
+                error,
+            })
+        })
         .collect::<Result<Vec<_>, _>>()?;
-    let unit = wishbone_unit_load_model(s).map_err(|e| format!("load sweep: {e}"))?;
+    let unit = wishbone_unit_load_model(s).map_err(SuiteError::LoadSweep)?;
     let sweeps = wishbone_load_cases(s)
         .iter()
-        .map(|c| sweep_case(&unit, c, SWEEP).map_err(|e| format!("load case `{}`: {e}", c.name)))
+        .map(|c| {
+            sweep_case(&unit, c, SWEEP).map_err(|error| SuiteError::LoadCase {
+                case: c.name.clone(),
+                error,
+            })
+        })
         .collect::<Result<Vec<_>, _>>()?;
     let buckling = match (
         sweeps
@@ -205,7 +256,13 @@ pub fn scene_analyses(s: &WishboneScene, models: &[SolvedModel]) -> Result<Scene
         models.iter().find(|m| m.model.name == BUCKLING_MODEL),
     ) {
         (Some(b), Some(m)) => {
-            let shape = m.model.dof_labels.iter().map(|l| unit.dof_labels.iter().position(|u| u == l).map(|k| b.mode_shape[k]).ok_or_else(|| format!("buckling mode: coordinate `{l}` of `{BUCKLING_MODEL}` is not in the load sweep's model")));
+            let shape = m.model.dof_labels.iter().map(|l| {
+                unit.dof_labels
+                    .iter()
+                    .position(|u| u == l)
+                    .map(|k| b.mode_shape[k])
+                    .ok_or_else(|| SuiteError::BucklingCoordinate { label: l.clone() })
+            });
             Some(BucklingShape {
                 case: BUCKLING_CASE.into(),
                 model: BUCKLING_MODEL.into(),

@@ -1,15 +1,15 @@
 //! `wishbone load-sweep`: natural frequencies of the FE model as each load
 //! case's link forces grow by a factor λ from 0 to the linear buckling factor
-//! λ_cr of (K + λS₁)φ = 0 ([`crate::analysis::load_cases`],
+//! λ_cr of (K + λS₁)φ = 0 ([`crate::analysis::link_load_cases`],
 //! [`crate::analysis::load_sweep`]), with the buckling mode and each link's
 //! P/P_cr. A `frame` scene gives one case: its members' axial forces.
 
 use super::SceneArgs;
 use super::analysis_args::{MAX_POINTS, OutputArgs, count, num, positive};
-use crate::analysis::load_cases::{
-    CaseSweep, LoadCase, SweepSettings, frame_unit_load_model, sweep_case, wishbone_load_cases,
-    wishbone_unit_load_model,
+use crate::analysis::link_load_cases::{
+    LoadCase, frame_unit_load_model, wishbone_load_cases, wishbone_unit_load_model,
 };
+use crate::analysis::load_sweep::{CaseSweep, SweepSettings, sweep_case};
 use crate::scene::{SceneError, SceneKind};
 use clap::Args;
 use serde_json::{Map, Value, json};
@@ -50,11 +50,12 @@ pub fn run(args: &LoadSweepArgs) -> anyhow::Result<ExitCode> {
     let (model_name, model, cases) = match &scene.kind {
         SceneKind::DoubleWishbone(s) => (
             "fe".to_string(),
-            wishbone_unit_load_model(s).map_err(|e| error("links", e))?,
+            wishbone_unit_load_model(s).map_err(|e| error("links", e.to_string()))?,
             wishbone_load_cases(s),
         ),
         SceneKind::Frame(f) => {
-            let (model, case) = frame_unit_load_model(f).map_err(|e| error("elements", e))?;
+            let (model, case) =
+                frame_unit_load_model(f).map_err(|e| error("elements", e.to_string()))?;
             (f.model_name.clone(), model, vec![case])
         }
     };

@@ -187,9 +187,4 @@ impl ExactDiscretisation {
         qd.gemv(1.0, &self.modes, &work[1], 0.0);
         qdd.gemv(1.0, &self.modes, &work[2], 0.0);
     }
-
-    /// Number of modes.
-    pub fn mode_count(&self) -> usize {
-        self.steps.len()
-    }
 }

@@ -149,11 +149,6 @@ impl Iso8608Road {
     pub fn variance_m2(&self) -> f64 {
         self.amplitudes_m.iter().map(|a| 0.5 * a * a).sum()
     }
-
-    /// Number of harmonics.
-    pub fn harmonic_count(&self) -> usize {
-        self.amplitudes_m.len()
-    }
 }
 
 #[cfg(test)]

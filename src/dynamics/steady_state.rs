@@ -63,11 +63,6 @@ impl HarmonicFit {
     pub fn amplitude(&self) -> Option<f64> {
         self.coefficients().map(|x| x[0].hypot(x[1]))
     }
-
-    /// Samples in the fit.
-    pub fn sample_count(&self) -> u64 {
-        self.count
-    }
 }
 
 /// The start of a window of whole periods 2π/ω that ends at `t_end_s` and is

@@ -52,6 +52,8 @@ impl std::fmt::Display for CondenseError {
     }
 }
 
+impl std::error::Error for CondenseError {}
+
 fn select(m: &DMatrix<f64>, rows: &[usize], cols: &[usize]) -> DMatrix<f64> {
     DMatrix::from_fn(rows.len(), cols.len(), |i, j| m[(rows[i], cols[j])])
 }

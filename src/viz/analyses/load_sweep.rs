@@ -7,7 +7,7 @@
 //! buckles ends at 100 % and its service mark sits at 100 P/P_cr.
 
 use super::curves;
-use crate::analysis::load_cases::CaseSweep;
+use crate::analysis::load_sweep::CaseSweep;
 use crate::viz::paths::analysis::{
     BUCKLING_MARKS, LOAD_FACTOR, LOAD_PERCENT, MARKS, SWEEP_MODES, SWEEP_TABLE, case, load_sweep,
     series,

@@ -1,6 +1,8 @@
-//! Load cases of the FE double wishbone and their sweeps to linear buckling:
-//! the glue between the vehicle loads (thesis Ch. 2), the FE model (Section
-//! 3.3.3) and [`super::load_sweep`].
+//! The load cases of the FE double wishbone as link axial forces: the glue
+//! between the vehicle loads (thesis Ch. 2, [`crate::vehicle::load_cases`])
+//! and the FE model (Section 3.3.3), in the form the load sweep
+//! ([`super::load_sweep`]) takes: the model with one geometric stiffness per
+//! link for a unit axial force.
 //!
 //! Each load case is a wheel load on the outer front wheel, vertical G and
 //! lateral S, turned into the ball-joint forces of eqs 2.24 (corrected)–2.26
@@ -17,20 +19,14 @@
 //! | `fe_loaded` | — | — | the scene's `link_loads`, the forces the `fe_loaded` model carries (Table 4.3, 80 km/h row) |
 //!
 //! The geometric stiffness is linear in the link forces (eq 3.8 assembled):
-//! S(P_u, P_l) = P_u S_u + P_l S_l with S_u, S_l built for unit forces, so a
-//! load case scaled by λ has S = λ S₁ and buckles at the smallest positive λ of
-//! (K + λ S₁) φ = 0. That needs the reduced K and S not to depend on the loads,
-//! i.e. no massless freedom condensed through K + S (`fe::condense`); this is
-//! checked and reported otherwise.
-//!
-//! Per link the utilisation is reported twice: against the system's
-//! instability, P/P_cr = 1/λ_cr with P_cr = λ_cr P, and against the link's own
-//! pinned–pinned Euler load P_E = π²EI/L² (the links are hinged at both ends).
+//! S(P_u, P_l) = P_u S_u + P_l S_l with S_u, S_l built for unit forces. That
+//! needs the reduced K and S not to depend on the loads, i.e. no massless
+//! freedom condensed through K + S (`fe::condense`); this is checked and
+//! reported otherwise ([`LinkLoadError::LoadDependentCondensation`]).
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 
-use super::AnalysisError;
-use super::load_sweep::{Buckling, linear_buckling};
+use crate::fe::condense::CondenseError;
 use crate::fe::frame::Frame;
 use crate::fe::wishbone::{self, LinkForces};
 use crate::model::{Model, Rayleigh};
@@ -56,52 +52,25 @@ pub struct LoadCase {
     pub link_forces_n: Vec<(String, f64)>,
 }
 
-/// How one link stands in a load case.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LinkUtilisation {
-    /// The link's (member's) name.
-    pub name: String,
-    /// Axial force at λ = 1, N, tension positive.
-    pub axial_force_n: f64,
-    /// The link's force at the system's instability, λ_cr P, N.
-    pub critical_axial_force_n: Option<f64>,
-    /// P/P_cr = 1/λ_cr; 0 when the case never buckles.
-    pub load_ratio: f64,
-    /// The link's length L, m.
-    pub length_m: f64,
-    /// Its pinned–pinned Euler load P_E = π²EI/L², N (compression).
-    pub euler_load_n: f64,
-    /// max(0, −P)/P_E: the link's own compression utilisation.
-    pub euler_ratio: f64,
-}
-
-/// A load case swept from λ = 0 towards λ_cr.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CaseSweep {
-    /// The load case.
-    pub case: LoadCase,
-    /// Load factors λ, ascending, from 0 to below λ_cr; λ = 1 is included
-    /// whenever it lies below the end.
-    pub load_factors: Vec<f64>,
-    /// ω², rad²/s², ascending per row, one row per load factor.
-    pub omega_squared_rad2_per_s2: Vec<Vec<f64>>,
-    /// ω, rad/s, one row per load factor.
-    pub natural_frequencies_rad_s: Vec<Vec<f64>>,
-    /// Index of λ = 1 in `load_factors`, if it is there.
-    pub unit_load_index: Option<usize>,
-    /// The buckling load factor and mode, `None` if the case only stiffens.
-    pub buckling: Option<Buckling>,
-    /// Each link's utilisation.
-    pub links: Vec<LinkUtilisation>,
-}
-
-/// Grid settings of a sweep.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SweepSettings {
-    /// Number of evenly spaced load factors in [0, λ_end).
-    pub points: usize,
-    /// λ_end of a case that never buckles.
-    pub stable_max_load_factor: f64,
+/// Why the unit-load model of a scene cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LinkLoadError {
+    /// The FE model itself cannot be reduced.
+    #[error(transparent)]
+    Condense(#[from] CondenseError),
+    /// K and M of the loaded model differ from the unloaded one's.
+    #[error(
+        "the reduced stiffness depends on the axial loads (massless freedoms are condensed through K + S), so S is not linear in the load factor"
+    )]
+    LoadDependentCondensation,
+    /// The elements of one member carry different axial forces.
+    #[error(
+        "member `{member}`: its elements carry different axial forces; give each a name of its own"
+    )]
+    MixedMemberForces {
+        /// The member's name.
+        member: String,
+    },
 }
 
 /// A model's matrices with the geometric stiffness of each link for a unit
@@ -162,7 +131,7 @@ fn member_geometry(frame: &Frame) -> Vec<(String, f64, f64)> {
 }
 
 /// Fails unless `loaded` has the same M and K as `unloaded` (no load-dependent condensation).
-fn check_linear(unloaded: &Model, loaded: &Model) -> Result<(), String> {
+fn check_linear(unloaded: &Model, loaded: &Model) -> Result<(), LinkLoadError> {
     let same = |a: &DMatrix<f64>, b: &DMatrix<f64>| (a - b).amax() <= 1e-12 * a.amax();
     if unloaded.dof_labels == loaded.dof_labels
         && same(&unloaded.elastic_stiffness, &loaded.elastic_stiffness)
@@ -170,18 +139,16 @@ fn check_linear(unloaded: &Model, loaded: &Model) -> Result<(), String> {
     {
         Ok(())
     } else {
-        Err("the reduced stiffness depends on the axial loads (massless freedoms are condensed through K + S), so S is not linear in the load factor".into())
+        Err(LinkLoadError::LoadDependentCondensation)
     }
 }
 
 /// The FE double wishbone of `s` with unit-load geometric stiffnesses of the
 /// `upper` and `lower` links.
-pub fn wishbone_unit_load_model(s: &WishboneScene) -> Result<UnitLoadModel, String> {
+pub fn wishbone_unit_load_model(s: &WishboneScene) -> Result<UnitLoadModel, LinkLoadError> {
     let spec = wishbone_spec(s);
     let build = |forces: LinkForces| {
-        wishbone::wishbone_model("fe", &spec, forces, Rayleigh::NONE)
-            .map(|b| b.model)
-            .map_err(|e| e.to_string())
+        wishbone::wishbone_model("fe", &spec, forces, Rayleigh::NONE).map(|b| b.model)
     };
     let unloaded = build(LinkForces::default())?;
     let upper = build(LinkForces {
@@ -220,7 +187,7 @@ pub fn wishbone_unit_load_model(s: &WishboneScene) -> Result<UnitLoadModel, Stri
 }
 
 /// The link forces, N (upper +A_x, lower −B_x), of a wheel load.
-pub fn link_forces_of(s: &WishboneScene, load: &WheelLoad) -> LinkForces {
+fn link_forces_of(s: &WishboneScene, load: &WheelLoad) -> LinkForces {
     let j = joint_forces(load, &s.joints);
     LinkForces {
         upper_n: j.upper_link_n(),
@@ -297,12 +264,9 @@ fn forces_list(f: LinkForces) -> Vec<(String, f64)> {
 
 /// A frame scene as a unit-load model (one link per member name) and its one
 /// load case `scene`: the members' axial forces as given.
-pub fn frame_unit_load_model(s: &FrameScene) -> Result<(UnitLoadModel, LoadCase), String> {
-    let build = |f: &Frame| {
-        wishbone::frame_model(&s.model_name, f, Rayleigh::NONE)
-            .map(|(b, _)| b.model)
-            .map_err(|e| e.to_string())
-    };
+pub fn frame_unit_load_model(s: &FrameScene) -> Result<(UnitLoadModel, LoadCase), LinkLoadError> {
+    let build =
+        |f: &Frame| wishbone::frame_model(&s.model_name, f, Rayleigh::NONE).map(|(b, _)| b.model);
     let mut zero = s.frame.clone();
     zero.members.iter_mut().for_each(|m| m.axial_force_n = 0.0);
     let unloaded = build(&zero)?;
@@ -325,9 +289,7 @@ pub fn frame_unit_load_model(s: &FrameScene) -> Result<(UnitLoadModel, LoadCase)
             .map(|m| m.axial_force_n)
             .collect();
         if given.iter().any(|p| *p != given[0]) {
-            return Err(format!(
-                "member `{name}`: its elements carry different axial forces; give each a name of its own"
-            ));
+            return Err(LinkLoadError::MixedMemberForces { member: name });
         }
         forces.push((name.clone(), given[0]));
         links.push(UnitLink {
@@ -354,104 +316,9 @@ pub fn frame_unit_load_model(s: &FrameScene) -> Result<(UnitLoadModel, LoadCase)
     ))
 }
 
-/// The load factors of a sweep: λᵢ = λ_end·i/points, i = 0 … points − 1,
-/// with λ = 1 added when 0 < 1 < λ_end. Returns the grid and the index of 1.
-pub fn load_factor_grid(end: f64, points: usize) -> (Vec<f64>, Option<usize>) {
-    let mut grid: Vec<f64> = (0..points)
-        .map(|i| end * i as f64 / points as f64)
-        .collect();
-    if end > 1.0 && !grid.contains(&1.0) {
-        grid.push(1.0);
-        grid.sort_by(f64::total_cmp);
-    }
-    let unit = grid.iter().position(|&l| l == 1.0);
-    (grid, unit)
-}
-
-/// Sweeps `case` on `model` (issue 6: natural frequencies versus load factor
-/// up to λ_cr of (K + λS₁)φ = 0, with the buckling mode and each link's margin).
-pub fn sweep_case(
-    model: &UnitLoadModel,
-    case: &LoadCase,
-    settings: SweepSettings,
-) -> Result<CaseSweep, AnalysisError> {
-    if settings.points == 0 {
-        return Err(AnalysisError::InvalidParameter {
-            name: "points",
-            constraint: "points ≥ 1",
-            value: 0.0,
-        });
-    }
-    let forces: Vec<f64> = case.link_forces_n.iter().map(|(_, p)| *p).collect();
-    let s1 = model.geometric_stiffness(&forces);
-    let k = &model.elastic_stiffness;
-    let buckling = linear_buckling(k, &s1)?;
-    let end = match &buckling {
-        Some(b) => b.load_factor,
-        None if settings.stable_max_load_factor > 0.0 => settings.stable_max_load_factor,
-        None => {
-            return Err(AnalysisError::InvalidParameter {
-                name: "stable_max_load_factor",
-                constraint: "stable_max_load_factor > 0",
-                value: settings.stable_max_load_factor,
-            });
-        }
-    };
-    let (load_factors, unit_load_index) = load_factor_grid(end, settings.points);
-    // The modal solver resolves the low modes of a stiff FE model through the
-    // inverse form (crate::modal); the plain Cholesky reduction loses digits there.
-    let natural_frequencies_rad_s: Vec<Vec<f64>> = load_factors
-        .iter()
-        .map(|&l| {
-            crate::modal::solve_matrices(&model.mass, &(k + &s1 * l), &model.dof_labels)
-                .map(|m| m.omega_rad_s)
-                .map_err(|_| AnalysisError::NotPositiveDefinite {
-                    matrix: "K + λS below λ_cr",
-                })
-        })
-        .collect::<Result<_, _>>()?;
-    let omega_squared = natural_frequencies_rad_s
-        .iter()
-        .map(|row| row.iter().map(|w| w * w).collect())
-        .collect();
-    let links = model
-        .links
-        .iter()
-        .zip(&forces)
-        .map(|(l, &p)| {
-            let euler =
-                std::f64::consts::PI.powi(2) * l.bending_stiffness_n_m2 / (l.length_m * l.length_m);
-            LinkUtilisation {
-                name: l.name.clone(),
-                axial_force_n: p,
-                critical_axial_force_n: buckling.as_ref().map(|b| b.load_factor * p),
-                load_ratio: buckling.as_ref().map_or(0.0, |b| 1.0 / b.load_factor),
-                length_m: l.length_m,
-                euler_load_n: euler,
-                euler_ratio: (-p).max(0.0) / euler,
-            }
-        })
-        .collect();
-    Ok(CaseSweep {
-        case: case.clone(),
-        load_factors,
-        omega_squared_rad2_per_s2: omega_squared,
-        natural_frequencies_rad_s,
-        unit_load_index,
-        buckling,
-        links,
-    })
-}
-
-/// The buckling mode as (label, value) pairs, largest |value| = 1.
-pub fn labelled_shape(labels: &[String], shape: &DVector<f64>) -> Vec<(String, f64)> {
-    labels.iter().cloned().zip(shape.iter().copied()).collect()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::build::solve_scene;
     use crate::scene::{SceneKind, load_embedded_thesis};
 
     fn thesis() -> WishboneScene {
@@ -475,41 +342,6 @@ mod tests {
         assert!(
             (&sum - &built.geometric_stiffness).amax() <= 1e-9 * built.geometric_stiffness.amax()
         );
-    }
-
-    /// At λ = 1 the `fe_loaded` case has the `fe_loaded` model's frequencies
-    /// (thesis §4.4.1: 8.005, 76.099 rad/s).
-    #[test]
-    fn scene_case_at_unit_load_is_the_loaded_model() {
-        let s = thesis();
-        let unit = wishbone_unit_load_model(&s).unwrap();
-        let cases = wishbone_load_cases(&s);
-        let case = cases.iter().find(|c| c.name == "fe_loaded").unwrap();
-        let sweep = sweep_case(
-            &unit,
-            case,
-            SweepSettings {
-                points: 10,
-                stable_max_load_factor: 10.0,
-            },
-        )
-        .unwrap();
-        let row = &sweep.natural_frequencies_rad_s[sweep.unit_load_index.unwrap()];
-        let models = solve_scene(&load_embedded_thesis(&[]).unwrap()).unwrap();
-        let loaded = &models
-            .iter()
-            .find(|m| m.model.name == "fe_loaded")
-            .unwrap()
-            .modes
-            .omega_rad_s;
-        for i in 0..2 {
-            assert!(
-                (row[i] / loaded[i] - 1.0).abs() < 1e-9,
-                "{} vs {}",
-                row[i],
-                loaded[i]
-            );
-        }
     }
 
     /// The `combined` case carries the link forces of the load analysis
@@ -543,15 +375,5 @@ mod tests {
             );
         }
         assert_eq!(cases.len(), 2 + 3 * s.speeds_kmh.len() + 1);
-    }
-
-    #[test]
-    fn grid_includes_unit_load_below_the_end() {
-        let (g, i) = load_factor_grid(3.0, 4);
-        assert_eq!(g, vec![0.0, 0.75, 1.0, 1.5, 2.25]);
-        assert_eq!(i, Some(2));
-        let (g, i) = load_factor_grid(0.8, 4);
-        assert_eq!(g.len(), 4);
-        assert_eq!(i, None);
     }
 }
