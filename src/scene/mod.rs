@@ -19,6 +19,7 @@ pub mod validate_frame;
 pub use error::SceneError;
 pub use load::{THESIS_SCENE, load, load_embedded_thesis};
 
+use crate::coil_spring::CoilSpring;
 use crate::dynamics::road::RoadProfile;
 use crate::dynamics::simulate::IntegratorKind;
 use crate::fe::element::Section;
@@ -119,27 +120,6 @@ pub struct DrawingGeometry {
     pub arm_spread_m: f64,
     /// Upper spring seat on the body (lateral, vertical), m.
     pub spring_top_m: [f64; 2],
-}
-
-/// The coil data of eq 3.12.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CoilSpring {
-    /// Wire diameter d, m.
-    pub wire_diameter_m: f64,
-    /// Shear modulus G_s, Pa.
-    pub shear_modulus_pa: f64,
-    /// Active coils n.
-    pub active_coils: f64,
-    /// Coil radius R_s, m.
-    pub coil_radius_m: f64,
-}
-
-impl CoilSpring {
-    /// Eq 3.12: k = G_s d⁴ / (64 n R_s³), N/m.
-    pub fn rate_n_per_m(&self) -> f64 {
-        self.shear_modulus_pa * self.wire_diameter_m.powi(4)
-            / (64.0 * self.active_coils * self.coil_radius_m.powi(3))
-    }
 }
 
 /// The `double_wishbone` template, validated.
