@@ -1,10 +1,10 @@
-//! Cost of the time-response integrators (issue 3, "Benchmark"): microseconds
+//! Cost of the time-response integrators: microseconds
 //! per output step of each integrator on the thesis rigid 2-DOF model and on
 //! a stiff 14-DOF chain (state eigenvalues near −3.6·10⁷ 1/s, like the FE
 //! model's axial link modes) and on the thesis FE model `fe` (14 DOFs), and the one-time setup (modal decomposition and
 //! matrix exponentials of the exact method, factorisation of Newmark).
 //!
-//! The second part times the full analysis set of issue 6 on the thesis
+//! The second part times the full analysis set (what `wishbone run` shows) on the thesis
 //! scene (frequency response, Rayleigh curve, speed map, load sweeps of every
 //! load case, ride comfort), which should take milliseconds.
 //!

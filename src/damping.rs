@@ -43,7 +43,7 @@ mod tests {
     #[test]
     fn thesis_coefficients_follow_from_rounded_frequencies() {
         // Section 4.2 prints a₁ = 3.236, a₂ = 0.0045 for ξ = 0.2; eq 3.39 with
-        // ω = 9 and 80 rad/s gives exactly those (the notes' reconstruction).
+        // ω = 9 and 80 rad/s gives exactly those (docs/derivations.md, "Rayleigh coefficients").
         let r = rayleigh_equal_ratio(9.0, 80.0, 0.2);
         assert!((r.a1_per_s - 3.236).abs() < 5e-4, "{}", r.a1_per_s);
         assert!((r.a2_s - 0.0045).abs() < 5e-5, "{}", r.a2_s);

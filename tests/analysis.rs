@@ -45,7 +45,7 @@ fn complex_at(channel: &Value, j: usize) -> Complex<f64> {
     )
 }
 
-/// Issue 6: the 2-DOF frequency response equals the closed form at every
+/// The 2-DOF frequency response equals the closed form at every
 /// grid point (≤ 1e-9 relative, magnitude and phase together); the marked
 /// natural frequencies are the roots of m_c m_t ω⁴ − (m_c(k/4 + k_t) + m_t k/4) ω² + (k/4) k_t = 0;
 /// the damping curve is eq 3.37.
@@ -150,7 +150,7 @@ const AMPLITUDE_KEYS: [(&str, &str); 5] = [
     ("tire_force", "tire_force_n"),
 ];
 
-/// Issue 6: the time-domain steady-state amplitudes lie on the frequency
+/// The time-domain steady-state amplitudes lie on the frequency
 /// response curve at 80 and 120 km/h (≤ 0.05 %), for every model and channel.
 /// The grid is given its ends at the two excitation frequencies ω_e = 2πV/L_r.
 #[test]
@@ -186,7 +186,7 @@ fn time_domain_amplitudes_lie_on_the_frf() {
     eprintln!("simulate vs FRF at 80/120 km/h: worst relative difference {worst:.2e}");
 }
 
-/// Issue 6: the speed map at 80 and 120 km/h equals `simulate`'s amplitudes
+/// The speed map at 80 and 120 km/h equals `simulate`'s amplitudes
 /// (≤ 0.05 %); each mode's exciting speed is V = ω_n L_r/(2π) with ω_n from
 /// `wishbone modes`.
 #[test]
@@ -232,7 +232,7 @@ fn speed_map_matches_simulate_and_marks_mode_speeds() {
     eprintln!("speed map vs simulate at 80/120 km/h: worst relative difference {worst:.2e}");
 }
 
-/// Issue 6: the thesis' loaded case sits on the thesis scene's sweep at
+/// The thesis' loaded case sits on the thesis scene's sweep at
 /// λ = 1. The `fe_loaded` case is swept along the Table 4.3 80 km/h forces
 /// (A_x = 2927 N, −B_x = −12009 N); at λ = 1 its frequencies are those of the
 /// `fe_loaded` model of `wishbone modes`, at λ = 0 those of `fe`.
@@ -280,7 +280,7 @@ fn thesis_loaded_case_sits_on_the_sweep_at_unit_load() {
     eprintln!("thesis fe_loaded case: λ_cr = {lambda:.4}");
 }
 
-/// Issue 6: on the pinned–pinned column (scenes/reference/column.toml,
+/// On the pinned–pinned column (scenes/reference/column.toml,
 /// E = 210 GPa, I = 1.2e-7 m⁴, L = 2 m, P = −31 089.25 N) λ_cr = π²EI/(P L²)
 /// within 0.5 %; the link's Euler load is π²EI/L²; ω₁² falls linearly with λ
 /// to zero at λ_cr (ω₁²(λ) = ω₁²(0)(1 − λ/λ_cr), within 0.5 % of ω₁²(0)),

@@ -24,7 +24,7 @@ fn amp(r: &serde_json::Value, key: &str) -> f64 {
 
 #[test]
 fn rigid_steady_state_matches_the_closed_form_transmissibility() {
-    // Notes: |X_body/Y| = 0.1935 (80 km/h) and 0.0885 (120 km/h), Y = 0.02 m.
+    // docs/derivations.md: |X_body/Y| = 0.1935 (80 km/h) and 0.0885 (120 km/h), Y = 0.02 m.
     for r in runs(&[
         "--model",
         "rigid",

@@ -180,8 +180,8 @@ fn dynamic_wheel_load_g_dyn_within_half_a_percent_of_table_4_2() {
 
 #[test]
 fn coil_rate_of_eq_3_12_is_334_n_per_mm_not_the_340_of_table_4_4() {
-    // The notes' reconstruction: eq 3.12 with d = 21.2 mm, G = 82 730 N/mm²,
-    // n = 6.25, R = 50 mm gives 334.2 N/mm; the thesis uses 340 N/mm.
+    // docs/derivations.md, "Coil spring rate": eq 3.12 with d = 21.2 mm,
+    // G = 82 730 N/mm², n = 6.25, R = 50 mm gives 334.2 N/mm; the thesis uses 340 N/mm.
     let s = thesis();
     let k = s.coil.unwrap().rate_n_per_m();
     let by_hand = 8.273e10 * 0.0212_f64.powi(4) / (64.0 * 6.25 * 0.05_f64.powi(3));
@@ -192,7 +192,8 @@ fn coil_rate_of_eq_3_12_is_334_n_per_mm_not_the_340_of_table_4_4() {
 
 #[test]
 fn loaded_frequencies_from_the_120_kmh_forces_fall_further() {
-    // Not in the thesis: the 120 km/h row of Table 4.3 lowers ω further (notes: 7.344, 74.547).
+    // Not in the thesis: the 120 km/h row of Table 4.3 lowers ω further
+    // (7.344, 74.547: docs/derivations.md, "The loaded FE model at the 120 km/h forces").
     let scene = load_embedded_thesis(&[
         "link_loads.upper_n=4434".into(),
         "link_loads.lower_n=-18187".into(),

@@ -243,7 +243,7 @@ mod tests {
         (a - b).norm() / b.norm()
     }
 
-    /// Issue 6 acceptance: direct solve equals the closed form to ≤ 1e-9
+    /// The direct solve equals the closed form to ≤ 1e-9
     /// relative at every grid point, for every derived channel.
     #[test]
     fn rigid_model_equals_closed_form_transmissibility() {
@@ -302,8 +302,8 @@ mod tests {
         assert!((wheel_peak / damped[1] - 1.0).abs() < 0.05);
     }
 
-    /// Thesis reconstruction notes (Section 4.2.2, L_r = 6 m, ω_e of eq
-    /// 3.34): |X_body| = 0.1935 at 80 km/h and 0.0885 at 120 km/h (0.05 %).
+    /// The closed form of docs/derivations.md (Section 4.2.2, L_r = 6 m, ω_e
+    /// of eq 3.34): |X_body| = 0.1935 at 80 km/h and 0.0885 at 120 km/h (0.05 %).
     #[test]
     fn transmissibility_at_thesis_speeds() {
         let model = quarter_car_2dof();

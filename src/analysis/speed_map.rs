@@ -183,7 +183,8 @@ mod tests {
     }
 
     /// Speed map at 80 and 120 km/h equals the frequency response at ω_e
-    /// times Y; body amplitudes are the notes' 0.1935·Y and 0.0885·Y.
+    /// times Y; body amplitudes are 0.1935·Y and 0.0885·Y (the closed form of
+    /// docs/derivations.md).
     #[test]
     fn amplitudes_equal_the_frequency_response_at_the_excitation() {
         let model = quarter_car_2dof();

@@ -1,5 +1,4 @@
-//! Where `wishbone run` sends its recording, and how a run ends early
-//! (issue 5, "Sinks and interruptions").
+//! Where `wishbone run` sends its recording, and how a run ends early.
 //!
 //! The flags mirror `rerun::clap::RerunArgs` (`--spawn`, `--save`,
 //! `--connect`, `--stdout`), whose fields are private, so that the sinks can

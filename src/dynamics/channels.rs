@@ -1,5 +1,5 @@
-//! The quarter-car output channels of a time response (issue 3, "Outputs";
-//! thesis Figures 4.1–4.12): road input, body displacement / velocity /
+//! The quarter-car output channels of a time response (thesis Figures
+//! 4.1–4.12): road input, body displacement / velocity /
 //! acceleration, wheel displacement, suspension deflection, dynamic tire
 //! force and link axial force increments, read off a [`Sample`] through the
 //! model's [`QuarterCarOutputs`] probes.

@@ -13,8 +13,7 @@
 //!
 //! so that the one-sided PSD of y is G_d over [n_min, n_max]. The phases φᵢ
 //! come from a ChaCha8 generator seeded by the caller: same seed, same road.
-//! (This is the thesis' extension, issue 3; the thesis itself only uses a
-//! sinusoid.)
+//! (This extends the thesis, which only uses a sinusoid.)
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

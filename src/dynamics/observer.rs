@@ -1,7 +1,7 @@
 //! The streaming interface between an integrator and whoever wants its
 //! results: each output step is handed to an [`Observer`] as it is computed,
 //! so a caller can log, plot live or stop mid-run, and no integrator keeps
-//! the whole history (issue 3, "A streaming interface").
+//! the whole history.
 
 use nalgebra::DVector;
 use std::ops::ControlFlow;

@@ -1,4 +1,4 @@
-//! Steady-state amplitude and peaks of a sinusoidal run (issue 3, JSON
+//! Steady-state amplitude and peaks of a sinusoidal run (JSON
 //! `steady_state_amplitude` and `peak`; thesis Section 4.2.2 reads the
 //! amplitudes off Figures 4.1–4.4).
 //!

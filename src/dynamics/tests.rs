@@ -73,8 +73,8 @@ fn rel_max_diff(a: &[f64], b: &[f64]) -> f64 {
 #[test]
 fn two_dof_steady_state_matches_closed_form_transmissibility() {
     // Source: (K − ω²M + iωC)X = rY solved directly (eq 3.40 in the
-    // frequency domain); thesis-reconstruction notes give |X_body/Y| =
-    // 0.1935 (80 km/h) and 0.0885 (120 km/h) — checked here to 4 digits as
+    // frequency domain); the closed form of docs/derivations.md gives
+    // |X_body/Y| = 0.1935 (80 km/h) and 0.0885 (120 km/h) — checked here to 4 digits as
     // a cross-check of the hand-built model, the 0.05 % is on the time run.
     let model = thesis_rigid_2dof();
     for (speed, printed) in [(80.0, 0.1935), (120.0, 0.0885)] {

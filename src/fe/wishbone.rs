@@ -1,5 +1,6 @@
 //! The finite-element double wishbone, thesis Section 3.3.3, Figure 3.5 and
-//! Table 3.1 (as reconstructed in `shared/notes`).
+//! Table 3.1 (its lost digits filled in as `docs/thesis-table-3-1.md`
+//! explains).
 //!
 //! Each arm is a chain of plane frame elements from its body pivot to its
 //! outer ball joint. The body is rigid and translates only: both arms' inner

@@ -1,4 +1,4 @@
-//! The analyses in the viewer (issue 6): logged into memory from the thesis
+//! The analyses in the viewer: logged into memory from the thesis
 //! scene's results, and a recording of the Analyses tab alone, opened in the
 //! real viewer for a screenshot.
 

@@ -21,7 +21,7 @@ const ENTITIES: [&str; 12] = [
     "/table",
 ];
 
-/// Entities of the analyses (issue 6).
+/// Entities of the analyses.
 const ANALYSIS_ENTITIES: [&str; 12] = [
     "/analyses/frf/body_displacement/magnitude/rigid",
     "/analyses/frf/tire_force/phase/fe_loaded",

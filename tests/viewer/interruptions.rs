@@ -1,4 +1,4 @@
-//! Sinks and interruptions (issue 5) against the real binary and the real
+//! Sinks and interruptions against the real binary and the real
 //! viewer CLI: a bad `--save` path, a `--connect` where nothing listens, a
 //! server killed mid-run, Ctrl-C during a long `--save`, and failing runs
 //! that must leave no output file behind. Every wait is bounded.

@@ -1,8 +1,8 @@
-//! The 3-D simulator against the real Rerun viewer CLI (issue 4): a saved
+//! The 3-D simulator against the real Rerun viewer CLI: a saved
 //! recording verifies and holds the expected entities, timelines and frame
 //! counts; a live stream to a gRPC server holds the same; a screenshot of
 //! the default layout shows geometry; the logging layer alone, into
-//! memory; and the sinks under faults and interruptions (issue 5). The viewer is found through `WISHBONE_RERUN` or `PATH`; without
+//! memory; and the sinks under faults and interruptions. The viewer is found through `WISHBONE_RERUN` or `PATH`; without
 //! it the viewer tests fail and say how to provision it (`bash .ci/run`).
 
 mod analyses;
