@@ -3,9 +3,7 @@
 //! closed form derived here, the time integrators of `wishbone simulate`, the
 //! `modes` command, Euler's column formula, or a time-domain W_k filter.
 
-use crate::closed_form::{
-    A1_PER_S, A2_S, AMPLITUDE_M, K_N_M, KT_N_M, MC_KG, MT_KG, WAVELENGTH_M, closed_form,
-};
+use crate::closed_form::{closed_form, data};
 use crate::util::{rel, run, run_json, scene_path};
 use nalgebra::Complex;
 use serde_json::Value;
@@ -77,11 +75,11 @@ fn frf_of_the_rigid_model_equals_the_closed_form() {
     eprintln!("rigid FRF vs closed form: worst relative error {worst:.2e}");
     assert!(worst <= 1e-9, "{worst:e}");
 
-    let k4 = K_N_M / 4.0;
+    let k4 = data().k_n_m / 4.0;
     let (a, b, c) = (
-        MC_KG * MT_KG,
-        -(MC_KG * (k4 + KT_N_M) + MT_KG * k4),
-        k4 * KT_N_M,
+        data().mc_kg * data().mt_kg,
+        -(data().mc_kg * (k4 + data().kt_n_m) + data().mt_kg * k4),
+        k4 * data().kt_n_m,
     );
     let disc = (b * b - 4.0 * a * c).sqrt();
     let roots = [
@@ -104,12 +102,12 @@ fn frf_of_the_rigid_model_equals_the_closed_form() {
         .iter()
         .zip(floats(&curve["damping_ratios"]))
     {
-        assert!(rel(xi, A1_PER_S / (2.0 * w) + A2_S * w / 2.0) < 1e-12);
+        assert!(rel(xi, data().a1_per_s / (2.0 * w) + data().a2_s * w / 2.0) < 1e-12);
     }
     assert!(
         rel(
             curve["minimum_rad_s"].as_f64().unwrap(),
-            (A1_PER_S / A2_S).sqrt()
+            (data().a1_per_s / data().a2_s).sqrt()
         ) < 1e-12
     );
 }
@@ -155,7 +153,7 @@ const AMPLITUDE_KEYS: [(&str, &str); 5] = [
 /// The grid is given its ends at the two excitation frequencies ω_e = 2πV/L_r.
 #[test]
 fn time_domain_amplitudes_lie_on_the_frf() {
-    let fe = |v: f64| v / 3.6 / WAVELENGTH_M;
+    let fe = |v: f64| v / 3.6 / data().wavelength_m;
     let (f80, f120) = (format!("{:?}", fe(80.0)), format!("{:?}", fe(120.0)));
     let doc = run_json(&[
         "frf",
@@ -172,7 +170,8 @@ fn time_domain_amplitudes_lie_on_the_frf() {
         let m = model(&doc, name);
         for (j, speed) in [(0, 80.0), (1, 120.0)] {
             for (channel, key) in AMPLITUDE_KEYS {
-                let curve = m["channels"][channel]["magnitude"][j].as_f64().unwrap() * AMPLITUDE_M;
+                let curve =
+                    m["channels"][channel]["magnitude"][j].as_f64().unwrap() * data().amplitude_m;
                 let sim = simulated_amplitude(name, speed, key);
                 let e = rel(sim, curve);
                 assert!(
@@ -192,7 +191,10 @@ fn time_domain_amplitudes_lie_on_the_frf() {
 #[test]
 fn speed_map_matches_simulate_and_marks_mode_speeds() {
     let doc = run_json(&["speed-map", "--json"]);
-    assert_eq!(doc["road"]["wavelength_m"].as_f64(), Some(WAVELENGTH_M));
+    assert_eq!(
+        doc["road"]["wavelength_m"].as_f64(),
+        Some(data().wavelength_m)
+    );
     let modes = run_json(&["modes", "--json"]);
     let mut worst = 0.0f64;
     for name in ["rigid", "fe", "fe_loaded"] {
@@ -208,7 +210,7 @@ fn speed_map_matches_simulate_and_marks_mode_speeds() {
             assert!(
                 rel(
                     m["excitation_rad_s"][j].as_f64().unwrap(),
-                    2.0 * PI * speed / 3.6 / WAVELENGTH_M
+                    2.0 * PI * speed / 3.6 / data().wavelength_m
                 ) < 1e-14
             );
             for (_, key) in AMPLITUDE_KEYS {
@@ -224,7 +226,7 @@ fn speed_map_matches_simulate_and_marks_mode_speeds() {
         let marked = m["mode_speeds"].as_array().unwrap();
         assert_eq!(marked.len(), omega.len());
         for (s, w) in marked.iter().zip(&omega) {
-            let v = w * WAVELENGTH_M / (2.0 * PI) * 3.6;
+            let v = w * data().wavelength_m / (2.0 * PI) * 3.6;
             assert!(rel(s["speed_kmh"].as_f64().unwrap(), v) < 1e-12);
             assert_eq!(s["in_range"].as_bool(), Some((5.0..=200.0).contains(&v)));
         }

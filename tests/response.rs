@@ -35,15 +35,13 @@ fn rigid_steady_state_matches_the_closed_form_transmissibility() {
     ]) {
         let w = r["excitation_rad_s"].as_f64().unwrap();
         let (body, wheel) = closed_form(w);
+        let y = crate::closed_form::data().amplitude_m;
+        assert!(rel(amp(&r, "body_displacement_m"), y * body) <= 5e-4, "{r}");
         assert!(
-            rel(amp(&r, "body_displacement_m"), 0.02 * body) <= 5e-4,
+            rel(amp(&r, "wheel_displacement_m"), y * wheel) <= 5e-4,
             "{r}"
         );
-        assert!(
-            rel(amp(&r, "wheel_displacement_m"), 0.02 * wheel) <= 5e-4,
-            "{r}"
-        );
-        assert!(rel(amp(&r, "body_acceleration_m_s2"), 0.02 * body * w * w) <= 5e-4);
+        assert!(rel(amp(&r, "body_acceleration_m_s2"), y * body * w * w) <= 5e-4);
         let published = if r["speed_kmh"].as_f64() == Some(80.0) {
             0.1935
         } else {
@@ -106,7 +104,7 @@ fn exact_and_dormand_prince_agree_on_the_rigid_model() {
 
 #[test]
 fn exact_hold_error_shrinks_fourfold_when_the_step_halves() {
-    let (body, _) = closed_form(23.271_056_693_257_723);
+    let (body, _) = closed_form(crate::closed_form::excitation_rad_s(80.0));
     let err = |hz: &str| {
         (amp(
             &runs(&[
@@ -120,7 +118,7 @@ fn exact_hold_error_shrinks_fourfold_when_the_step_halves() {
                 hz,
             ])[0],
             "body_displacement_m",
-        ) - 0.02 * body)
+        ) - crate::closed_form::data().amplitude_m * body)
             .abs()
     };
     let ratio = err("250") / err("500");
@@ -246,7 +244,9 @@ fn csv_has_one_row_per_step_and_the_promised_columns() {
     let y = header.iter().position(|c| *c == "road_m").unwrap();
     for r in &rows {
         let (t, y): (f64, f64) = (r[t].parse().unwrap(), r[y].parse().unwrap());
-        assert!((y - 0.02 * (23.271_056_693_257_723 * t).sin()).abs() < 1e-12);
+        let road = crate::closed_form::data().amplitude_m
+            * (crate::closed_form::excitation_rad_s(80.0) * t).sin();
+        assert!((y - road).abs() < 1e-12);
     }
 }
 

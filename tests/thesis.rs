@@ -86,12 +86,14 @@ fn rayleigh_coefficients_section_4_2_thesis_values_and_the_models_own() {
     let rigid = &v["models"][0];
     assert_eq!(rigid["rayleigh"]["a1"].as_f64(), Some(3.236));
     assert_eq!(rigid["rayleigh"]["a2"].as_f64(), Some(0.0045));
-    let (w1, w2) = (9.101341822652198_f64, 80.19039163366504_f64);
+    // The rigid model's ω₁, ω₂ as §4.2.1 prints them (four digits).
+    let [w1, w2] = PUBLISHED_RAD_S[0].1;
     let own_a1 = rigid["rayleigh_from_ratio"]["a1"].as_f64().unwrap();
     let own_a2 = rigid["rayleigh_from_ratio"]["a2"].as_f64().unwrap();
-    // eq 3.39 evaluated independently here, with ξ = 0.2 (Table 4.4)
-    assert!(rel(own_a1, 0.2 * 2.0 * w1 * w2 / (w1 + w2)) < 1e-6);
-    assert!(rel(own_a2, 0.2 * 2.0 / (w1 + w2)) < 1e-6);
+    // eq 3.39 evaluated independently here, with ξ = 0.2 (Table 4.4); the
+    // printed ω's rounding (±0.0005 rad/s) moves a₁ by less than 1e-4.
+    assert!(rel(own_a1, 0.2 * 2.0 * w1 * w2 / (w1 + w2)) < 1e-4);
+    assert!(rel(own_a2, 0.2 * 2.0 / (w1 + w2)) < 1e-4);
     // and it lies within 1.1 % of the printed 3.236 (which follows from ω rounded to 9, 80)
     assert!(rel(own_a1, 3.236) < 0.011);
 }

@@ -221,55 +221,6 @@ mod tests {
     use crate::analysis::test_models::*;
     use std::f64::consts::PI;
 
-    /// Closed-form 2-DOF transmissibility (Cramer's rule on eq 3.30 with
-    /// C = a₁M + a₂K): returns (X_body, X_wheel) per unit road amplitude.
-    fn closed_form_2dof(omega: f64) -> (Complex<f64>, Complex<f64>) {
-        let (mc, mt, k4, kt) = (
-            BODY_MASS_KG,
-            WHEEL_MASS_KG,
-            SPRING_N_PER_M / 4.0,
-            TIRE_N_PER_M,
-        );
-        let (a1, a2) = (THESIS_DAMPING.a1_per_s, THESIS_DAMPING.a2_s);
-        let i = Complex::new(0.0, 1.0);
-        let z11 = k4 - omega * omega * mc + i * omega * (a1 * mc + a2 * k4);
-        let z12 = -k4 + i * omega * (-a2 * k4);
-        let z22 = k4 + kt - omega * omega * mt + i * omega * (a1 * mt + a2 * (k4 + kt));
-        let det = z11 * z22 - z12 * z12;
-        (-z12 * kt / det, z11 * kt / det)
-    }
-
-    fn relative_error(a: Complex<f64>, b: Complex<f64>) -> f64 {
-        (a - b).norm() / b.norm()
-    }
-
-    /// The direct solve equals the closed form to ≤ 1e-9
-    /// relative at every grid point, for every derived channel.
-    #[test]
-    fn rigid_model_equals_closed_form_transmissibility() {
-        let model = quarter_car_2dof();
-        let grid = log_grid(0.1, 100.0, 400).unwrap();
-        let response = frequency_response(&model, &grid).unwrap();
-        let channel = |name| response.channel(name).unwrap();
-        let mut worst = 0.0f64;
-        for (j, &f) in grid.iter().enumerate() {
-            let omega = 2.0 * PI * f;
-            let (body, wheel) = closed_form_2dof(omega);
-            let expected = [
-                (BODY_DISPLACEMENT, body),
-                (WHEEL_DISPLACEMENT, wheel),
-                (BODY_ACCELERATION, -body * omega * omega),
-                (SUSPENSION_DEFLECTION, (wheel - body) * 0.5),
-                (TIRE_FORCE, (Complex::new(1.0, 0.0) - wheel) * TIRE_N_PER_M),
-            ];
-            for (name, value) in expected {
-                worst = worst.max(relative_error(channel(name).values[j], value));
-            }
-        }
-        eprintln!("worst relative error {worst:e}");
-        assert!(worst <= 1e-9, "worst relative error {worst:e}");
-    }
-
     /// Body-mode peak of |X_body| and wheel-mode peak of |X_wheel| sit near the
     /// damped natural frequencies ω_d = ω_n √(1 − ξ²), ξ from eq 3.37. Base
     /// excitation through the tire and stiffness-proportional damping move a
@@ -308,7 +259,7 @@ mod tests {
     fn transmissibility_at_thesis_speeds() {
         let model = quarter_car_2dof();
         for (speed_km_h, expected) in [(80.0, 0.1935), (120.0, 0.0885)] {
-            let omega = 2.0 * PI * (speed_km_h / 3.6) / 6.0;
+            let omega = 2.0 * PI * (speed_km_h / 3.6) / thesis_road().wavelength_m;
             let x = quarter_car_response(&model, omega)
                 .unwrap()
                 .body_displacement

@@ -147,12 +147,7 @@ mod tests {
     use crate::analysis::frequency_response::{
         BODY_ACCELERATION, SUSPENSION_DEFLECTION, TIRE_FORCE, frequency_response,
     };
-    use crate::analysis::test_models::quarter_car_2dof;
-
-    const THESIS_ROAD: SinusoidalRoad = SinusoidalRoad {
-        wavelength_m: 6.0,
-        amplitude_m: 0.02,
-    };
+    use crate::analysis::test_models::{quarter_car_2dof, thesis_road};
 
     /// Eq 3.34 inverted: 2π V_n / L_r = ω_n for every mode; the thesis' rigid
     /// model (ω = 9.101, 80.190 rad/s) is excited at 31.3 and 275.6 km/h.
@@ -160,9 +155,9 @@ mod tests {
     fn mode_speeds_excite_their_natural_frequencies() {
         let model = quarter_car_2dof();
         let w = crate::modal::solve(&model).unwrap().omega_rad_s;
-        let speeds = mode_speeds(&w, THESIS_ROAD.wavelength_m);
+        let speeds = mode_speeds(&w, thesis_road().wavelength_m);
         for s in &speeds {
-            let omega_e = 2.0 * PI * (s.speed_km_h / 3.6) / THESIS_ROAD.wavelength_m;
+            let omega_e = 2.0 * PI * (s.speed_km_h / 3.6) / thesis_road().wavelength_m;
             assert!((omega_e / w[s.mode_index] - 1.0).abs() < 1e-14);
         }
         eprintln!("mode speeds: {speeds:?}");
@@ -188,14 +183,14 @@ mod tests {
     #[test]
     fn amplitudes_equal_the_frequency_response_at_the_excitation() {
         let model = quarter_car_2dof();
-        let map = speed_map(&model, THESIS_ROAD, &[80.0, 120.0], &[]).unwrap();
+        let map = speed_map(&model, thesis_road(), &[80.0, 120.0], &[]).unwrap();
         let freqs_hz: Vec<f64> = map
             .excitation_frequencies_rad_s
             .iter()
             .map(|w| w / (2.0 * PI))
             .collect();
         let fr = frequency_response(&model, &freqs_hz).unwrap();
-        let y = THESIS_ROAD.amplitude_m;
+        let y = thesis_road().amplitude_m;
         for j in 0..2 {
             let at = |name| fr.channel(name).unwrap().values[j].norm() * y;
             assert!(

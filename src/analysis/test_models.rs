@@ -2,10 +2,30 @@
 //! 2-DOF quarter car (shared with the dynamics tests) and a pinned–pinned
 //! beam-column.
 
-pub use crate::dynamics::reference_models::{
-    BODY_MASS_KG, SPRING_N_PER_M, THESIS_DAMPING, TIRE_N_PER_M, WHEEL_MASS_KG,
-    thesis_rigid_2dof as quarter_car_2dof,
-};
+pub use crate::dynamics::reference_models::thesis_rigid_2dof as quarter_car_2dof;
+
+use crate::analysis::speed_map::SinusoidalRoad;
+use crate::dynamics::road::RoadProfile;
+use crate::scene::{SceneKind, load_embedded_thesis};
+
+/// The sine road of Section 4.2.2 as the embedded thesis scene gives it.
+pub fn thesis_road() -> SinusoidalRoad {
+    let scene = load_embedded_thesis(&[]).unwrap();
+    let SceneKind::DoubleWishbone(s) = scene.kind else {
+        unreachable!("the thesis scene is a double wishbone")
+    };
+    let RoadProfile::Sine {
+        wavelength_m,
+        amplitude_m,
+    } = s.road
+    else {
+        unreachable!("the thesis road is a sine")
+    };
+    SinusoidalRoad {
+        wavelength_m,
+        amplitude_m,
+    }
+}
 
 /// A pinned–pinned Euler–Bernoulli beam-column, bending freedoms only,
 /// assembled by hand from the thesis' element matrices (a test stand-in for

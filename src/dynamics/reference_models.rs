@@ -2,39 +2,45 @@
 //! crate's model builders: the thesis' rigid 2-DOF quarter car (eqs 3.31–3.33,
 //! Table 4.4 data, the a₁, a₂ of the Section 4.2.2 time responses), a stiff
 //! 14-DOF variant, and the closed-form steady-state frequency response.
+//!
+//! The data come from the embedded thesis scene (`scenes/thesis.toml`), the
+//! one place they are written; only the matrices are built here by hand.
 
 use crate::model::{Model, ModelKind, Probe, QuarterCarOutputs, Rayleigh};
+use crate::rigid::QuarterCar;
+use crate::scene::{SceneKind, load_embedded_thesis};
 use nalgebra::{DMatrix, DVector};
 
-/// Body mass m_c, kg (Table 4.4).
-pub const BODY_MASS_KG: f64 = 750.0;
-/// Wheel mass m_t, kg (Table 4.4).
-pub const WHEEL_MASS_KG: f64 = 50.0;
-/// Coil spring k, N/m (Table 4.4).
-pub const SPRING_N_PER_M: f64 = 340e3;
-/// Tire stiffness k_t, N/m (Table 4.4).
-pub const TIRE_N_PER_M: f64 = 235e3;
-/// Rayleigh coefficients used for the thesis' time responses (Section 4.2.2).
-pub const THESIS_DAMPING: Rayleigh = Rayleigh {
-    a1_per_s: 3.236,
-    a2_s: 0.0045,
-};
+/// The thesis' quarter-car data (Table 4.4) and the Rayleigh coefficients of
+/// its time responses (Section 4.2), as the embedded thesis scene gives them.
+pub fn thesis_data() -> (QuarterCar, Rayleigh) {
+    let scene = load_embedded_thesis(&[]).expect("the embedded thesis scene loads");
+    let SceneKind::DoubleWishbone(s) = scene.kind else {
+        unreachable!("the thesis scene is a double wishbone")
+    };
+    let damping = s
+        .damping
+        .explicit
+        .expect("the thesis scene gives a₁ and a₂ explicitly");
+    (s.quarter_car, damping)
+}
 
 /// The thesis rigid model: M = diag(m_c, m_t), K = [[k/4, −k/4], [−k/4,
 /// k/4 + k_t]] (spring at the lower arm's middle), r = [0, k_t]; body dof 0,
 /// wheel dof 1.
 pub fn thesis_rigid_2dof() -> Model {
-    let k4 = SPRING_N_PER_M / 4.0;
-    let kt = TIRE_N_PER_M;
+    let (qc, damping) = thesis_data();
+    let k4 = qc.spring_rate_n_per_m / 4.0;
+    let kt = qc.tire_rate_n_per_m;
     Model {
         name: "rigid".into(),
         kind: ModelKind::Rigid,
         dof_labels: vec!["body".into(), "wheel".into()],
-        mass: DMatrix::from_diagonal(&DVector::from_vec(vec![BODY_MASS_KG, WHEEL_MASS_KG])),
+        mass: DMatrix::from_diagonal(&DVector::from_vec(vec![qc.body_mass_kg, qc.wheel_mass_kg])),
         elastic_stiffness: DMatrix::from_row_slice(2, 2, &[k4, -k4, -k4, k4 + kt]),
         geometric_stiffness: DMatrix::zeros(2, 2),
         road_input_n_per_m: DVector::from_vec(vec![0.0, kt]),
-        damping: THESIS_DAMPING,
+        damping,
         outputs: Some(QuarterCarOutputs {
             body_dof: 0,
             wheel_dof: 1,
@@ -75,7 +81,7 @@ pub fn stiff_chain(stub_count: usize) -> Model {
         k[(j, i)] -= ka;
     }
     let mut r = DVector::zeros(n);
-    r[1] = TIRE_N_PER_M;
+    r[1] = base.road_input_n_per_m[1];
     let mut outputs = base.outputs.clone().unwrap();
     outputs.suspension_deflection.weights =
         DVector::from_fn(n, |i, _| [-0.5, 0.5].get(i).copied().unwrap_or(0.0));
@@ -103,7 +109,7 @@ pub fn stiff_chain(stub_count: usize) -> Model {
         geometric_stiffness: DMatrix::zeros(n, n),
         elastic_stiffness: k,
         road_input_n_per_m: r,
-        damping: THESIS_DAMPING,
+        damping: base.damping,
         outputs: Some(outputs),
     }
 }
