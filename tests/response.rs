@@ -271,3 +271,109 @@ fn a_whole_road_table_can_be_swapped_with_set() {
     // the wheel follows the bump more closely than the body
     assert!(r["peak"]["wheel_displacement_m"].as_f64().unwrap() > peak);
 }
+
+fn steady<'a>(r: &'a serde_json::Value, part: &str, key: &str) -> &'a serde_json::Value {
+    &r["steady_state"][part][key]
+}
+
+/// The exact steady state printed beside the fit is the closed form of
+/// docs/derivations.md (|H(ω_e)|·Y, every channel); the default 5 s run at
+/// 80 km/h has not settled (its start-up transient still moves the last two
+/// periods' amplitudes apart by more than 10⁻⁴), a 20 s run has, and then
+/// the fit lies within the exact integrator's hold error (ω_e·Δt)²/12 of it.
+#[test]
+fn the_exact_steady_state_is_the_closed_form_and_the_fit_says_whether_it_settled() {
+    let y = crate::closed_form::data().amplitude_m;
+    let short = runs(&["--model", "rigid"]);
+    let long = runs(&["--model", "rigid", "--duration-s", "20"]);
+    for r in short.iter().chain(&long) {
+        let w = r["excitation_rad_s"].as_f64().unwrap();
+        let [body, wheel, accel, deflection, tire] = crate::closed_form::closed_form(w);
+        for (key, h) in [
+            ("body_displacement_m", body),
+            ("body_velocity_m_s", body * w),
+            ("body_acceleration_m_s2", accel),
+            ("wheel_displacement_m", wheel),
+            ("suspension_deflection_m", deflection),
+            ("tire_force_n", tire),
+        ] {
+            let exact = steady(r, "harmonic_amplitude", key).as_f64().unwrap();
+            assert!(rel(exact, y * h.norm()) < 1e-12, "{key}: {exact}");
+        }
+    }
+    let at80 = |all: &[serde_json::Value]| {
+        all.iter()
+            .find(|r| r["speed_kmh"].as_f64() == Some(80.0))
+            .unwrap()
+            .clone()
+    };
+    let (short80, long80) = (at80(&short), at80(&long));
+    assert_eq!(short80["steady_state"]["settled"], false);
+    let change = steady(
+        &short80,
+        "last_two_periods_relative_change",
+        "body_displacement_m",
+    )
+    .as_f64()
+    .unwrap();
+    assert!(change > 1e-4, "{change}");
+    assert_eq!(long80["steady_state"]["settled"], true);
+    let w = long80["excitation_rad_s"].as_f64().unwrap();
+    let hold = (w * 1e-3).powi(2) / 12.0;
+    for key in ["body_displacement_m", "wheel_displacement_m"] {
+        let exact = steady(&long80, "harmonic_amplitude", key).as_f64().unwrap();
+        assert!(rel(amp(&long80, key), exact) < 2.0 * hold, "{key}");
+    }
+    // Not settled, the fit is off by more than the hold error.
+    let exact = steady(&short80, "harmonic_amplitude", "body_displacement_m")
+        .as_f64()
+        .unwrap();
+    assert!(rel(amp(&short80, "body_displacement_m"), exact) > 2.0 * hold);
+}
+
+/// The README's row of amplitudes per model ("body amplitude falls with
+/// speed …") holds the exact steady state `simulate` prints, to its digits.
+#[test]
+fn readme_amplitudes_are_the_exact_steady_state() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let row = readme
+        .lines()
+        .find(|l| l.starts_with("| body amplitude falls with speed"))
+        .expect("the README row of amplitudes");
+    let all = runs(&[]);
+    for model in ["rigid", "fe", "fe_loaded"] {
+        let at = |v: f64| {
+            let r = all
+                .iter()
+                .find(|r| r["model"] == model && r["speed_kmh"].as_f64() == Some(v))
+                .unwrap();
+            steady(r, "harmonic_amplitude", "body_displacement_m")
+                .as_f64()
+                .unwrap()
+                * 1e3
+        };
+        let printed = format!("{model} {:.3} / {:.3}", at(80.0), at(120.0));
+        assert!(row.contains(&printed), "README lacks `{printed}`: {row}");
+    }
+    // The paragraph on `simulate`'s two blocks quotes the rigid model at
+    // 80 km/h: the 5 s fit, the exact value, the 20 s fit.
+    let body = |args: &[&str]| {
+        let mut a = vec!["--model", "rigid", "--speed-kmh", "80"];
+        a.extend_from_slice(args);
+        let r = &runs(&a)[0];
+        let exact = steady(r, "harmonic_amplitude", "body_displacement_m")
+            .as_f64()
+            .unwrap();
+        (amp(r, "body_displacement_m") * 1e3, exact * 1e3)
+    };
+    let (fit5, exact) = body(&[]);
+    let (fit20, _) = body(&["--duration-s", "20"]);
+    for quoted in [
+        format!("of {fit5:.4} mm while"),
+        format!("frequency response: {exact:.4} mm"),
+        format!("fits {fit20:.4} mm"),
+    ] {
+        assert!(readme.contains(&quoted), "README lacks `{quoted}`");
+    }
+}

@@ -18,6 +18,7 @@ mod simulate;
 #[cfg(feature = "viz")]
 mod sinks;
 mod speed_map;
+mod steady;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -4,8 +4,9 @@
 
 use super::SceneArgs;
 use super::output::{AtomicFile, print_json};
+use super::steady::{self, SUMMARY_KEYS, SteadyState};
 use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES};
-use crate::dynamics::observer::{Observer, Sample};
+use crate::dynamics::observer::{Fanout, Observer, Sample};
 use crate::dynamics::response::{ResponseSummary, run_response};
 use crate::dynamics::simulate::SimulationSpec;
 use crate::scene::build::{SolvedModel, WISHBONE_MODELS, road_input, solve_scene};
@@ -150,16 +151,22 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
                 progress: &progress,
                 error: None,
             };
-            let summary = run_response(&m.model, &road, &spec, &mut sink).with_context(|| {
-                format!(
-                    "{}: simulation: simulating `{}` at {speed} km/h",
-                    scene.file, m.model.name
-                )
-            })?;
+            let mut check = steady::settling_check(&m.model, &road, spec.duration_s);
+            let mut observers: Vec<&mut dyn Observer> = vec![&mut sink];
+            observers.extend(check.as_mut().map(|c| c as &mut dyn Observer));
+            let summary = run_response(&m.model, &road, &spec, &mut Fanout(observers))
+                .with_context(|| {
+                    format!(
+                        "{}: simulation: simulating `{}` at {speed} km/h",
+                        scene.file, m.model.name
+                    )
+                })?;
             if let Some(e) = sink.error {
                 return Err(e).context("writing the CSV file");
             }
-            runs.push((m.model.name.clone(), speed, summary));
+            let steady =
+                steady::steady_state(&m.model, &s.road, summary.excitation_rad_s, check.as_ref());
+            runs.push((m.model.name.clone(), speed, summary, steady));
         }
     }
     progress.bar.finish_and_clear();
@@ -168,7 +175,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     }
     if args.json {
         print_json(
-            &json!({ "runs": runs.iter().map(|(m, v, r)| run_json(m, *v, spec.integrator.as_str(), r)).collect::<Vec<_>>() }),
+            &json!({ "runs": runs.iter().map(|(m, v, r, st)| run_json(m, *v, spec.integrator.as_str(), r, st.as_ref())).collect::<Vec<_>>() }),
         )?;
     } else {
         print_table(&mut std::io::stdout().lock(), &s, &runs)?;
@@ -176,17 +183,16 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// The summary keys of the JSON contract.
-const SUMMARY_KEYS: [&str; 6] = [
-    "body_displacement_m",
-    "body_velocity_m_s",
-    "body_acceleration_m_s2",
-    "wheel_displacement_m",
-    "suspension_deflection_m",
-    "tire_force_n",
-];
+/// One run: model, speed, the time-domain summary, the exact steady state.
+type Run = (String, f64, ResponseSummary, Option<SteadyState>);
 
-fn run_json(model: &str, speed_kmh: f64, integrator: &str, r: &ResponseSummary) -> Value {
+fn run_json(
+    model: &str,
+    speed_kmh: f64,
+    integrator: &str,
+    r: &ResponseSummary,
+    steady: Option<&SteadyState>,
+) -> Value {
     let pick = |f: &dyn Fn(&str) -> Option<f64>| {
         SUMMARY_KEYS
             .iter()
@@ -203,6 +209,7 @@ fn run_json(model: &str, speed_kmh: f64, integrator: &str, r: &ResponseSummary) 
         "rhs_evaluations": r.stats.rhs_evaluations,
         "steady_state_amplitude": pick(&|k| r.amplitude(k)),
         "peak": pick(&|k| r.peak(k)),
+        "steady_state": steady.map(SteadyState::to_json),
     })
 }
 
@@ -284,11 +291,7 @@ impl Observer for RunSink<'_> {
     }
 }
 
-fn print_table(
-    out: &mut dyn Write,
-    s: &WishboneScene,
-    runs: &[(String, f64, ResponseSummary)],
-) -> std::io::Result<()> {
+fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io::Result<()> {
     writeln!(
         out,
         "Time response, road: {}; {} s at {} Hz ({})",
@@ -299,20 +302,33 @@ fn print_table(
     )?;
     writeln!(
         out,
-        "  {:<10} {:>7} {:>9} {:>7}   {:>11} {:>11} {:>11} {:>11}",
-        "model", "km/h", "ω_e rad/s", "steps", "body mm", "wheel mm", "body m/s²", "tire N"
+        "  {:<10} {:>7} {:>9} {:>7}   {:>11} {:>11} {:>11} {:>11}   {}",
+        "model",
+        "km/h",
+        "ω_e rad/s",
+        "steps",
+        "body mm",
+        "wheel mm",
+        "body m/s²",
+        "tire N",
+        "settled"
     )?;
     let mm = |v: Option<f64>| {
         v.map(|x| format!("{:.4}", x * 1e3))
             .unwrap_or_else(|| "—".into())
     };
     let plain = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into());
-    for (m, v, r) in runs {
+    for (m, v, r, st) in runs {
         // amplitudes for a sinusoidal road, peaks otherwise
         let get = |k: &str| r.amplitude(k).or(r.peak(k));
+        let settled = match st.as_ref().and_then(SteadyState::largest_change) {
+            Some(c) if st.as_ref().is_some_and(SteadyState::settled) => format!("yes ({c:.1e})"),
+            Some(c) => format!("no ({c:.1e})"),
+            None => "—".into(),
+        };
         writeln!(
             out,
-            "  {:<10} {:>7} {:>9} {:>7}   {:>11} {:>11} {:>11} {:>11}",
+            "  {:<10} {:>7} {:>9} {:>7}   {:>11} {:>11} {:>11} {:>11}   {}",
             m,
             v,
             plain(r.excitation_rad_s),
@@ -320,12 +336,39 @@ fn print_table(
             mm(get("body_displacement_m")),
             mm(get("wheel_displacement_m")),
             plain(get("body_acceleration_m_s2")),
-            plain(get("tire_force_n"))
+            plain(get("tire_force_n")),
+            settled
         )?;
     }
     writeln!(
         out,
-        "  (steady-state amplitudes over the last whole periods for a sinusoidal road, peaks otherwise)"
+        "  (time domain: steady-state amplitudes fitted over the last whole periods of the run's second half for a sinusoidal road, peaks otherwise; settled: the last two periods' amplitudes agree to {:.0e}, in brackets their largest relative difference)",
+        crate::dynamics::steady_state::SETTLED_RELATIVE
     )?;
+    if runs.iter().any(|r| r.3.is_some()) {
+        writeln!(
+            out,
+            "Exact steady state |H(ω_e)|·Y from the frequency response (the fit tends to it as the start-up transient dies out, within the integrator's error):"
+        )?;
+        writeln!(
+            out,
+            "  {:<10} {:>7}   {:>11} {:>11} {:>11} {:>11}",
+            "model", "km/h", "body mm", "wheel mm", "body m/s²", "tire N"
+        )?;
+        for (m, v, _, st) in runs {
+            if let Some(st) = st {
+                writeln!(
+                    out,
+                    "  {:<10} {:>7}   {:>11} {:>11} {:>11} {:>11}",
+                    m,
+                    v,
+                    mm(st.harmonic("body_displacement_m")),
+                    mm(st.harmonic("wheel_displacement_m")),
+                    plain(st.harmonic("body_acceleration_m_s2")),
+                    plain(st.harmonic("tire_force_n"))
+                )?;
+            }
+        }
+    }
     Ok(())
 }

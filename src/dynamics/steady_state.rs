@@ -126,6 +126,84 @@ impl Observer for SteadyStateObserver {
     }
 }
 
+/// Whether a sinusoidal run has settled: each channel is fitted separately
+/// over the last whole period of ω_e before the run's end and over the
+/// period before it; a steady state gives both the same amplitude, a decaying
+/// start-up transient does not.
+#[derive(Debug, Clone)]
+pub struct SettlingCheck {
+    outputs: QuarterCarOutputs,
+    /// Channel names, as [`channel_names`] (time first).
+    pub names: Vec<String>,
+    /// Start of the next-to-last period, s.
+    previous_start_s: f64,
+    /// Start of the last period, s.
+    last_start_s: f64,
+    previous: Vec<HarmonicFit>,
+    last: Vec<HarmonicFit>,
+}
+
+/// The steady state counts as settled when the last two periods' amplitudes
+/// agree to this relative difference.
+pub const SETTLED_RELATIVE: f64 = 1e-4;
+
+impl SettlingCheck {
+    /// A check of the two whole periods of ω_e that end at `t_end_s`; `None`
+    /// if two periods do not fit into the run.
+    pub fn new(outputs: &QuarterCarOutputs, omega_rad_s: f64, t_end_s: f64) -> Option<Self> {
+        let period = std::f64::consts::TAU / omega_rad_s;
+        let previous_start_s = t_end_s - 2.0 * period;
+        if !(previous_start_s >= -1e-9) {
+            return None;
+        }
+        let last_start_s = t_end_s - period;
+        let names = channel_names(outputs);
+        let n = names.len();
+        Some(SettlingCheck {
+            outputs: outputs.clone(),
+            names,
+            previous_start_s,
+            last_start_s,
+            previous: vec![HarmonicFit::new(omega_rad_s, previous_start_s); n],
+            last: vec![HarmonicFit::new(omega_rad_s, last_start_s); n],
+        })
+    }
+
+    /// |A_last − A_previous| / A_last of channel `name` (0 when both are 0).
+    pub fn relative_change(&self, name: &str) -> Option<f64> {
+        let i = self
+            .names
+            .iter()
+            .position(|n| n == name)
+            .filter(|&i| i > 0)?;
+        let (a, b) = (self.last[i].amplitude()?, self.previous[i].amplitude()?);
+        Some(if a == 0.0 && b == 0.0 {
+            0.0
+        } else {
+            (a - b).abs() / a.abs().max(b.abs())
+        })
+    }
+}
+
+impl Observer for SettlingCheck {
+    fn observe(&mut self, sample: &Sample) -> ControlFlow<()> {
+        let t = sample.t_s;
+        if t < self.previous_start_s - 1e-12 {
+            return ControlFlow::Continue(());
+        }
+        let fits = if t < self.last_start_s - 1e-12 {
+            &mut self.previous
+        } else {
+            &mut self.last
+        };
+        let values = ChannelSample::new(&self.outputs, sample).values();
+        for (fit, v) in fits.iter_mut().zip(&values).skip(1) {
+            fit.add(t, *v);
+        }
+        ControlFlow::Continue(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -145,5 +223,50 @@ mod tests {
         }
         assert!((fit.amplitude().unwrap() - 0.0037).abs() < 1e-12);
         assert!((fit.coefficients().unwrap()[2] - 0.001).abs() < 1e-12);
+    }
+
+    /// A pure sinusoid has settled (the two periods agree to rounding); the
+    /// same with a decaying term e^(−σt) does not. Over one period the decay
+    /// looks like a ramp, which leaks into the sine coefficient by about
+    /// 1/π of its drop, so the change between the periods is a fraction
+    /// (about 0.2 here) of one period's decay relative to the amplitude.
+    #[test]
+    fn settling_check_tells_a_transient_from_a_steady_state() {
+        use crate::dynamics::reference_models::thesis_rigid_2dof;
+        use nalgebra::DVector;
+        let outputs = thesis_rigid_2dof().outputs.unwrap();
+        let (w, sigma, amp, end) = (23.271, 1.8, 0.0037, 5.0);
+        let run = |transient: f64| {
+            let mut check = SettlingCheck::new(&outputs, w, end).unwrap();
+            for k in 0..=5000 {
+                let t = k as f64 * 1e-3;
+                let body = amp * (w * t + 0.4).sin() + transient * (-sigma * t).exp();
+                let q = DVector::from_vec(vec![body, 0.0]);
+                let zero = DVector::zeros(2);
+                let _ = check.observe(&Sample {
+                    t_s: t,
+                    road_m: 0.0,
+                    q: &q,
+                    qd: &zero,
+                    qdd: &zero,
+                });
+            }
+            check.relative_change("body_displacement_m").unwrap()
+        };
+        assert!(run(0.0) < 1e-12);
+        let change = run(0.1);
+        let period = std::f64::consts::TAU / w;
+        // The fit sees the decaying term partly as a constant; its leak into
+        // the amplitude is a fraction of the decay over the period.
+        let decay = 0.1 * (-sigma * (end - period)).exp() * (1.0 - (-sigma * period).exp());
+        eprintln!(
+            "change {change:.3e}, one period's decay {:.3e}",
+            decay / amp
+        );
+        assert!(
+            change > 1e-2 * decay / amp && change < decay / amp,
+            "{change}"
+        );
+        assert!(change > SETTLED_RELATIVE);
     }
 }
