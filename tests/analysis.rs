@@ -465,6 +465,19 @@ fn bad_input_is_refused_with_the_flag_or_key_named() {
         ),
         (vec!["comfort", "--class", "Z"], "--class"),
         (vec!["comfort", "--speed-kmh=-80"], "--speed-kmh"),
+        // speed 0 is refused by every command with the range of vehicle.speeds_kmh
+        (
+            vec!["comfort", "--speed-kmh", "0"],
+            "--speed-kmh: must lie in (0, 400], got 0",
+        ),
+        (
+            vec!["speed-map", "--speed-kmh", "0"],
+            "--speed-kmh: must lie in (0, 400], got 0",
+        ),
+        (
+            vec!["speed-map", "--min-kmh", "0"],
+            "--min-kmh: must lie in (0, 400], got 0",
+        ),
         (vec!["frf", "--csv", "no/such/dir/frf.csv"], "no/such/dir"),
     ] {
         let (out, dir) = run(&args);

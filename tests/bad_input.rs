@@ -125,23 +125,23 @@ const CASES: &[Case] = &[
     ),
     bad(
         "unknown_key_in_array",
-        "elements[0].hinge",
+        "elements.0.hinge",
         "unknown field `hinge`",
     ),
     // --- wrong types ----------------------------------------------------
     bad(
         "wrong_type_string",
-        "nodes[0].at_m",
+        "nodes.0.at_m",
         "invalid type: string \"origin\", expected an array of length 2",
     ),
     bad(
         "wrong_type_length",
-        "nodes[1].at_m",
+        "nodes.1.at_m",
         "invalid length 1, expected an array of length 2",
     ),
     bad(
         "wrong_type_bool",
-        "elements[0].hinge_start",
+        "elements.0.hinge_start",
         "invalid type: string \"yes\", expected a boolean",
     ),
     bad(
@@ -153,12 +153,12 @@ const CASES: &[Case] = &[
     bad("missing_sections", "sections", "missing field `sections`"),
     bad(
         "missing_element_key",
-        "elements[0].section",
+        "elements.0.section",
         "missing field `section`",
     ),
     bad(
         "missing_node_position",
-        "nodes[1].at_m",
+        "nodes.1.at_m",
         "missing field `at_m`",
     ),
     bad("no_elements", "elements", "must list at least one element"),
@@ -175,12 +175,12 @@ const CASES: &[Case] = &[
     ),
     bad(
         "nan_coordinate",
-        "nodes[1].at_m[0]",
+        "nodes.1.at_m.0",
         "must be a finite number, got NaN",
     ),
     bad(
         "negative_inf_force",
-        "elements[0].axial_force_n",
+        "elements.0.axial_force_n",
         "must be a finite number, got -inf",
     ),
     bad(
@@ -207,17 +207,17 @@ const CASES: &[Case] = &[
     ),
     bad(
         "negative_point_mass",
-        "masses[0].mass_kg",
+        "masses.0.mass_kg",
         "must be > 0, got -5",
     ),
     bad(
         "zero_spring",
-        "springs[0].stiffness_n_per_m",
+        "springs.0.stiffness_n_per_m",
         "must be > 0, got 0",
     ),
     bad(
         "zero_divisions",
-        "elements[0].divisions",
+        "elements.0.divisions",
         "must be a whole number in [1, 200], got 0",
     ),
     bad(
@@ -233,33 +233,33 @@ const CASES: &[Case] = &[
     // --- topology ---------------------------------------------------------
     bad(
         "zero_length_element",
-        "elements[0].to",
+        "elements.0.to",
         "the element from `root` to `tip` has zero length",
     ),
     bad(
         "disconnected_node",
-        "nodes[2]",
+        "nodes.2",
         "node `loose` is connected to no element",
     ),
-    bad("unknown_node", "elements[0].to", "no node is named `top`"),
+    bad("unknown_node", "elements.0.to", "no node is named `top`"),
     bad(
         "unknown_section",
-        "elements[0].section",
+        "elements.0.section",
         "no section is named `aluminium`",
     ),
     bad(
         "duplicate_node",
-        "nodes[1].name",
+        "nodes.1.name",
         "`root` is used by an earlier node",
     ),
     bad(
         "bad_dof_name",
-        "supports[0].fix[2]",
+        "supports.0.fix.2",
         "must be `u`, `v` or `rot`, got `theta`",
     ),
     bad(
         "spring_to_dof_without_node",
-        "springs[0].to_dof",
+        "springs.0.to_dof",
         "needs `to_node`",
     ),
     // --- the eigenproblem has no physical answer --------------------------
@@ -267,26 +267,26 @@ const CASES: &[Case] = &[
     bad("massless", "masses", "no coordinate carries mass"),
     bad(
         "buckled_column",
-        "elements.axial_force_n",
+        "elements",
         "the axial loads exceed buckling",
     ),
     Case {
         command: "modes",
         scene: Scene::Good("reference/column.toml"),
         args: &["--set", "elements.0.axial_force_n=-62200.0"],
-        key: "elements.axial_force_n",
+        key: "elements",
         problem: "the axial loads exceed buckling",
     },
     Case {
         command: "modes",
         scene: Scene::Good("reference/simply_supported.toml"),
         args: &["--set", "elements.0.divisions=1000000"],
-        key: "elements[0].divisions",
+        key: "elements.0.divisions",
         problem: "must be a whole number in [1, 200], got 1000000",
     },
     bad(
         "too_many_elements",
-        "elements[1].divisions",
+        "elements.1.divisions",
         "the frame would have 300 elements in all, more than 200",
     ),
     // --- unreadable files -------------------------------------------------
@@ -431,17 +431,48 @@ const CASES: &[Case] = &[
         "road.profile",
         "missing field `profile`",
     ),
+    // --- messages a user can act on ---------------------------------------
+    thesis(
+        "modes",
+        &["--set", "no.such.key=1"],
+        "no",
+        "unknown field `no`",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "road.profile=bump"],
+        "road",
+        "a new road.profile keeps the other road keys of the scene",
+    ),
+    thesis(
+        "simulate",
+        &["--speed-kmh", "0"],
+        "vehicle.speeds_kmh.0",
+        "must lie in (0, 400], got 0",
+    ),
+    thesis(
+        "loads",
+        &["--set", "vehicle.speeds_kmh=[0]"],
+        "vehicle.speeds_kmh.0",
+        "must lie in (0, 400], got 0",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "vehicle.speeds_kmh=[80, 80]"],
+        "vehicle.speeds_kmh.1",
+        "80 km/h is listed twice",
+    ),
     // --- simulation settings and flags ------------------------------------
     thesis(
         "simulate",
         &["--speed-kmh", "-10"],
-        "vehicle.speeds_kmh[0]",
-        "must lie in [0, 400], got -10",
+        "vehicle.speeds_kmh.0",
+        "must lie in (0, 400], got -10",
     ),
     thesis(
         "simulate",
         &["--speed-kmh", "nan"],
-        "vehicle.speeds_kmh[0]",
+        "vehicle.speeds_kmh.0",
         "must be a finite number, got NaN",
     ),
     thesis(
@@ -578,10 +609,24 @@ fn check(case: &Case) -> Result<(), String> {
         return fail(&format!("exit status {:?}, expected 2", out.status.code()));
     }
     let file = case.scene.file_name();
-    let prefix = if case.key.is_empty() {
-        format!("error: {file}: ")
-    } else {
-        format!("error: {file}: {}: ", case.key)
+    // A problem at a key that a `--set` changed is attributed to it.
+    let set = case
+        .args
+        .windows(2)
+        .filter(|w| w[0] == "--set")
+        .map(|w| w[1])
+        .filter(|o| {
+            let path = o.split_once('=').map_or(*o, |(p, _)| p);
+            !case.key.is_empty()
+                && (path == case.key
+                    || path.starts_with(&format!("{}.", case.key))
+                    || case.key.starts_with(&format!("{path}.")))
+        })
+        .last();
+    let prefix = match (case.key.is_empty(), set) {
+        (true, _) => format!("error: {file}: "),
+        (false, Some(o)) => format!("error: {file}: --set {o}: {}: ", case.key),
+        (false, None) => format!("error: {file}: {}: ", case.key),
     };
     if !stderr.starts_with(&prefix) {
         return fail(&format!("does not start with `{prefix}`"));

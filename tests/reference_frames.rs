@@ -142,7 +142,8 @@ fn pinned_column_buckles_at_euler_load() {
         "FE buckling load {stable} vs Euler {p_cr}"
     );
     let beyond = column_first_frequency(-1.1 * p_cr).unwrap_err();
-    assert_eq!(beyond.key, "elements.axial_force_n");
+    assert_eq!(beyond.key, "elements");
+    assert!(beyond.problem.contains("axial_force_n"), "{beyond}");
     assert!(beyond.problem.contains("exceed buckling"), "{beyond}");
     assert!(beyond.file.ends_with("column.toml"));
 }

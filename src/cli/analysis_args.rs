@@ -49,6 +49,17 @@ pub fn positive(flag: &str, value: f64) -> anyhow::Result<f64> {
     Ok(value)
 }
 
+/// `value` of `flag` must be a speed in (0, 400] km/h, the range of the
+/// scene's `vehicle.speeds_kmh`.
+pub fn speed_in_range(flag: &str, value: f64) -> anyhow::Result<f64> {
+    let max = crate::scene::validate::MAX_SPEED_KMH;
+    anyhow::ensure!(
+        value.is_finite() && value > 0.0 && value <= max,
+        "{flag}: must lie in (0, {max}], got {value}"
+    );
+    Ok(value)
+}
+
 /// `value` of `flag` must be a count in `[lo, hi]`.
 pub fn count(flag: &str, value: usize, lo: usize, hi: usize) -> anyhow::Result<usize> {
     anyhow::ensure!(

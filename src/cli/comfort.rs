@@ -4,7 +4,7 @@
 //! Annex C comfort band(s), per model ([`crate::analysis::ride_comfort`]).
 
 use super::SceneArgs;
-use super::analysis_args::{MAX_POINTS, OutputArgs, band, count, num, positive};
+use super::analysis_args::{MAX_POINTS, OutputArgs, band, count, num, speed_in_range};
 use super::simulate::select_models;
 use crate::analysis::frequency_response::log_grid;
 use crate::analysis::ride_comfort::{RideComfort, RoadClass, ride_comfort_of_model};
@@ -55,7 +55,7 @@ pub fn run(args: &ComfortArgs) -> anyhow::Result<ExitCode> {
         (None, _) => RoadClass::C,
     };
     let speed_kmh = match args.speed_kmh {
-        Some(v) => positive("--speed-kmh", v)?,
+        Some(v) => speed_in_range("--speed-kmh", v)?,
         None => s.speeds_kmh[0],
     };
     let grid = log_grid(f_min, f_max, points)?;

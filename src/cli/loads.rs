@@ -35,10 +35,14 @@ pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
     let report = load_report(&s.vehicle, &s.joints, &s.speeds_kmh);
     let doc = json::loads(&report);
     if let Some(at) = json::first_non_finite(&doc) {
-        anyhow::bail!(
-            "{}: vehicle: the load analysis overflows: `{at}` is not a finite number (a vehicle or joint_geometry value is out of range)",
-            scene.file
-        );
+        return Err(crate::scene::SceneError {
+            file: scene.file.clone(),
+            key: "vehicle".into(),
+            problem: format!(
+                "the load analysis overflows: `{at}` is not a finite number (a vehicle or joint_geometry value is out of range)"
+            ),
+        }
+        .into());
     }
     if args.json {
         output::print_json(&doc)?;

@@ -88,6 +88,18 @@ enum Command {
 /// Parses the command line and runs the command.
 pub fn main() -> anyhow::Result<ExitCode> {
     let cli = Cli::parse();
+    dispatch(cli).map_err(|mut e| {
+        // a scene problem found after loading (e.g. by the modal solve) is
+        // attributed to the `--set` that changed its key, like one found
+        // while loading
+        if let Some(se) = e.downcast_mut::<crate::scene::SceneError>() {
+            scene_args::attribute(se, &scene_args::command_line_sets(), &[]);
+        }
+        e
+    })
+}
+
+fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         Some(Command::Loads(args)) => loads::run(&args),
         Some(Command::Modes(args)) => modes::run(&args),

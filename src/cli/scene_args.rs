@@ -1,5 +1,6 @@
 //! The scene arguments every command shares.
 
+use crate::scene::error::dotted_key;
 use crate::scene::{self, Scene, SceneError};
 use clap::Args;
 use std::path::PathBuf;
@@ -12,14 +13,73 @@ pub struct SceneArgs {
     /// Override a scene value, e.g. `--set quarter_car.body_mass_kg=800` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// Overrides that a command's own flags stand for (applied after `set`).
+    #[arg(skip)]
+    pub flags: Vec<String>,
 }
 
 impl SceneArgs {
-    /// Loads and validates the scene.
+    /// Loads and validates the scene. A problem at a key that a `--set`
+    /// changed is attributed to that `--set` (`FILE: --set k=v: KEY: …`).
     pub fn load(&self) -> Result<Scene, SceneError> {
+        let all: Vec<String> = self.set.iter().chain(&self.flags).cloned().collect();
         match &self.scene {
-            Some(path) => scene::load(path, &self.set),
-            None => scene::load_embedded_thesis(&self.set),
+            Some(path) => scene::load(path, &all),
+            None => scene::load_embedded_thesis(&all),
+        }
+        .map_err(|e| self.attribute(e))
+    }
+
+    fn attribute(&self, mut e: SceneError) -> SceneError {
+        attribute(&mut e, &self.set, &self.flags);
+        e
+    }
+}
+
+/// Attributes `e` to the last of the `--set` overrides `set` that changed
+/// its key (`KEY` becomes `--set k=v: KEY`), unless one of a command's
+/// `flags` changed it too. A `road.profile` override says that the other
+/// road keys stay.
+pub fn attribute(e: &mut SceneError, set: &[String], flags: &[String]) {
+    if e.key.is_empty() || e.key.starts_with("--set") {
+        return;
+    }
+    let key = dotted_key(&e.key);
+    let touches = |o: &String| {
+        let path = o.split_once('=').map_or(o.as_str(), |(p, _)| p).trim();
+        path == key || path.starts_with(&format!("{key}.")) || key.starts_with(&format!("{path}."))
+    };
+    // The last override that touched the key decides; a flag's is the flag's.
+    if let (Some(i), false) = (set.iter().rposition(touches), flags.iter().any(touches)) {
+        let o = &set[i];
+        e.key = format!("--set {o}: {key}");
+        let path = o.split_once('=').map_or(o.as_str(), |(p, _)| p).trim();
+        if path == "road.profile" {
+            e.problem.push_str(ROAD_PROFILE_HINT);
         }
     }
+}
+
+/// Why `--set road.profile=…` alone fails, and what to do instead.
+const ROAD_PROFILE_HINT: &str = "; a new road.profile keeps the other road keys of the scene: set the new profile's keys too, or replace the road table as a whole, e.g. --set 'road={profile=\"bump\", length_m=2, height_m=0.05, start_m=5}' (scenes/README.md lists each profile's keys)";
+
+/// The values of every `--set` on the command line (`--set k=v`, `--set=k=v`).
+pub fn command_line_sets() -> Vec<String> {
+    let args: Vec<String> = std::env::args().collect();
+    let mut out = Vec::new();
+    let mut i = 1;
+    while i < args.len() {
+        if args[i] == "--set" {
+            if let Some(v) = args.get(i + 1) {
+                out.push(v.clone());
+            }
+            i += 1;
+        } else if let Some(v) = args[i].strip_prefix("--set=") {
+            out.push(v.to_string());
+        } else if args[i] == "--" {
+            break;
+        }
+        i += 1;
+    }
+    out
 }

@@ -50,7 +50,7 @@ pub struct SimulateArgs {
 /// The scene overrides the command-line flags stand for, so that they are
 /// validated exactly like the scene keys.
 fn overrides(args: &SimulateArgs) -> Vec<String> {
-    let mut set = args.scene.set.clone();
+    let mut set = Vec::new();
     if let Some(d) = args.duration_s {
         set.push(format!("simulation.duration_s={}", toml_float(d)));
     }
@@ -121,7 +121,7 @@ pub fn select_models(
 /// Runs the command.
 pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     let mut scene_args = args.scene.clone();
-    scene_args.set = overrides(args);
+    scene_args.flags = overrides(args);
     let scene = scene_args.load()?;
     let s = super::loads::wishbone_scene(&scene, "simulate")?;
     let models = select_models(&scene.file, solve_scene(&scene)?, &args.models)?;

@@ -4,7 +4,7 @@
 //! frequency.
 
 use super::SceneArgs;
-use super::analysis_args::{MAX_POINTS, OutputArgs, count, num, positive};
+use super::analysis_args::{MAX_POINTS, OutputArgs, count, num, positive, speed_in_range};
 use super::simulate::select_models;
 use crate::analysis::speed_map::{SinusoidalRoad, SpeedMap, speed_grid_km_h, speed_map};
 use crate::dynamics::road::RoadProfile;
@@ -88,9 +88,10 @@ pub fn run(args: &SpeedMapArgs) -> anyhow::Result<ExitCode> {
         )?,
     };
     let speeds = if args.speeds_kmh.is_empty() {
-        positive("--min-kmh", args.min_kmh)?;
+        speed_in_range("--min-kmh", args.min_kmh)?;
+        speed_in_range("--max-kmh", args.max_kmh)?;
         anyhow::ensure!(
-            args.max_kmh.is_finite() && args.max_kmh > args.min_kmh,
+            args.max_kmh > args.min_kmh,
             "--max-kmh: must be greater than --min-kmh = {}, got {}",
             args.min_kmh,
             args.max_kmh
@@ -102,7 +103,7 @@ pub fn run(args: &SpeedMapArgs) -> anyhow::Result<ExitCode> {
         )?
     } else {
         for v in &args.speeds_kmh {
-            positive("--speed-kmh", *v)?;
+            speed_in_range("--speed-kmh", *v)?;
         }
         args.speeds_kmh.clone()
     };

@@ -111,7 +111,23 @@ pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
                     ModalError::MassNotPositiveDefinite | ModalError::NoMass => "masses",
                     ModalError::NonFinite { .. } => "sections",
                     ModalError::Mechanism { .. } => "supports",
-                    ModalError::Buckled { .. } => "elements.axial_force_n",
+                    ModalError::Buckled { .. } => {
+                        // no single element buckles: name the compressed ones
+                        let mut compressed: Vec<String> = Vec::new();
+                        for m in s.frame.members.iter().filter(|m| m.axial_force_n < 0.0) {
+                            let entry = format!("`{}` ({} N)", m.name, newtons(m.axial_force_n));
+                            if !compressed.contains(&entry) {
+                                compressed.push(entry);
+                            }
+                        }
+                        return error(
+                            "elements",
+                            &format!(
+                                "{e}; the compressed elements' axial_force_n: {}",
+                                compressed.join(", ")
+                            ),
+                        );
+                    }
                 };
                 error(key, &e)
             })?;

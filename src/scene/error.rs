@@ -17,9 +17,42 @@ impl std::fmt::Display for SceneError {
         if self.key.is_empty() {
             write!(f, "{}: {}", self.file, self.problem)
         } else {
-            write!(f, "{}: {}: {}", self.file, self.key, self.problem)
+            // a key attributed to a `--set` is already dotted, and the
+            // assignment it names is shown as typed
+            let key = if self.key.starts_with("--set ") {
+                self.key.clone()
+            } else {
+                dotted_key(&self.key)
+            };
+            write!(f, "{}: {}: {}", self.file, key, self.problem)
         }
     }
+}
+
+/// A key path as `--set` takes it: array indices as dotted parts,
+/// `elements[0].divisions` → `elements.0.divisions`.
+pub fn dotted_key(key: &str) -> String {
+    let mut out = String::with_capacity(key.len());
+    let mut chars = key.chars().peekable();
+    while let Some(ch) = chars.next() {
+        match ch {
+            '[' => {
+                let mut index = String::new();
+                while let Some(d) = chars.next_if(char::is_ascii_digit) {
+                    index.push(d);
+                }
+                if chars.next_if_eq(&']').is_some() && !index.is_empty() {
+                    out.push('.');
+                    out.push_str(&index);
+                } else {
+                    out.push('[');
+                    out.push_str(&index);
+                }
+            }
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 impl std::error::Error for SceneError {}

@@ -132,6 +132,9 @@ fn vehicle(c: &Checker, v: &raw::RawVehicle) -> Result<Vehicle, SceneError> {
     Ok(out)
 }
 
+/// The highest speed any command takes, km/h.
+pub const MAX_SPEED_KMH: f64 = 400.0;
+
 /// Speeds in km/h: at least one, each in (0, 400].
 pub fn speeds(c: &Checker, key: &str, values: &[f64]) -> Result<Vec<f64>, SceneError> {
     if values.is_empty() {
@@ -140,7 +143,17 @@ pub fn speeds(c: &Checker, key: &str, values: &[f64]) -> Result<Vec<f64>, SceneE
     values
         .iter()
         .enumerate()
-        .map(|(i, &v)| c.within(&format!("{key}[{i}]"), v, 0.0, 400.0))
+        .map(|(i, &v)| {
+            let key = format!("{key}[{i}]");
+            let v = c.finite(&key, v)?;
+            if values[..i].contains(&v) {
+                Err(c.error(&key, format!("{v} km/h is listed twice")))
+            } else if v > 0.0 && v <= MAX_SPEED_KMH {
+                Ok(v)
+            } else {
+                Err(c.error(&key, format!("must lie in (0, {MAX_SPEED_KMH}], got {v}")))
+            }
+        })
         .collect()
 }
 

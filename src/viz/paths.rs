@@ -38,9 +38,10 @@ pub const MODES: &str = "modes";
 /// The markdown summary.
 pub const TABLE: &str = "table";
 
-/// A speed as a path segment, e.g. `80_kmh`.
+/// A speed as a path segment, written as given so that two speeds never
+/// share one: `80_kmh`, `80.3_kmh`.
 pub fn speed(speed_kmh: f64) -> String {
-    format!("{}_kmh", speed_kmh.round() as i64)
+    format!("{speed_kmh}_kmh")
 }
 
 /// The 3-D subtree of one speed: `/sim/80_kmh`.
