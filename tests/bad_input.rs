@@ -615,14 +615,13 @@ fn check(case: &Case) -> Result<(), String> {
         .windows(2)
         .filter(|w| w[0] == "--set")
         .map(|w| w[1])
-        .filter(|o| {
+        .rfind(|o| {
             let path = o.split_once('=').map_or(*o, |(p, _)| p);
             !case.key.is_empty()
                 && (path == case.key
                     || path.starts_with(&format!("{}.", case.key))
                     || case.key.starts_with(&format!("{path}.")))
-        })
-        .last();
+        });
     let prefix = match (case.key.is_empty(), set) {
         (true, _) => format!("error: {file}: "),
         (false, Some(o)) => format!("error: {file}: --set {o}: {}: ", case.key),

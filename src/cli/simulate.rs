@@ -302,16 +302,8 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io:
     )?;
     writeln!(
         out,
-        "  {:<10} {:>7} {:>9} {:>7}   {:>11} {:>11} {:>11} {:>11}   {}",
-        "model",
-        "km/h",
-        "ω_e rad/s",
-        "steps",
-        "body mm",
-        "wheel mm",
-        "body m/s²",
-        "tire N",
-        "settled"
+        "  {:<10} {:>7} {:>9} {:>7}   {:>11} {:>11} {:>11} {:>11}   settled",
+        "model", "km/h", "ω_e rad/s", "steps", "body mm", "wheel mm", "body m/s²", "tire N"
     )?;
     let mm = |v: Option<f64>| {
         v.map(|x| format!("{:.4}", x * 1e3))

@@ -153,7 +153,8 @@ impl SettlingCheck {
     pub fn new(outputs: &QuarterCarOutputs, omega_rad_s: f64, t_end_s: f64) -> Option<Self> {
         let period = std::f64::consts::TAU / omega_rad_s;
         let previous_start_s = t_end_s - 2.0 * period;
-        if !(previous_start_s >= -1e-9) {
+        // (written so that a NaN ω gives `None` too)
+        if previous_start_s.is_nan() || previous_start_s < -1e-9 {
             return None;
         }
         let last_start_s = t_end_s - period;
