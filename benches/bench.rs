@@ -161,7 +161,88 @@ fn analyses() {
     println!("  {:<58} {total:>8.3} ms", "all of the above");
 }
 
+/// Peak resident memory of this process so far, MiB (Linux `VmHWM`).
+fn peak_rss_mib() -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
+        })
+        .map_or(f64::NAN, |kib| kib / 1024.0)
+}
+
+/// Design-study throughput (issue 12): variants per second of
+/// `wishbone::sweep` on 1 and 2 threads for the modes + frequency-response
+/// metrics (`modes,ride`) and for every group, rows streamed to a CSV file;
+/// then a ten times longer sweep, whose peak memory must stay where it was.
+fn sweeps() {
+    use wishbone::sweep::design::Design;
+    use wishbone::sweep::output::SweepWriter;
+    use wishbone::sweep::plan::{Plan, SweepRequest};
+    use wishbone::sweep::spec::parse_axis;
+    let dir = tempfile::tempdir().unwrap();
+    let plan = |metrics: Option<&str>, samples: usize| {
+        let axes = [
+            "quarter_car.spring_rate_n_per_m=1.5e5:6e5",
+            "damping.a1_per_s=0.5:8",
+            "quarter_car.body_mass_kg=600:900",
+        ]
+        .iter()
+        .map(|a| parse_axis(a, true).unwrap())
+        .collect();
+        Plan::new(&SweepRequest {
+            file: "<thesis>".into(),
+            text: wishbone::scene::THESIS_SCENE.into(),
+            sets: vec![],
+            design: Design::lhs(axes, samples, 1).unwrap(),
+            metrics: metrics.map(|m| m.split(',').map(str::to_string).collect()),
+            class: None,
+            pareto: vec![],
+        })
+        .unwrap()
+    };
+    let time = |p: &Plan, threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let out = dir.path().join("bench.csv");
+        let mut w = SweepWriter::create(Some(&out), &p.header).unwrap();
+        let start = Instant::now();
+        p.run(0..p.header.variants, &pool, |r| w.push(r), |_| {})
+            .unwrap();
+        w.commit().unwrap();
+        p.header.variants as f64 / start.elapsed().as_secs_f64()
+    };
+    println!("design study (wishbone sweep), variants/s, Latin hypercube over 3 keys:");
+    for (label, metrics, n) in [
+        (
+            "modes of all models + FRF (modes,ride)",
+            Some("modes,ride"),
+            4000,
+        ),
+        ("every group (modes,ride,comfort,buckling)", None, 400),
+    ] {
+        let p = plan(metrics, n);
+        let (one, two) = (time(&p, 1), time(&p, 2));
+        println!(
+            "  {label:<44} 1 thread {one:>8.0}/s, 2 threads {two:>8.0}/s, speed-up {:.2}",
+            two / one
+        );
+    }
+    let before = peak_rss_mib();
+    let p = plan(Some("modes,ride"), 40_000);
+    let rate = time(&p, 2);
+    println!(
+        "  40 000 variants (modes,ride) at {rate:.0}/s: peak memory {before:.1} MiB before, {:.1} MiB after",
+        peak_rss_mib()
+    );
+}
+
 fn main() {
+    sweeps();
     analyses();
     let road = RoadInput::from_kmh(
         RoadProfile::Sine {

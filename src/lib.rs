@@ -29,6 +29,7 @@ pub mod modal;
 pub mod model;
 pub mod rigid;
 pub mod scene;
+pub mod sweep;
 pub mod vehicle;
 #[cfg(feature = "viz")]
 pub mod viz;

@@ -13,6 +13,7 @@ mod readme;
 mod reference_frames;
 mod response;
 mod scenes;
+mod sweep;
 mod thesis;
 mod util;
 #[cfg(feature = "viz")]

@@ -9,6 +9,7 @@ mod frf;
 mod json;
 mod load_sweep;
 mod loads;
+mod merge;
 mod modes;
 mod output;
 #[cfg(feature = "viz")]
@@ -18,6 +19,7 @@ mod simulate;
 #[cfg(feature = "viz")]
 mod sinks;
 mod speed_map;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -82,6 +84,14 @@ enum Command {
         after_help = "Example:\n  wishbone comfort --class C --speed-kmh 80\n  wishbone comfort --json --class D --speed-kmh 120 --model fe_loaded"
     )]
     Comfort(comfort::ComfortArgs),
+    /// Design study: a grid or Latin hypercube over scene keys, metrics per variant, sharded, Pareto front.
+    #[command(
+        after_help = "Example:\n  wishbone sweep --vary quarter_car.spring_rate_n_per_m=2e5:5e5:4 --vary damping.ratio=0.1:0.4:4 --out sweep.csv\n  wishbone sweep --vary quarter_car.spring_rate_n_per_m=2e5:5e5 --lhs 1000 --seed 1 --shard 0/4 --out part0.parquet"
+    )]
+    Sweep(sweep::SweepArgs),
+    /// Join the shard files of one sweep, every variant exactly once.
+    #[command(after_help = "Example:\n  wishbone merge sweep.parquet part0.parquet part1.parquet")]
+    Merge(merge::MergeArgs),
 }
 
 /// Parses the command line and runs the command.
@@ -95,6 +105,8 @@ pub fn main() -> anyhow::Result<ExitCode> {
         Some(Command::SpeedMap(args)) => speed_map::run(&args),
         Some(Command::LoadSweep(args)) => load_sweep::run(&args),
         Some(Command::Comfort(args)) => comfort::run(&args),
+        Some(Command::Sweep(args)) => sweep::run(&args),
+        Some(Command::Merge(args)) => merge::run(&args),
         #[cfg(feature = "viz")]
         Some(Command::Run(args)) => run::run(&args),
         #[cfg(feature = "viz")]

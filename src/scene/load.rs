@@ -30,6 +30,16 @@ pub fn load_embedded_thesis(overrides: &[String]) -> Result<Scene, SceneError> {
 
 /// Parses scene text named `file`.
 pub fn parse(file: &str, text: &str, overrides: &[String]) -> Result<Scene, SceneError> {
+    from_table(file, parse_table(file, text, overrides)?)
+}
+
+/// The TOML value tree of scene text named `file`, `overrides` applied, not
+/// yet validated: parse once, then [`from_table`] per variant (`wishbone sweep`).
+pub fn parse_table(
+    file: &str,
+    text: &str,
+    overrides: &[String],
+) -> Result<toml::Table, SceneError> {
     let error = |key: &str, problem: String| SceneError {
         file: file.into(),
         key: key.into(),
@@ -46,6 +56,16 @@ pub fn parse(file: &str, text: &str, overrides: &[String]) -> Result<Scene, Scen
     for o in overrides {
         overrides::apply(&mut table, o).map_err(|p| error("--set", format!("{o}: {p}")))?;
     }
+    Ok(table)
+}
+
+/// Validates a scene value tree named `file` (see [`parse_table`]).
+pub fn from_table(file: &str, mut table: toml::Table) -> Result<Scene, SceneError> {
+    let error = |key: &str, problem: String| SceneError {
+        file: file.into(),
+        key: key.into(),
+        problem,
+    };
     let template = match table.remove("template") {
         Some(toml::Value::String(s)) => s,
         Some(other) => {

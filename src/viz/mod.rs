@@ -27,6 +27,7 @@ pub mod pose;
 pub mod recording;
 pub mod scene3d;
 pub mod series;
+pub mod sweep;
 pub mod table;
 
 pub use analyses::log_analyses;

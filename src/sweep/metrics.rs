@@ -1,0 +1,328 @@
+//! What a sweep reports per variant: named metric groups, each a fixed list
+//! of columns (name, unit) set by the base scene and a function filling them
+//! from a solved variant. Every value comes from the analysis functions the
+//! single-run commands use (`modes`, `frf`, `comfort`, `load-sweep`), with
+//! their default grids ([`crate::analysis::suite`]), so a sweep row equals
+//! those commands' JSON for the same `--set`.
+//!
+//! | group | columns | from |
+//! |---|---|---|
+//! | `modes` | `modes.<model>.<i>.omega_rad_s`, `….damping_ratio` | eq 3.41 ([`crate::modal`]), eq 3.37 |
+//! | `ride` | `ride.<model>.frequency_hz` (mode 1), `ride.<model>.body_transmissibility` (\|X_body\| at ω₁) | eq 3.41, eq 3.40 |
+//! | `comfort` | `comfort.<model>.<V>kmh.a_w_m_s2`, `….tire_load_rms_ratio`, `….travel_rms_m` | ISO 2631-1, ISO 8608 ([`super::road_holding`]) |
+//! | `buckling` | `buckling.<case>.lambda_cr`, `buckling.lambda_cr_min`, `buckling.max_load_ratio` | (K + λS₁)φ = 0 |
+//!
+//! A new group implements [`MetricGroup`] and joins [`group_names`] / [`build_group`].
+
+use super::road_holding::random_road_rms;
+use crate::analysis::frequency_response::{
+    BODY_ACCELERATION, SUSPENSION_DEFLECTION, TIRE_FORCE, frequency_response, log_grid,
+    quarter_car_response,
+};
+use crate::analysis::load_cases::{LoadCase, wishbone_load_cases, wishbone_unit_load_model};
+use crate::analysis::load_sweep::linear_buckling;
+use crate::analysis::ride_comfort::{RoadClass, ride_comfort};
+use crate::analysis::suite::{COMFORT_F_MAX_HZ, COMFORT_F_MIN_HZ, COMFORT_POINTS};
+use crate::scene::WishboneScene;
+use crate::scene::build::SolvedModel;
+
+/// One output column.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Column {
+    /// Dotted name, e.g. `comfort.rigid.80kmh.a_w_m_s2`.
+    pub name: String,
+    /// Unit, e.g. `m/s²`; `1` for ratios.
+    pub unit: String,
+}
+
+impl Column {
+    fn new(name: String, unit: &str) -> Column {
+        Column {
+            name,
+            unit: unit.into(),
+        }
+    }
+}
+
+/// A variant ready for its metrics: the validated scene and its solved models.
+pub struct Solved<'a> {
+    /// The wishbone scene of the variant.
+    pub scene: &'a WishboneScene,
+    /// Its models (`rigid`, `fe`, `fe_loaded`).
+    pub models: &'a [SolvedModel],
+}
+
+/// A named group of metric columns.
+pub trait MetricGroup: Send + Sync {
+    /// The group's name in `--metrics`.
+    fn name(&self) -> &'static str;
+    /// Its columns, fixed for the sweep.
+    fn columns(&self) -> &[Column];
+    /// Appends one value per column (NaN where there is none) for `v`.
+    fn evaluate(&self, v: &Solved, out: &mut Vec<f64>) -> Result<(), String>;
+}
+
+/// What the groups need beyond the scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MetricOptions {
+    /// The ISO 8608 road class of the comfort group.
+    pub class: RoadClass,
+}
+
+/// The groups `--metrics` knows, in the default order.
+pub fn group_names() -> &'static [&'static str] {
+    &["modes", "ride", "comfort", "buckling"]
+}
+
+/// Builds group `name` for the `base` variant (its columns follow the base).
+pub fn build_group(
+    name: &str,
+    base: &Solved,
+    options: MetricOptions,
+) -> Result<Box<dyn MetricGroup>, String> {
+    Ok(match name {
+        "modes" => Box::new(Modes::new(base)),
+        "ride" => Box::new(Ride::new(base)),
+        "comfort" => Box::new(Comfort::new(base, options.class)?),
+        "buckling" => Box::new(BucklingGroup::new(base)),
+        other => {
+            return Err(format!(
+                "--metrics: unknown group `{other}`: expected one of {}",
+                group_names().join(", ")
+            ));
+        }
+    })
+}
+
+fn model_of<'a>(v: &'a Solved, name: &str) -> Result<&'a SolvedModel, String> {
+    v.models
+        .iter()
+        .find(|m| m.model.name == name)
+        .ok_or_else(|| format!("the variant has no model `{name}`"))
+}
+
+/// ω and ξ of each mode of every model.
+struct Modes {
+    models: Vec<(String, usize)>,
+    columns: Vec<Column>,
+}
+
+impl Modes {
+    fn new(base: &Solved) -> Modes {
+        let models: Vec<(String, usize)> = base
+            .models
+            .iter()
+            .map(|m| (m.model.name.clone(), m.modes.omega_rad_s.len()))
+            .collect();
+        let mut columns = Vec::new();
+        for (name, n) in &models {
+            for i in 1..=*n {
+                columns.push(Column::new(
+                    format!("modes.{name}.{i}.omega_rad_s"),
+                    "rad/s",
+                ));
+                columns.push(Column::new(format!("modes.{name}.{i}.damping_ratio"), "1"));
+            }
+        }
+        Modes { models, columns }
+    }
+}
+
+impl MetricGroup for Modes {
+    fn name(&self) -> &'static str {
+        "modes"
+    }
+    fn columns(&self) -> &[Column] {
+        &self.columns
+    }
+    fn evaluate(&self, v: &Solved, out: &mut Vec<f64>) -> Result<(), String> {
+        for (name, n) in &self.models {
+            let m = model_of(v, name)?;
+            let w = &m.modes.omega_rad_s;
+            for i in 0..*n {
+                match w.get(i) {
+                    Some(&w) => out.extend([w, m.model.damping.ratio_at(w)]),
+                    None => out.extend([f64::NAN, f64::NAN]),
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Ride frequency (mode 1) and body transmissibility there.
+struct Ride {
+    models: Vec<String>,
+    columns: Vec<Column>,
+}
+
+impl Ride {
+    fn new(base: &Solved) -> Ride {
+        let models: Vec<String> = base.models.iter().map(|m| m.model.name.clone()).collect();
+        let columns = models
+            .iter()
+            .flat_map(|n| {
+                [
+                    Column::new(format!("ride.{n}.frequency_hz"), "Hz"),
+                    Column::new(format!("ride.{n}.body_transmissibility"), "m/m"),
+                ]
+            })
+            .collect();
+        Ride { models, columns }
+    }
+}
+
+impl MetricGroup for Ride {
+    fn name(&self) -> &'static str {
+        "ride"
+    }
+    fn columns(&self) -> &[Column] {
+        &self.columns
+    }
+    fn evaluate(&self, v: &Solved, out: &mut Vec<f64>) -> Result<(), String> {
+        for name in &self.models {
+            let m = model_of(v, name)?;
+            let w1 = m.modes.omega_rad_s[0];
+            let h =
+                quarter_car_response(&m.model, w1).map_err(|e| format!("model `{name}`: {e}"))?;
+            out.extend([m.modes.frequencies_hz()[0], h.body_displacement.norm()]);
+        }
+        Ok(())
+    }
+}
+
+/// a_w, dynamic tire load RMS / static load and travel RMS per model and speed.
+struct Comfort {
+    models: Vec<String>,
+    speeds_kmh: Vec<f64>,
+    class: RoadClass,
+    grid: Vec<f64>,
+    columns: Vec<Column>,
+}
+
+impl Comfort {
+    fn new(base: &Solved, class: RoadClass) -> Result<Comfort, String> {
+        let models: Vec<String> = base.models.iter().map(|m| m.model.name.clone()).collect();
+        let speeds_kmh = base.scene.speeds_kmh.clone();
+        let mut columns = Vec::new();
+        for n in &models {
+            for v in &speeds_kmh {
+                columns.push(Column::new(format!("comfort.{n}.{v}kmh.a_w_m_s2"), "m/s²"));
+                columns.push(Column::new(
+                    format!("comfort.{n}.{v}kmh.tire_load_rms_ratio"),
+                    "1",
+                ));
+                columns.push(Column::new(format!("comfort.{n}.{v}kmh.travel_rms_m"), "m"));
+            }
+        }
+        Ok(Comfort {
+            models,
+            speeds_kmh,
+            class,
+            grid: log_grid(COMFORT_F_MIN_HZ, COMFORT_F_MAX_HZ, COMFORT_POINTS)
+                .map_err(|e| e.to_string())?,
+            columns,
+        })
+    }
+}
+
+impl MetricGroup for Comfort {
+    fn name(&self) -> &'static str {
+        "comfort"
+    }
+    fn columns(&self) -> &[Column] {
+        &self.columns
+    }
+    fn evaluate(&self, v: &Solved, out: &mut Vec<f64>) -> Result<(), String> {
+        let qc = &v.scene.quarter_car;
+        let static_n = (qc.body_mass_kg + qc.wheel_mass_kg) * v.scene.vehicle.gravity_m_s2;
+        for name in &self.models {
+            let m = model_of(v, name)?;
+            let err = |e: crate::analysis::AnalysisError| format!("model `{name}`: {e}");
+            let frf = frequency_response(&m.model, &self.grid).map_err(err)?;
+            let channel = |c: &str| &frf.channel(c).expect("every channel").values;
+            for &kmh in &self.speeds_kmh {
+                let speed = kmh / 3.6;
+                let a_w = ride_comfort(&self.grid, channel(BODY_ACCELERATION), self.class, speed)
+                    .map_err(err)?
+                    .weighted_rms_m_per_s2;
+                let tire = random_road_rms(&self.grid, channel(TIRE_FORCE), self.class, speed);
+                let travel = random_road_rms(
+                    &self.grid,
+                    channel(SUSPENSION_DEFLECTION),
+                    self.class,
+                    speed,
+                );
+                out.extend([a_w, tire / static_n, travel]);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// λ_cr of each load case on the FE model, the least, and the largest P/P_cr.
+struct BucklingGroup {
+    cases: Vec<String>,
+    columns: Vec<Column>,
+}
+
+/// A load case's column label: its name, with `_<V>kmh` for per-speed cases.
+fn case_label(c: &LoadCase) -> String {
+    match c.speed_kmh {
+        Some(v) => format!("{}_{v}kmh", c.name),
+        None => c.name.clone(),
+    }
+}
+
+impl BucklingGroup {
+    fn new(base: &Solved) -> BucklingGroup {
+        let cases: Vec<String> = wishbone_load_cases(base.scene)
+            .iter()
+            .map(case_label)
+            .collect();
+        let mut columns: Vec<Column> = cases
+            .iter()
+            .map(|c| Column::new(format!("buckling.{c}.lambda_cr"), "1"))
+            .collect();
+        columns.push(Column::new("buckling.lambda_cr_min".into(), "1"));
+        columns.push(Column::new("buckling.max_load_ratio".into(), "1"));
+        BucklingGroup { cases, columns }
+    }
+}
+
+impl MetricGroup for BucklingGroup {
+    fn name(&self) -> &'static str {
+        "buckling"
+    }
+    fn columns(&self) -> &[Column] {
+        &self.columns
+    }
+    fn evaluate(&self, v: &Solved, out: &mut Vec<f64>) -> Result<(), String> {
+        let unit = wishbone_unit_load_model(v.scene).map_err(|e| format!("load sweep: {e}"))?;
+        let cases = wishbone_load_cases(v.scene);
+        let mut least = f64::INFINITY;
+        for label in &self.cases {
+            let lambda = match cases.iter().find(|c| &case_label(c) == label) {
+                Some(c) => {
+                    let forces: Vec<f64> = c.link_forces_n.iter().map(|(_, p)| *p).collect();
+                    let s1 = unit.geometric_stiffness(&forces);
+                    linear_buckling(&unit.elastic_stiffness, &s1)
+                        .map_err(|e| format!("load case `{label}`: {e}"))?
+                        .map_or(f64::NAN, |b| b.load_factor)
+                }
+                None => f64::NAN,
+            };
+            if lambda < least {
+                least = lambda;
+            }
+            out.push(lambda);
+        }
+        if least.is_finite() {
+            out.extend([least, 1.0 / least]);
+        } else {
+            // No case buckles: no λ_cr, and P/P_cr = 0 as in `load-sweep`.
+            out.extend([f64::NAN, 0.0]);
+        }
+        Ok(())
+    }
+}
