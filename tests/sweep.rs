@@ -2,13 +2,40 @@
 //! strata, rows equal to the single-run commands' JSON, shards (flag, Slurm,
 //! Kubernetes) merged byte-identical to the whole sweep in every format,
 //! failure rows, the Pareto front against its definition, and bad input.
+//!
+//! `WISHBONE_BIN`, when set, names the binary to run instead of the one
+//! cargo built (a target directory shared by several checkouts holds only
+//! the last one built).
 
-use crate::util::{run_in, run_json};
-use std::collections::HashMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use wishbone::sweep::output::read;
 use wishbone::sweep::table::{Header, Row};
+
+fn bin() -> PathBuf {
+    std::env::var_os("WISHBONE_BIN")
+        .map(PathBuf::from)
+        .unwrap_or_else(crate::util::wishbone_bin)
+}
+
+fn run_in(dir: &Path, args: &[&str]) -> Output {
+    Command::new(bin())
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the wishbone binary runs")
+}
+
+fn run_json(args: &[&str]) -> serde_json::Value {
+    let dir = tempfile::tempdir().unwrap();
+    let out = run_in(dir.path(), args);
+    assert!(
+        out.status.success(),
+        "wishbone {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
 
 const K: &str = "quarter_car.spring_rate_n_per_m";
 const D: &str = "damping.a1_per_s";
@@ -41,6 +68,15 @@ fn rows(path: &Path) -> (Header, Vec<Row>) {
     )
     .unwrap();
     (header.unwrap(), rows)
+}
+
+/// `a` and `b` equal up to serde_json's float parsing (without its
+/// `float_roundtrip` feature it may miss the nearest double by an ulp).
+fn same(a: f64, b: f64, what: &str) {
+    assert!(
+        a == b || ((a - b) / b).abs() <= 4.0 * f64::EPSILON,
+        "{what}: sweep {a:e}, single run {b:e}"
+    );
 }
 
 fn metric(h: &Header, r: &Row, name: &str) -> f64 {
@@ -154,25 +190,30 @@ fn a_row_equals_the_single_run_commands_json() {
                 .enumerate()
             {
                 let col = format!("modes.{name}.{}.omega_rad_s", i + 1);
-                assert_eq!(metric(&h, r, &col), w.as_f64().unwrap(), "{col}");
+                same(metric(&h, r, &col), w.as_f64().unwrap(), &col);
                 let col = format!("modes.{name}.{}.damping_ratio", i + 1);
-                assert_eq!(
+                same(
                     metric(&h, r, &col),
                     m["damping_ratios"][i].as_f64().unwrap(),
-                    "{col}"
+                    &col,
                 );
             }
             let f1 = m["natural_frequencies_hz"][0].as_f64().unwrap();
-            assert_eq!(metric(&h, r, &format!("ride.{name}.frequency_hz")), f1);
+            same(
+                metric(&h, r, &format!("ride.{name}.frequency_hz")),
+                f1,
+                "ride frequency",
+            );
         }
         let frf = with(&["frf", "--json"]);
         for m in frf["models"].as_array().unwrap() {
             let name = m["name"].as_str().unwrap();
             let first = &m["resonances"][0];
             assert_eq!(first["mode"], 1);
-            assert_eq!(
+            same(
                 metric(&h, r, &format!("ride.{name}.body_transmissibility")),
-                first["body_displacement"]["magnitude"].as_f64().unwrap()
+                first["body_displacement"]["magnitude"].as_f64().unwrap(),
+                "transmissibility",
             );
         }
         for speed in ["80", "120"] {
@@ -180,10 +221,10 @@ fn a_row_equals_the_single_run_commands_json() {
             for m in comfort["models"].as_array().unwrap() {
                 let name = m["name"].as_str().unwrap();
                 let col = format!("comfort.{name}.{speed}kmh.a_w_m_s2");
-                assert_eq!(
+                same(
                     metric(&h, r, &col),
                     m["weighted_rms_m_s2"].as_f64().unwrap(),
-                    "{col}"
+                    &col,
                 );
             }
         }
@@ -191,13 +232,13 @@ fn a_row_equals_the_single_run_commands_json() {
         let mut least = f64::INFINITY;
         for c in sweep["cases"].as_array().unwrap() {
             let label = match c["speed_kmh"].as_f64() {
-                Some(v) => format!("{}_{v}kmh", c["case"].as_str().unwrap()),
-                None => c["case"].as_str().unwrap().to_string(),
+                Some(v) => format!("{}_{v}kmh", c["name"].as_str().unwrap()),
+                None => c["name"].as_str().unwrap().to_string(),
             };
             let col = format!("buckling.{label}.lambda_cr");
             match c["buckling_load_factor"].as_f64() {
                 Some(l) => {
-                    assert_eq!(metric(&h, r, &col), l, "{col}");
+                    same(metric(&h, r, &col), l, &col);
                     least = least.min(l);
                 }
                 None => assert!(metric(&h, r, &col).is_nan(), "{col}"),
@@ -209,8 +250,12 @@ fn a_row_equals_the_single_run_commands_json() {
                 );
             }
         }
-        assert_eq!(metric(&h, r, "buckling.lambda_cr_min"), least);
-        assert_eq!(metric(&h, r, "buckling.max_load_ratio"), 1.0 / least);
+        same(metric(&h, r, "buckling.lambda_cr_min"), least, "least λ_cr");
+        same(
+            metric(&h, r, "buckling.max_load_ratio"),
+            1.0 / least,
+            "P/P_cr",
+        );
     }
 }
 
@@ -242,16 +287,15 @@ fn shards_merge_byte_identical_to_the_whole_sweep() {
         let two = format!("two.{ext}");
         a.extend(["--threads", "2", "--out", &two]);
         sweep(dir.path(), &a);
-        assert_eq!(
-            bytes(&dir.path().join(&whole)),
-            bytes(&dir.path().join(&two)),
-            "{ext}: threads"
+        assert!(
+            bytes(&dir.path().join(&whole)) == bytes(&dir.path().join(&two)),
+            "{ext}: 1 and 2 threads differ"
         );
         for (how, n) in [("flag", 3u64), ("slurm", 4), ("k8s", 6)] {
             let mut parts = Vec::new();
             for i in 0..n {
                 let part = format!("{how}-{i}.{ext}");
-                let mut cmd = Command::new(crate::util::wishbone_bin());
+                let mut cmd = Command::new(bin());
                 cmd.current_dir(dir.path())
                     .arg("sweep")
                     .args(&base)
@@ -295,9 +339,8 @@ fn shards_merge_byte_identical_to_the_whole_sweep() {
                 "{}",
                 String::from_utf8_lossy(&out.stderr)
             );
-            assert_eq!(
-                bytes(&dir.path().join(&merged)),
-                bytes(&dir.path().join(&whole)),
+            assert!(
+                bytes(&dir.path().join(&merged)) == bytes(&dir.path().join(&whole)),
                 "{how} shards merged differ from the whole sweep ({ext})"
             );
         }
@@ -538,12 +581,12 @@ fn the_deploy_files_shard_consistently() {
     assert!(sbatch.contains("#SBATCH --array=0-7"), "{sbatch}");
     assert!(sbatch.contains("wishbone sweep") && !sbatch.contains("--shard "));
     let job = std::fs::read_to_string(root.join("deploy/k8s/sweep-job.yaml")).unwrap();
-    let field = |key: &str| -> HashMap<&str, &str> {
-        job.lines()
-            .filter_map(|l| l.trim().strip_prefix(key).map(|v| (key, v.trim())))
-            .collect()
-    };
-    assert_eq!(field("completions:")["completions:"], "8");
+    let completions: Vec<&str> = job
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("completions:"))
+        .map(str::trim)
+        .collect();
+    assert_eq!(completions, ["8"]);
     assert!(job.contains("completionMode: Indexed"));
     assert!(job.contains("--shard-count 8"));
 }

@@ -107,18 +107,34 @@ pub fn read(
     for (k, line) in lines.enumerate() {
         let line = line?;
         let at = || format!("{file}: line {}", k + 2);
-        let v: Value = serde_json::from_str(&line).map_err(|e| anyhow::anyhow!("{}: {e}", at()))?;
+        let fields =
+            raw_fields(&line).ok_or_else(|| anyhow::anyhow!("{}: not a sweep row", at()))?;
+        let get = |key: &str| {
+            fields
+                .iter()
+                .find(|(k, _)| k == key)
+                .map(|(_, v)| v.as_str())
+        };
+        // Numbers are parsed from their text (correctly rounded), so a file
+        // read and written again is the same file.
         let num = |key: &str| -> anyhow::Result<f64> {
-            match &v[key] {
-                Value::Null => Ok(f64::NAN),
-                x => x
-                    .as_f64()
-                    .ok_or_else(|| anyhow::anyhow!("{}: `{key}` is not a number", at())),
+            match get(key) {
+                None | Some("null") => Ok(f64::NAN),
+                Some(t) => t
+                    .parse()
+                    .map_err(|_| anyhow::anyhow!("{}: `{key}` is not a number", at())),
             }
         };
+        let error = match get("error") {
+            None | Some("null") => None,
+            Some(t) => Some(
+                serde_json::from_str::<String>(t)
+                    .map_err(|e| anyhow::anyhow!("{}: `error`: {e}", at()))?,
+            ),
+        };
         row(Row {
-            id: v["id"]
-                .as_u64()
+            id: get("id")
+                .and_then(|t| t.parse().ok())
                 .ok_or_else(|| anyhow::anyhow!("{}: no `id`", at()))?,
             parameters: header
                 .parameters
@@ -130,9 +146,69 @@ pub fn read(
                 .iter()
                 .map(|c| num(&c.name))
                 .collect::<anyhow::Result<_>>()?,
-            pareto: (!header.pareto.is_empty()).then(|| v["pareto"].as_bool() == Some(true)),
-            error: v["error"].as_str().map(str::to_string),
+            pareto: (!header.pareto.is_empty()).then(|| get("pareto") == Some("true")),
+            error,
         })?;
     }
     Ok(())
+}
+
+/// The end (exclusive) of the JSON string starting at `start` (a `"`).
+fn string_end(b: &[u8], start: usize) -> Option<usize> {
+    let mut i = start + 1;
+    while i < b.len() {
+        match b[i] {
+            b'\\' => i += 2,
+            b'"' => return Some(i + 1),
+            _ => i += 1,
+        }
+    }
+    None
+}
+
+/// The (key, value text) pairs of a flat JSON object, values unparsed.
+fn raw_fields(line: &str) -> Option<Vec<(String, String)>> {
+    let b = line.trim().as_bytes();
+    let text = line.trim();
+    if b.first() != Some(&b'{') {
+        return None;
+    }
+    let mut out = Vec::new();
+    let mut i = 1;
+    loop {
+        while b.get(i)?.is_ascii_whitespace() {
+            i += 1;
+        }
+        if b[i] == b'}' {
+            return Some(out);
+        }
+        let key_end = string_end(b, i)?;
+        let key: String = serde_json::from_str(&text[i..key_end]).ok()?;
+        i = key_end;
+        while b.get(i)?.is_ascii_whitespace() {
+            i += 1;
+        }
+        if b[i] != b':' {
+            return None;
+        }
+        i += 1;
+        while b.get(i)?.is_ascii_whitespace() {
+            i += 1;
+        }
+        let value_end = if b[i] == b'"' {
+            string_end(b, i)?
+        } else {
+            i + b[i..].iter().position(|&c| c == b',' || c == b'}')?
+        };
+        out.push((key, text[i..value_end].trim().to_string()));
+        i = value_end;
+        while b.get(i)?.is_ascii_whitespace() {
+            i += 1;
+        }
+        match b[i] {
+            b',' => i += 1,
+            b'}' => return Some(out),
+            _ => return None,
+        }
+    }
 }
