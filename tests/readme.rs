@@ -14,6 +14,8 @@ fn readme_commands() -> Vec<Vec<String>> {
         .filter(|rest| !rest.contains("--connect"))
         // without the viewer layer there is no `run` command
         .filter(|rest| cfg!(feature = "viz") || !rest.starts_with("run"))
+        // nor recordings of a sweep
+        .filter(|rest| cfg!(feature = "viz") || !rest.contains("--save"))
         .map(|rest| {
             rest.split_whitespace()
                 .map(|w| w.replacen("scenes/", &format!("{}/", root.display()), 1))

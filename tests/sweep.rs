@@ -590,3 +590,64 @@ fn the_deploy_files_shard_consistently() {
     assert!(job.contains("completionMode: Indexed"));
     assert!(job.contains("--shard-count 8"));
 }
+
+/// `--save` writes a recording the real viewer reads: both carpet panels
+/// with their variants and front, and the shown variant's time response
+/// (the thesis scene's 5 s at 1 kHz: 5001 samples per channel).
+#[cfg(feature = "viz")]
+#[test]
+fn save_writes_the_carpet_recording() {
+    let dir = tempfile::tempdir().unwrap();
+    let a = "comfort.rigid.80kmh.a_w_m_s2";
+    let t = "comfort.rigid.80kmh.tire_load_rms_ratio";
+    let out = sweep(
+        dir.path(),
+        &[
+            "--vary",
+            &format!("{K}=1.5e5:6e5"),
+            "--vary",
+            "damping.a2_s=0.001:0.03",
+            "--lhs",
+            "30",
+            "--metrics",
+            "comfort",
+            "--pareto",
+            &format!("{a},{t}"),
+            "--out",
+            "c.csv",
+            "--save",
+            "c.rrd",
+            "--show-variant",
+            "4",
+        ],
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("variant 4 saved to c.rrd"));
+    let rerun = crate::viewer::rerun_cli();
+    let (ok, print) = crate::viewer::rerun_out(&rerun, &["rrd", "print", "c.rrd"], dir.path());
+    assert!(ok, "rrd print failed: {print}");
+    for panel in ["tire_load", "travel"] {
+        for part in [
+            "variants",
+            "pareto_front",
+            "axes",
+            "ticks",
+            "colour_bar",
+            "shown_variant",
+        ] {
+            let e = format!("/carpet/{panel}/{part}");
+            assert_eq!(crate::viewer::rows_of(&print, &e), 1, "{e}");
+        }
+    }
+    for c in [
+        "body_acceleration_m_s2",
+        "tire_force_kn",
+        "displacement_mm/road",
+        "displacement_mm/suspension_travel",
+    ] {
+        assert_eq!(
+            crate::viewer::rows_of(&print, &format!("/variant/{c}")),
+            5001,
+            "{c}"
+        );
+    }
+}

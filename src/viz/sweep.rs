@@ -1,7 +1,8 @@
 //! The recording of a sweep (`wishbone sweep … --save sweep.rrd`): the carpet
 //! plot of comfort (a_w) against road holding (dynamic tire load RMS over
 //! static load) and against suspension travel RMS, one point per variant
-//! coloured by a varied key, the Pareto front drawn through its variants,
+//! coloured by a varied key, the Pareto front drawn through its variants (red),
+//! the shown variant ringed in white,
 //! and the time response of one chosen variant on `sim_time`. The plots are
 //! 2-D views in plot units: each axis maps its data range to a fixed frame
 //! with labelled ticks (the view's y grows downwards, so values are flipped).
@@ -12,8 +13,8 @@ use crate::sweep::carpet::{Carpet, CarpetPoint};
 use anyhow::Context;
 use rerun::blueprint::components::PanelState;
 use rerun::blueprint::{
-    Blueprint, BlueprintPanel, Grid, SelectionPanel, Spatial2DView, TextDocumentView, TimePanel,
-    TimeSeriesView, Vertical,
+    Blueprint, BlueprintPanel, Grid, Horizontal, SelectionPanel, Spatial2DView, TextDocumentView,
+    TimePanel, TimeSeriesView, Vertical,
 };
 use rerun::{Color, RecordingStream};
 use std::path::Path;
@@ -57,13 +58,18 @@ fn ramp(t: f64) -> Color {
     Color::from_rgb(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
-/// The range of `values` (finite), widened when it is a point.
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = values
+/// The smallest and largest finite value of `values`.
+fn extent(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    values
         .filter(|v| v.is_finite())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
             (a.min(v), b.max(v))
-        });
+        })
+}
+
+/// The plotted range of `values`: their extent padded by 4 %, widened when it is a point.
+fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = extent(values);
     if !lo.is_finite() {
         (0.0, 1.0)
     } else if hi > lo {
@@ -81,11 +87,13 @@ fn log_panel(
     carpet: &Carpet,
     x_of: fn(&CarpetPoint) -> f64,
     x_title: &str,
+    shown: Option<u64>,
 ) -> anyhow::Result<()> {
     let pts = &carpet.points;
     let (x0, x1) = range(pts.iter().map(x_of));
     let (y0, y1) = range(pts.iter().map(|p| p.a_w_m_s2));
-    let (c0, c1) = range(pts.iter().map(|p| p.colour));
+    let (c0, c1) = extent(pts.iter().map(|p| p.colour));
+    let c1 = if c1 > c0 { c1 } else { c0 + 1.0 };
     let map = |x: f64, y: f64| {
         [
             ((x - x0) / (x1 - x0)) as f32 * FRAME[0],
@@ -117,8 +125,16 @@ fn log_panel(
             format!("{root}/pareto_front/variants"),
             &rerun::Points2D::new(line)
                 .with_colors([Color::from_rgb(220, 40, 40)])
-                .with_radii([6.0])
-                .with_labels(front.iter().map(|p| format!("#{}", p.id))),
+                .with_radii([6.0]),
+        )?;
+    }
+    if let Some(p) = pts.iter().find(|p| Some(p.id) == shown) {
+        rec.log_static(
+            format!("{root}/shown_variant"),
+            &rerun::Points2D::new([map(x_of(p), p.a_w_m_s2)])
+                .with_colors([Color::from_rgb(255, 255, 255)])
+                .with_radii([9.0])
+                .with_labels([format!("#{} shown", p.id)]),
         )?;
     }
     let grey = Color::from_rgb(150, 150, 150);
@@ -151,9 +167,8 @@ fn log_panel(
             .with_radii([1.0]),
     )?;
     // The colour bar to the right of the frame.
-    let bar: Vec<[f32; 2]> = (0..=20)
-        .map(|k| [w + 40.0, h - k as f32 / 20.0 * h])
-        .collect();
+    let bar_x = w + 110.0;
+    let bar: Vec<[f32; 2]> = (0..=20).map(|k| [bar_x, h - k as f32 / 20.0 * h]).collect();
     let bar_colours: Vec<Color> = (0..=20).map(|k| ramp(k as f64 / 20.0)).collect();
     rec.log_static(
         format!("{root}/colour_bar"),
@@ -163,8 +178,12 @@ fn log_panel(
     )?;
     rec.log_static(
         format!("{root}/colour_bar/labels"),
-        &rerun::Points2D::new([[w + 40.0, h + 18.0], [w + 40.0, -18.0]])
-            .with_labels([format!("{c0:.4}"), format!("{c1:.4} {}", carpet.colour_by)])
+        &rerun::Points2D::new([[bar_x, h + 40.0], [bar_x, -40.0], [bar_x, -80.0]])
+            .with_labels([
+                format!("{c0:.4}"),
+                format!("{c1:.4}"),
+                format!("colour: {}", carpet.colour_by),
+            ])
             .with_colors([grey])
             .with_radii([1.0]),
     )?;
@@ -204,12 +223,19 @@ fn blueprint() -> Blueprint {
             .with_origin("carpet/travel")
             .into(),
     ]);
-    let lower = Grid::new([
-        TimeSeriesView::new("Time response of the shown variant")
-            .with_origin("variant")
+    let lower = Horizontal::new([
+        TimeSeriesView::new("Shown variant: road and suspension travel, mm")
+            .with_origin("variant/displacement_mm")
+            .into(),
+        TimeSeriesView::new("Shown variant: body acceleration, m/s²")
+            .with_origin("variant/body_acceleration_m_s2")
+            .into(),
+        TimeSeriesView::new("Shown variant: dynamic tire force, kN")
+            .with_origin("variant/tire_force_kn")
             .into(),
         TextDocumentView::new("Sweep").with_origin("summary").into(),
-    ]);
+    ])
+    .with_column_shares([0.25, 0.25, 0.25, 0.25]);
     Blueprint::new(Vertical::new([carpets.into(), lower.into()]).with_row_shares([0.62, 0.38]))
         .with_auto_views(false)
         .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
@@ -247,6 +273,7 @@ pub fn save(
             carpet,
             |p| p.tire_load_ratio,
             "dynamic tire load RMS / static load",
+            response.map(|r| r.id),
         )?;
         log_panel(
             &rec,
@@ -254,6 +281,7 @@ pub fn save(
             carpet,
             |p| p.travel_m,
             "suspension travel RMS, m",
+            response.map(|r| r.id),
         )?;
         rec.log_static(
             "summary",
@@ -262,14 +290,18 @@ pub fn save(
         if let Some(r) = response {
             let ch = &r.channels;
             let time = || rerun::TimeColumn::new_duration_secs(SIM_TIME, ch.time_s.iter().copied());
+            let mm = |v: &[f64]| v.iter().map(|x| x * 1000.0).collect::<Vec<f64>>();
             for (name, values) in [
-                ("body_acceleration_m_s2", &ch.body_acceleration_m_s2),
-                ("suspension_deflection_m", &ch.suspension_deflection_m),
+                ("body_acceleration_m_s2", ch.body_acceleration_m_s2.clone()),
+                (
+                    "displacement_mm/suspension_travel",
+                    mm(&ch.suspension_deflection_m),
+                ),
+                ("displacement_mm/road", mm(&ch.road_m)),
                 (
                     "tire_force_kn",
-                    &ch.tire_force_n.iter().map(|f| f / 1000.0).collect(),
+                    ch.tire_force_n.iter().map(|f| f / 1000.0).collect(),
                 ),
-                ("road_mm", &ch.road_m.iter().map(|y| y * 1000.0).collect()),
             ] {
                 rec.send_columns(
                     format!("variant/{name}"),
