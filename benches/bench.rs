@@ -183,7 +183,7 @@ fn sweeps() {
     use wishbone::sweep::plan::{Plan, SweepRequest};
     use wishbone::sweep::spec::parse_axis;
     let dir = tempfile::tempdir().unwrap();
-    let plan = |metrics: Option<&str>, samples: usize| {
+    let plan = |metrics: Option<&str>, samples: usize, comfort_points: usize| {
         let axes = [
             "quarter_car.spring_rate_n_per_m=1.5e5:6e5",
             "damping.a1_per_s=0.5:8",
@@ -200,6 +200,7 @@ fn sweeps() {
             metrics: metrics.map(|m| m.split(',').map(str::to_string).collect()),
             class: None,
             pareto: vec![],
+            comfort_points,
         })
         .unwrap()
     };
@@ -225,15 +226,26 @@ fn sweeps() {
         ),
         ("every group (modes,ride,comfort,buckling)", None, 400),
     ] {
-        let p = plan(metrics, n);
+        let p = plan(metrics, n, wishbone::analysis::suite::COMFORT_POINTS);
         let (one, two) = (time(&p, 1), time(&p, 2));
         println!(
             "  {label:<44} 1 thread {one:>8.0}/s, 2 threads {two:>8.0}/s, speed-up {:.2}",
             two / one
         );
     }
+    let p = plan(None, 1000, 100);
+    let (one, two) = (time(&p, 1), time(&p, 2));
+    println!(
+        "  {:<44} 1 thread {one:>8.0}/s, 2 threads {two:>8.0}/s, speed-up {:.2}",
+        "every group, comfort grid of 100 points",
+        two / one
+    );
     let before = peak_rss_mib();
-    let p = plan(Some("modes,ride"), 40_000);
+    let p = plan(
+        Some("modes,ride"),
+        40_000,
+        wishbone::analysis::suite::COMFORT_POINTS,
+    );
     let rate = time(&p, 2);
     println!(
         "  40 000 variants (modes,ride) at {rate:.0}/s: peak memory {before:.1} MiB before, {:.1} MiB after",

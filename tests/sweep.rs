@@ -651,3 +651,41 @@ fn save_writes_the_carpet_recording() {
         );
     }
 }
+
+/// `--comfort-points N` is the `comfort` command's `--points N`.
+#[test]
+fn a_coarser_comfort_grid_is_the_comfort_commands_points() {
+    let dir = tempfile::tempdir().unwrap();
+    sweep(
+        dir.path(),
+        &[
+            "--vary",
+            "damping.a2_s=0.003:0.006:2",
+            "--metrics",
+            "comfort",
+            "--comfort-points",
+            "120",
+            "--out",
+            "c.csv",
+        ],
+    );
+    let (h, rows) = rows(&dir.path().join("c.csv"));
+    let single = run_json(&[
+        "comfort",
+        "--json",
+        "--points",
+        "120",
+        "--speed-kmh",
+        "120",
+        "--set",
+        &format!("damping.a2_s={:?}", rows[1].parameters[0]),
+    ]);
+    for m in single["models"].as_array().unwrap() {
+        let col = format!("comfort.{}.120kmh.a_w_m_s2", m["name"].as_str().unwrap());
+        same(
+            metric(&h, &rows[1], &col),
+            m["weighted_rms_m_s2"].as_f64().unwrap(),
+            &col,
+        );
+    }
+}

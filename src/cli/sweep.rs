@@ -42,6 +42,9 @@ pub struct SweepArgs {
     /// ISO 8608 road class A–H of the comfort metrics (default: the scene's ISO 8608 road, else C).
     #[arg(long)]
     class: Option<String>,
+    /// Log-spaced points of the comfort metrics' integral over 0.5–80 Hz (as `comfort --points`).
+    #[arg(long, default_value_t = crate::analysis::suite::COMFORT_POINTS)]
+    comfort_points: usize,
     /// Output file, .csv, .jsonl or .parquet (default: CSV on stdout).
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
@@ -111,6 +114,12 @@ fn request(args: &SweepArgs) -> anyhow::Result<SweepRequest> {
         metrics: args.metrics.clone(),
         class,
         pareto: args.pareto.clone(),
+        comfort_points: super::analysis_args::count(
+            "--comfort-points",
+            args.comfort_points,
+            2,
+            super::analysis_args::MAX_POINTS,
+        )?,
     })
 }
 

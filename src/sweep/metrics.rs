@@ -22,7 +22,7 @@ use crate::analysis::frequency_response::{
 use crate::analysis::load_cases::{LoadCase, wishbone_load_cases, wishbone_unit_load_model};
 use crate::analysis::load_sweep::linear_buckling;
 use crate::analysis::ride_comfort::{RoadClass, ride_comfort};
-use crate::analysis::suite::{COMFORT_F_MAX_HZ, COMFORT_F_MIN_HZ, COMFORT_POINTS};
+use crate::analysis::suite::{COMFORT_F_MAX_HZ, COMFORT_F_MIN_HZ};
 use crate::scene::WishboneScene;
 use crate::scene::build::SolvedModel;
 
@@ -67,6 +67,9 @@ pub trait MetricGroup: Send + Sync {
 pub struct MetricOptions {
     /// The ISO 8608 road class of the comfort group.
     pub class: RoadClass,
+    /// Points of the comfort group's log grid over 0.5–80 Hz (the `comfort`
+    /// command's `--points`; 800 by default).
+    pub comfort_points: usize,
 }
 
 /// The groups `--metrics` knows, in the default order.
@@ -83,7 +86,7 @@ pub fn build_group(
     Ok(match name {
         "modes" => Box::new(Modes::new(base)),
         "ride" => Box::new(Ride::new(base)),
-        "comfort" => Box::new(Comfort::new(base, options.class)?),
+        "comfort" => Box::new(Comfort::new(base, options.class, options.comfort_points)?),
         "buckling" => Box::new(BucklingGroup::new(base)),
         other => {
             return Err(format!(
@@ -201,7 +204,7 @@ struct Comfort {
 }
 
 impl Comfort {
-    fn new(base: &Solved, class: RoadClass) -> Result<Comfort, String> {
+    fn new(base: &Solved, class: RoadClass, points: usize) -> Result<Comfort, String> {
         let models: Vec<String> = base.models.iter().map(|m| m.model.name.clone()).collect();
         let speeds_kmh = base.scene.speeds_kmh.clone();
         let mut columns = Vec::new();
@@ -219,8 +222,8 @@ impl Comfort {
             models,
             speeds_kmh,
             class,
-            grid: log_grid(COMFORT_F_MIN_HZ, COMFORT_F_MAX_HZ, COMFORT_POINTS)
-                .map_err(|e| e.to_string())?,
+            grid: log_grid(COMFORT_F_MIN_HZ, COMFORT_F_MAX_HZ, points)
+                .map_err(|e| format!("--comfort-points: {e}"))?,
             columns,
         })
     }

@@ -36,6 +36,8 @@ pub struct SweepRequest {
     pub class: Option<RoadClass>,
     /// `--pareto` objectives.
     pub pareto: Vec<String>,
+    /// Points of the comfort grid.
+    pub comfort_points: usize,
 }
 
 /// A planned sweep.
@@ -96,7 +98,14 @@ impl Plan {
             if groups.iter().any(|g: &Box<dyn MetricGroup>| g.name() == n) {
                 return Err(format!("--metrics: `{n}` is listed twice"));
             }
-            groups.push(build_group(n, &solved, MetricOptions { class })?);
+            groups.push(build_group(
+                n,
+                &solved,
+                MetricOptions {
+                    class,
+                    comfort_points: req.comfort_points,
+                },
+            )?);
         }
         let metrics: Vec<_> = groups.iter().flat_map(|g| g.columns().to_vec()).collect();
         let mut header = Header {
@@ -108,13 +117,14 @@ impl Plan {
         };
         super::pareto::objectives(&header.pareto, &header)?;
         let identity = format!(
-            "wishbone {}\nscene {}\nset {:?}\ndesign {}\nmetrics {:?}\nclass {:?}\npareto {:?}\ncolumns {:?}",
+            "wishbone {}\nscene {}\nset {:?}\ndesign {}\nmetrics {:?}\nclass {:?}\ncomfort points {}\npareto {:?}\ncolumns {:?}",
             env!("CARGO_PKG_VERSION"),
             req.text,
             req.sets,
             design.canonical(),
             names,
             class,
+            req.comfort_points,
             req.pareto,
             header.column_names()
         );
