@@ -689,3 +689,47 @@ fn a_coarser_comfort_grid_is_the_comfort_commands_points() {
         );
     }
 }
+
+/// Ctrl-C stops a sweep after the chunk in flight and leaves no file, not
+/// even a temporary one.
+#[test]
+fn an_interrupted_sweep_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let child = Command::new(bin())
+        .args([
+            "sweep",
+            "--vary",
+            &format!("{K}=1.5e5:6e5"),
+            "--lhs",
+            "100000",
+            "--metrics",
+            "comfort",
+            "--threads",
+            "1",
+            "--out",
+            "big.parquet",
+        ])
+        .current_dir(dir.path())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let kill = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        out.status.code(),
+        Some(if cfg!(feature = "viz") { 130 } else { 2 }),
+        "{err}"
+    );
+    assert!(err.contains("no output written"), "{err}");
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert!(left.is_empty(), "left behind: {left:?}");
+}

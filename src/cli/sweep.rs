@@ -21,6 +21,7 @@ use clap::Args;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Arguments of `wishbone sweep`.
 #[derive(Debug, Args)]
@@ -123,6 +124,30 @@ fn request(args: &SweepArgs) -> anyhow::Result<SweepRequest> {
     })
 }
 
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+/// Ctrl-C stops the sweep after the chunk in flight; the output file is then
+/// not written (its temporary file is removed).
+fn install_ctrlc() {
+    let _ = ctrlc::set_handler(|| {
+        if INTERRUPTED.swap(true, Ordering::SeqCst) {
+            std::process::exit(130);
+        }
+        eprintln!(
+            "interrupted: stopping after the variants in flight (Ctrl-C again to quit at once)"
+        );
+    });
+}
+
+/// The error of an interrupted sweep (exit 130 with the viewer layer, else 2).
+fn interrupted(done: u64, total: u64) -> anyhow::Error {
+    let message = format!("interrupted after {done} of {total} variants: no output written");
+    #[cfg(feature = "viz")]
+    return anyhow::Error::new(super::Interrupted).context(message);
+    #[cfg(not(feature = "viz"))]
+    anyhow::anyhow!(message)
+}
+
 /// Runs the command.
 pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
     let req = request(args)?;
@@ -165,6 +190,14 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
         .build()?;
     let ids = shard.ids(plan.header.variants);
     let bar = progress_bar(ids.end - ids.start);
+    install_ctrlc();
+    let total = ids.end - ids.start;
+    let check = |r: &Row| -> anyhow::Result<()> {
+        if INTERRUPTED.load(Ordering::SeqCst) {
+            return Err(interrupted(r.id - ids.start, total));
+        }
+        Ok(())
+    };
     let mut failures = 0u64;
     let mut observe = |r: &Row| {
         failures += u64::from(r.error.is_some());
@@ -180,6 +213,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
             ids.clone(),
             &pool,
             |r| {
+                check(&r)?;
                 observe(&r);
                 writer.push(r)
             },
@@ -197,7 +231,15 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
             .unwrap_or("csv");
         let first = dir.path().join(format!("rows.{ext}"));
         let mut writer = SweepWriter::create(Some(&first), &plan.header)?;
-        plan.run(ids.clone(), &pool, |r| writer.push(r), |n| bar.inc(n))?;
+        plan.run(
+            ids.clone(),
+            &pool,
+            |r| {
+                check(&r)?;
+                writer.push(r)
+            },
+            |n| bar.inc(n),
+        )?;
         writer.commit()?;
         let merged = merge(&[first], args.out.as_deref(), false, &mut observe)?;
         on_front = Some(merged.on_front);

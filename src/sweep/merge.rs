@@ -91,10 +91,11 @@ pub fn merge(
                 scan.last = r.id;
                 scan.rows += 1;
                 let goals = goals_cell.get().expect("header read first");
-                if !goals.is_empty() && r.error.is_none() {
-                    if let Some(p) = point(goals, &r.metrics) {
-                        points.push((r.id, p));
-                    }
+                if !goals.is_empty()
+                    && r.error.is_none()
+                    && let Some(p) = point(goals, &r.metrics)
+                {
+                    points.push((r.id, p));
                 }
                 Ok(())
             },

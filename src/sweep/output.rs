@@ -39,7 +39,7 @@ impl Format {
 enum Inner {
     Csv(Box<dyn Write + Send>),
     Jsonl(Box<dyn Write + Send>),
-    Parquet(parquet::ParquetRows<Box<dyn Write + Send>>),
+    Parquet(Box<parquet::ParquetRows<Box<dyn Write + Send>>>),
 }
 
 /// A stream of rows into one output.
@@ -94,7 +94,7 @@ impl SweepWriter {
                 jsonl::write_header(&mut out, header)?;
                 Inner::Jsonl(out)
             }
-            Format::Parquet => Inner::Parquet(parquet::ParquetRows::new(out, header)?),
+            Format::Parquet => Inner::Parquet(Box::new(parquet::ParquetRows::new(out, header)?)),
         };
         Ok(SweepWriter {
             header: header.clone(),

@@ -93,9 +93,9 @@ impl Plan {
             Some(list) => list.clone(),
             None => group_names().iter().map(|s| s.to_string()).collect(),
         };
-        let mut groups = Vec::new();
+        let mut groups: Vec<Box<dyn MetricGroup>> = Vec::new();
         for n in &names {
-            if groups.iter().any(|g: &Box<dyn MetricGroup>| g.name() == n) {
+            if groups.iter().any(|g| g.name() == n) {
                 return Err(format!("--metrics: `{n}` is listed twice"));
             }
             groups.push(build_group(

@@ -73,7 +73,7 @@ pub fn parse_axis(text: &str, lhs: bool) -> Result<Axis, String> {
     };
     let start = number("START", parts[0])?;
     let stop = number("STOP", parts[1])?;
-    if !(stop > start) {
+    if stop <= start {
         return Err(bad(format!(
             "empty range: STOP ({stop}) must be greater than START ({start})"
         )));
