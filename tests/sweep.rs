@@ -733,3 +733,44 @@ fn an_interrupted_sweep_writes_nothing() {
         .collect();
     assert!(left.is_empty(), "left behind: {left:?}");
 }
+
+/// With `--pareto` each shard marks its own front; `merge` marks the front
+/// of all rows again, so the merged file is still the unsharded one.
+#[test]
+fn merged_shards_carry_the_front_of_the_whole_sweep() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let pareto = "comfort.rigid.80kmh.a_w_m_s2,comfort.rigid.80kmh.tire_load_rms_ratio";
+    let vary = format!("{K}=1.5e5:6e5:6");
+    let base = [
+        "--vary",
+        vary.as_str(),
+        "--vary",
+        "damping.a2_s=0.001:0.03:5",
+        "--metrics",
+        "comfort",
+        "--comfort-points",
+        "60",
+        "--pareto",
+        pareto,
+    ];
+    let mut a = base.to_vec();
+    a.extend(["--out", "whole.csv"]);
+    sweep(d, &a);
+    for i in 0..3 {
+        let shard = format!("{i}/3");
+        let out = format!("p{i}.csv");
+        let mut a = base.to_vec();
+        a.extend(["--shard", &shard, "--out", &out]);
+        sweep(d, &a);
+    }
+    let out = run_in(d, &["merge", "merged.csv", "p0.csv", "p1.csv", "p2.csv"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(bytes(&d.join("merged.csv")) == bytes(&d.join("whole.csv")));
+    let (_, rows) = rows(&d.join("whole.csv"));
+    assert!(rows.iter().filter(|r| r.pareto == Some(true)).count() >= 2);
+}
