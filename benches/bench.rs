@@ -173,6 +173,19 @@ fn peak_rss_mib() -> f64 {
         .map_or(f64::NAN, |kib| kib / 1024.0)
 }
 
+/// CPU time of this process so far (user + system), s, from `/proc/self/stat`
+/// (clock ticks of 1/100 s).
+fn cpu_s() -> f64 {
+    std::fs::read_to_string("/proc/self/stat")
+        .ok()
+        .and_then(|s| {
+            let after = s.rsplit_once(')')?.1;
+            let f: Vec<&str> = after.split_whitespace().collect();
+            Some((f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?) / 100.0)
+        })
+        .unwrap_or(f64::NAN)
+}
+
 /// Design-study throughput (issue 12): variants per second of
 /// `wishbone::sweep` on 1 and 2 threads for the modes + frequency-response
 /// metrics (`modes,ride`) and for every group, rows streamed to a CSV file;
@@ -211,11 +224,21 @@ fn sweeps() {
             .unwrap();
         let out = dir.path().join("bench.csv");
         let mut w = SweepWriter::create(Some(&out), &p.header).unwrap();
-        let start = Instant::now();
+        let (start, cpu) = (Instant::now(), cpu_s());
         p.run(0..p.header.variants, &pool, |r| w.push(r), |_| {})
             .unwrap();
         w.commit().unwrap();
-        p.header.variants as f64 / start.elapsed().as_secs_f64()
+        let n = p.header.variants as f64;
+        (n / start.elapsed().as_secs_f64(), n / (cpu_s() - cpu))
+    };
+    // On a machine shared with other jobs the wall-clock speed-up says little;
+    // variants per CPU-second show what the threads cost (equal: no overhead).
+    let line = |label: &str, p: &Plan| {
+        let ((one, one_cpu), (two, two_cpu)) = (time(p, 1), time(p, 2));
+        println!(
+            "  {label:<44} 1 thread {one:>7.0}/s, 2 threads {two:>7.0}/s (speed-up {:.2}); per CPU-second {one_cpu:.0} and {two_cpu:.0}",
+            two / one
+        );
     };
     println!("design study (wishbone sweep), variants/s, Latin hypercube over 3 keys:");
     for (label, metrics, n) in [
@@ -226,19 +249,14 @@ fn sweeps() {
         ),
         ("every group (modes,ride,comfort,buckling)", None, 400),
     ] {
-        let p = plan(metrics, n, wishbone::analysis::suite::COMFORT_POINTS);
-        let (one, two) = (time(&p, 1), time(&p, 2));
-        println!(
-            "  {label:<44} 1 thread {one:>8.0}/s, 2 threads {two:>8.0}/s, speed-up {:.2}",
-            two / one
+        line(
+            label,
+            &plan(metrics, n, wishbone::analysis::suite::COMFORT_POINTS),
         );
     }
-    let p = plan(None, 1000, 100);
-    let (one, two) = (time(&p, 1), time(&p, 2));
-    println!(
-        "  {:<44} 1 thread {one:>8.0}/s, 2 threads {two:>8.0}/s, speed-up {:.2}",
+    line(
         "every group, comfort grid of 100 points",
-        two / one
+        &plan(None, 1000, 100),
     );
     let before = peak_rss_mib();
     let p = plan(
@@ -246,7 +264,7 @@ fn sweeps() {
         40_000,
         wishbone::analysis::suite::COMFORT_POINTS,
     );
-    let rate = time(&p, 2);
+    let (rate, _) = time(&p, 2);
     println!(
         "  40 000 variants (modes,ride) at {rate:.0}/s: peak memory {before:.1} MiB before, {:.1} MiB after",
         peak_rss_mib()
