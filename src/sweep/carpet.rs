@@ -107,3 +107,57 @@ impl CarpetSpec {
         self.carpet
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::metrics::Column;
+
+    #[test]
+    fn reads_the_first_speed_of_the_model_and_skips_failures() {
+        let col = |n: &str, u: &str| Column {
+            name: n.into(),
+            unit: u.into(),
+        };
+        let header = Header {
+            sweep_hash: "0".into(),
+            variants: 3,
+            parameters: vec!["a".into(), "b".into()],
+            metrics: ["rigid", "fe"]
+                .iter()
+                .flat_map(|m| {
+                    ["80kmh", "120kmh"].iter().flat_map(move |v| {
+                        [
+                            col(&format!("comfort.{m}.{v}.a_w_m_s2"), "m/s²"),
+                            col(&format!("comfort.{m}.{v}.tire_load_rms_ratio"), "1"),
+                            col(&format!("comfort.{m}.{v}.travel_rms_m"), "m"),
+                        ]
+                    })
+                })
+                .collect(),
+            pareto: vec![],
+        };
+        let mut spec = CarpetSpec::new(&header, "fe", Some("b")).unwrap();
+        let row = |id: u64, error: Option<&str>| Row {
+            id,
+            parameters: vec![10.0 + id as f64, 20.0 + id as f64],
+            metrics: (0..12).map(|k| (id * 100 + k) as f64).collect(),
+            pareto: Some(id == 2),
+            error: error.map(str::to_string),
+        };
+        for r in [row(0, None), row(1, Some("buckled")), row(2, None)] {
+            spec.push(&r);
+        }
+        let c = spec.finish();
+        assert_eq!(c.columns[0], "comfort.fe.80kmh.a_w_m_s2");
+        assert_eq!(c.points.len(), 2);
+        let p = c.points[1];
+        assert_eq!(
+            (p.id, p.a_w_m_s2, p.tire_load_ratio, p.travel_m),
+            (2, 206.0, 207.0, 208.0)
+        );
+        assert_eq!((p.colour, p.pareto), (22.0, true));
+        assert!(CarpetSpec::new(&header, "fe_loaded", None).is_err());
+        assert!(CarpetSpec::new(&header, "fe", Some("c")).is_err());
+    }
+}
