@@ -290,7 +290,7 @@ fn progress_bar(len: u64) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(len);
     bar.set_style(
         indicatif::ProgressStyle::with_template(
-            "{bar:40} {pos}/{len} variants, {per_sec}, ETA {eta}",
+            "{bar:40} {pos}/{len} variants, {per_sec:0}, ETA {eta}",
         )
         .expect("valid template"),
     );
