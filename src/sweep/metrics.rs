@@ -19,7 +19,7 @@ use crate::analysis::frequency_response::{
     BODY_ACCELERATION, SUSPENSION_DEFLECTION, TIRE_FORCE, frequency_response, log_grid,
     quarter_car_response,
 };
-use crate::analysis::load_cases::{LoadCase, wishbone_load_cases, wishbone_unit_load_model};
+use crate::analysis::link_load_cases::{LoadCase, wishbone_load_cases, wishbone_unit_load_model};
 use crate::analysis::load_sweep::linear_buckling;
 use crate::analysis::ride_comfort::{RoadClass, ride_comfort};
 use crate::analysis::suite::{COMFORT_F_MAX_HZ, COMFORT_F_MIN_HZ};
