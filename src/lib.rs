@@ -25,6 +25,7 @@ pub mod cli;
 pub mod damping;
 pub mod dynamics;
 pub mod fe;
+pub mod kinematics;
 pub mod modal;
 pub mod model;
 pub mod rigid;

@@ -1,0 +1,107 @@
+//! Sweeps: the linkage solved along bump travel, body roll or rack travel by
+//! continuation from the design position (docs/kinematics.md §2.3). Each
+//! point starts from its neighbour; a step Newton cannot take is halved, and
+//! where even a tiny step fails the sweep stops with an error naming the
+//! travel reached and why.
+
+use super::solver::{Input, Linkage, SolveError, State};
+
+/// A sweep that cannot be completed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReachError {
+    /// The value asked for (m or rad, as the sweep's parameter).
+    pub target: f64,
+    /// The last value solved.
+    pub reached: f64,
+    /// Why it stopped.
+    pub reason: String,
+}
+
+/// Steps halved at most this often between two requested points.
+const MAX_HALVINGS: usize = 40;
+
+/// Solves the linkage at every `values[i]` of the parameter mapped to an
+/// input by `input`, by continuation from the design position (parameter 0
+/// must give the design input). The result is in the order of `values`.
+pub fn sweep(
+    linkage: &Linkage,
+    values: &[f64],
+    input: impl Fn(f64) -> Input,
+) -> Result<Vec<State>, ReachError> {
+    let mut out = vec![State::design(); values.len()];
+    let mut order: Vec<usize> = (0..values.len()).collect();
+    order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
+    let (neg, pos): (Vec<usize>, Vec<usize>) = order.into_iter().partition(|&i| values[i] < 0.0);
+    for side in [pos, neg.into_iter().rev().collect::<Vec<_>>()] {
+        let (mut at, mut state) = (0.0, State::design());
+        for i in side {
+            state = walk(linkage, &input, at, &state, values[i])?;
+            at = values[i];
+            out[i] = state;
+        }
+    }
+    Ok(out)
+}
+
+/// From `state` at parameter `from` to parameter `to`, halving steps as needed.
+fn walk(
+    linkage: &Linkage,
+    input: &impl Fn(f64) -> Input,
+    from: f64,
+    state: &State,
+    to: f64,
+) -> Result<State, ReachError> {
+    let (mut at, mut x) = (from, *state);
+    let mut step = to - from;
+    let mut halvings = 0;
+    while at != to {
+        let next = if (to - at).abs() <= step.abs() {
+            to
+        } else {
+            at + step
+        };
+        match linkage.solve(&input(next), &x) {
+            Ok(solved) => {
+                x = solved;
+                at = next;
+            }
+            Err(e) => {
+                halvings += 1;
+                if halvings > MAX_HALVINGS {
+                    return Err(ReachError {
+                        target: to,
+                        reached: at,
+                        reason: diagnose(linkage, &x, &input(at), e),
+                    });
+                }
+                step /= 2.0;
+            }
+        }
+    }
+    Ok(x)
+}
+
+/// Says why the linkage cannot go on from `state`.
+fn diagnose(linkage: &Linkage, state: &State, input: &Input, e: SolveError) -> String {
+    let [lower, upper] = linkage.arm_inclinations(state, input);
+    let worst = if lower.abs() >= upper.abs() {
+        ("lower", lower)
+    } else {
+        ("upper", upper)
+    };
+    let reason = if worst.1.abs().to_degrees() > 60.0 {
+        format!(
+            "the {} arm passes over centre ({:.1}° from the road plane)",
+            worst.0,
+            worst.1.to_degrees()
+        )
+    } else {
+        format!(
+            "the tie rod ({:.1} mm) cannot follow the upright (arms at {:.1}° and {:.1}°)",
+            linkage.tie_rod_m() * 1e3,
+            lower.to_degrees(),
+            upper.to_degrees()
+        )
+    };
+    format!("{reason}; {e}")
+}
