@@ -2,7 +2,9 @@
 //!
 //! Coordinates: `v₁` body, `v₃` wheel. With the spring at the middle of the
 //! rigid lower arm, its seat moves by `v₂ = (v₁ + v₃)/2` (eq 3.26), so the
-//! spring acts with `k/4` between body and wheel (eq 3.32).
+//! spring acts with `k/4` between body and wheel (eq 3.32). In general the
+//! spring compresses by MR·(v₃ − v₁), MR the motion ratio of the 3-D
+//! kinematics at design, and acts with the wheel rate k·MR² (docs/kinematics.md §4).
 
 use crate::model::{Model, ModelKind, Probe, QuarterCarOutputs, Rayleigh};
 use nalgebra::{DMatrix, DVector};
@@ -18,15 +20,20 @@ pub struct QuarterCar {
     pub spring_rate_n_per_m: f64,
     /// Tire vertical rate k_t, N/m.
     pub tire_rate_n_per_m: f64,
-    /// Where the spring seat sits along the lower arm, from the body pivot
-    /// (0) to the outer joint (1); the thesis has 0.5.
+    /// Where the spring seat sits along its arm in the front view, from the
+    /// body pivot (0) to the outer joint (1); the thesis has 0.5 (FE model, drawing).
     pub spring_seat_fraction: f64,
+    /// The seat is on the upper arm (else the lower), FE model and drawing.
+    pub spring_on_upper_arm: bool,
+    /// Spring compression per unit wheel travel at design, from the 3-D
+    /// kinematics (`crate::kinematics::design`); the thesis geometry gives 0.5.
+    pub spring_motion_ratio: f64,
 }
 
-/// Builds the rigid model, eqs 3.31–3.33 (generalised to a seat fraction s:
-/// the seat moves `(1 − s)·v₁ + s·v₃`, so the spring acts with `s²·k`).
+/// Builds the rigid model, eqs 3.31–3.33 (generalised to a motion ratio s:
+/// the spring compresses by `s·(v₃ − v₁)`, so it acts with `s²·k`).
 pub fn rigid_model(qc: &QuarterCar, damping: Rayleigh) -> Model {
-    let s = qc.spring_seat_fraction;
+    let s = qc.spring_motion_ratio;
     let ke = s * s * qc.spring_rate_n_per_m;
     let kt = qc.tire_rate_n_per_m;
     let mass = DMatrix::from_row_slice(2, 2, &[qc.body_mass_kg, 0.0, 0.0, qc.wheel_mass_kg]);
@@ -43,7 +50,7 @@ pub fn rigid_model(qc: &QuarterCar, damping: Rayleigh) -> Model {
         outputs: Some(QuarterCarOutputs {
             body_dof: 0,
             wheel_dof: 1,
-            // seat displacement minus body displacement: s·(v₃ − v₁)
+            // spring compression: MR·(v₃ − v₁)
             suspension_deflection: Probe {
                 name: "suspension".into(),
                 weights: DVector::from_vec(vec![-s, s]),

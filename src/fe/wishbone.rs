@@ -6,9 +6,11 @@
 //! ends share `u₁, v₁`, and `u₁` is fixed. The ends are hinges (each arm end
 //! has its own rotation). The outer joints share the vertical displacement
 //! `v₃` (a rigid upright) but keep their own horizontal ones. The coil spring
-//! (eq 3.11) acts vertically between the lower arm's spring seat and the body;
+//! (eq 3.11) acts vertically between the spring seat (on the lower arm in the
+//! thesis; on the arm the scene names) and the body, with the rate that gives
+//! the kinematic wheel rate k·MR² in the rigid-link limit (`scene::build`);
 //! m_c sits on `v₁`, m_t on `v₃`, and the tire k_t joins `v₃` to the road
-//! (eq 3.33). The lower arm always has a node at the spring seat.
+//! (eq 3.33). The arm with the spring always has a node at the spring seat.
 
 use super::condense::{self, CondenseError};
 use super::element::{self, Section};
@@ -67,9 +69,15 @@ pub fn frame(spec: &WishboneSpec, forces: LinkForces) -> Frame {
     let li = f.add_node("lower_inner", h.lower_inner_m);
     let lo = f.add_node("lower_outer", h.lower_outer_m);
     let s = qc.spring_seat_fraction;
+    // the spring seat splits the arm that carries it (the thesis: the lower)
+    let (inner, outer, inner_m, outer_m) = if qc.spring_on_upper_arm {
+        (ui, uo, h.upper_inner_m, h.upper_outer_m)
+    } else {
+        (li, lo, h.lower_inner_m, h.lower_outer_m)
+    };
     let seat_at = [
-        h.lower_inner_m[0] + s * (h.lower_outer_m[0] - h.lower_inner_m[0]),
-        h.lower_inner_m[1] + s * (h.lower_outer_m[1] - h.lower_inner_m[1]),
+        inner_m[0] + s * (outer_m[0] - inner_m[0]),
+        inner_m[1] + s * (outer_m[1] - inner_m[1]),
     ];
     let seat = f.add_node("spring_seat", seat_at);
     let member = |name: &str, start, end, p| Member {
@@ -82,18 +90,27 @@ pub fn frame(spec: &WishboneSpec, forces: LinkForces) -> Frame {
         hinge_end: false,
     };
     let n = spec.elements_per_arm.max(1);
-    f.add_member(member("upper", ui, uo, forces.upper_n), n, "upper");
     let inboard = ((n as f64 * s).round() as usize).clamp(1, n.max(2) - 1);
     let outboard = n.saturating_sub(inboard).max(1);
+    let (split, whole, whole_ends, whole_force, split_force) = if qc.spring_on_upper_arm {
+        ("upper", "lower", (li, lo), forces.lower_n, forces.upper_n)
+    } else {
+        ("lower", "upper", (ui, uo), forces.upper_n, forces.lower_n)
+    };
     f.add_member(
-        member("lower", li, seat, forces.lower_n),
-        inboard,
-        "lower_in",
+        member(whole, whole_ends.0, whole_ends.1, whole_force),
+        n,
+        whole,
     );
     f.add_member(
-        member("lower", seat, lo, forces.lower_n),
+        member(split, inner, seat, split_force),
+        inboard,
+        &format!("{split}_in"),
+    );
+    f.add_member(
+        member(split, seat, outer, split_force),
         outboard,
-        "lower_out",
+        &format!("{split}_out"),
     );
     let at = |node, dof| NodeDof { node, dof };
     f.ties.extend([

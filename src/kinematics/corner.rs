@@ -62,9 +62,9 @@ pub struct Corner {
     /// A second point on the wheel's spin axis, inboard of the wheel centre.
     pub spindle_inner: Point,
     /// Unloaded tyre radius, m.
-    pub tyre_radius_m: f64,
+    pub tire_radius_m: f64,
     /// Tyre width, m.
-    pub tyre_width_m: f64,
+    pub tire_width_m: f64,
 }
 
 /// The point names, as scene keys without the `_m` suffix.
@@ -92,9 +92,9 @@ pub fn mirror(p: &Point) -> Point {
 
 impl Corner {
     /// The design contact patch: the lowest point of the wheel's mid-plane
-    /// circle of radius `tyre_radius_m` (docs/kinematics.md §3).
+    /// circle of radius `tire_radius_m` (docs/kinematics.md §3).
     pub fn contact_patch(&self) -> Point {
-        contact_patch(&self.wheel_center, &self.spin_axis(), self.tyre_radius_m)
+        contact_patch(&self.wheel_center, &self.spin_axis(), self.tire_radius_m)
     }
 
     /// The unit spin axis, pointing outboard (from `spindle_inner` to `wheel_center`).

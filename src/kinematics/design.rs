@@ -82,7 +82,7 @@ pub struct Rates {
     /// Wheel rate k·MR², N/m.
     pub wheel_rate_n_per_m: f64,
     /// Tyre vertical rate, N/m.
-    pub tyre_rate_n_per_m: f64,
+    pub tire_rate_n_per_m: f64,
     /// Ride rate: the wheel rate in series with the tyre, N/m.
     pub ride_rate_n_per_m: f64,
     /// Ride frequency √(ride rate / sprung mass)/2π, Hz.
@@ -100,7 +100,7 @@ impl Rates {
             spring_motion_ratio: spring_mr,
             damper_motion_ratio: damper_mr,
             wheel_rate_n_per_m: wheel,
-            tyre_rate_n_per_m: tyre,
+            tire_rate_n_per_m: tyre,
             ride_rate_n_per_m: ride,
             ride_frequency_hz: (ride / sprung_mass_kg).sqrt() / (2.0 * std::f64::consts::PI),
         }

@@ -96,7 +96,7 @@ pub fn metrics(linkage: &Linkage, state: &State, input: &Input) -> Metrics {
     let lower = pivots(&c.lca_front, &c.lca_rear);
     let upper = pivots(&c.uca_front, &c.uca_rear);
     let s = (p.wheel_center - p.spindle_inner).normalize();
-    let cp = contact_patch(&p.wheel_center, &s, c.tyre_radius_m);
+    let cp = contact_patch(&p.wheel_center, &s, c.tire_radius_m);
     let camber_rad = -s.z.clamp(-1.0, 1.0).asin();
     let toe_rad = s.x.atan2(s.y);
     let k = (p.uca_outer - p.lca_outer).normalize();

@@ -33,8 +33,8 @@ fn parallelogram(f: f64) -> Corner {
         spring_arm: SpringArm::Lower,
         wheel_center: p(0.0, 0.8, 0.3),
         spindle_inner: p(0.0, 0.7, 0.3),
-        tyre_radius_m: 0.3,
-        tyre_width_m: 0.2,
+        tire_radius_m: 0.3,
+        tire_width_m: 0.2,
     }
 }
 
@@ -57,8 +57,8 @@ fn sla() -> Corner {
         spring_arm: SpringArm::Lower,
         wheel_center: p(0.0, 0.80, 0.31),
         spindle_inner: p(0.0, 0.70, 0.31),
-        tyre_radius_m: 0.31,
-        tyre_width_m: 0.2,
+        tire_radius_m: 0.31,
+        tire_width_m: 0.2,
     }
 }
 
@@ -81,8 +81,8 @@ fn car() -> Corner {
         spring_arm: SpringArm::Lower,
         wheel_center: p(0.0, 0.78, 0.31),
         spindle_inner: p(0.0, 0.70, 0.312),
-        tyre_radius_m: 0.31,
-        tyre_width_m: 0.215,
+        tire_radius_m: 0.31,
+        tire_width_m: 0.215,
     }
 }
 

@@ -38,10 +38,18 @@ pub fn road_input(road: &RoadProfile, speed_kmh: f64) -> RoadInput {
 /// The model names of the `double_wishbone` template, in order.
 pub const WISHBONE_MODELS: [&str; 3] = ["rigid", "fe", "fe_loaded"];
 
-/// The FE spec of a wishbone scene.
+/// The FE spec of a wishbone scene. The FE spring acts vertically at the
+/// front-view seat, which moves by the fraction s of the wheel travel in the
+/// rigid-link limit; its rate k·(MR/s)² gives the kinematic wheel rate k·MR²
+/// (docs/kinematics.md §4; the thesis: MR = s = 0.5, the rate is k).
 pub fn wishbone_spec(s: &WishboneScene) -> WishboneSpec {
+    let q = &s.quarter_car;
+    let scale = q.spring_motion_ratio / q.spring_seat_fraction;
     WishboneSpec {
-        quarter_car: s.quarter_car,
+        quarter_car: crate::rigid::QuarterCar {
+            spring_rate_n_per_m: q.spring_rate_n_per_m * scale * scale,
+            ..*q
+        },
         section: s.section,
         elements_per_arm: s.elements_per_arm,
         hardpoints: s.hardpoints,

@@ -14,6 +14,7 @@ pub mod overrides;
 pub mod raw;
 pub mod raw_frame;
 pub mod validate;
+pub mod validate_corner;
 pub mod validate_frame;
 
 pub use error::SceneError;
@@ -149,8 +150,17 @@ pub struct WishboneScene {
     pub vehicle: Vehicle,
     /// Speeds analysed, km/h.
     pub speeds_kmh: Vec<f64>,
-    /// Figure 2.10(b) link parameters.
+    /// Figure 2.10(b) link parameters used by the load analysis: those of
+    /// the hardpoints, δ overridden where the scene says so.
     pub joints: JointGeometry,
+    /// Figure 2.10(b) link parameters as the hardpoints give them.
+    pub joints_from_hardpoints: JointGeometry,
+    /// The 3-D corner (ISO 8855), the one description of the geometry.
+    pub corner: crate::kinematics::Corner,
+    /// Its kinematic design values.
+    pub kinematics: crate::kinematics::Design,
+    /// Motion ratios, wheel, ride rate and ride frequency at design.
+    pub rates: crate::kinematics::Rates,
     /// Table 4.4 data.
     pub quarter_car: QuarterCar,
     /// Eq 3.12 coil data, if given.
@@ -159,9 +169,9 @@ pub struct WishboneScene {
     pub section: Section,
     /// Elements per arm.
     pub elements_per_arm: usize,
-    /// Arm hardpoints.
+    /// The front-view projection of the corner: the FE and rigid models' plane.
     pub hardpoints: Hardpoints,
-    /// Drawing-only geometry.
+    /// Front-view drawing geometry, from the corner.
     pub drawing: DrawingGeometry,
     /// Damping.
     pub damping: DampingSpec,

@@ -11,6 +11,7 @@ use serde::Deserialize;
 pub struct RawWishbone {
     pub title: Option<String>,
     pub vehicle: RawVehicle,
+    #[serde(default)]
     pub joint_geometry: RawJointGeometry,
     pub quarter_car: RawQuarterCar,
     pub coil_spring: Option<RawCoilSpring>,
@@ -62,14 +63,11 @@ fn frontal_area_fraction() -> f64 {
     0.80
 }
 
-#[derive(Debug, Deserialize)]
+/// The lever arms a, b, c, d follow from `[hardpoints]`; only δ may be overridden.
+#[derive(Debug, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct RawJointGeometry {
-    pub a_m: f64,
-    pub b_m: f64,
-    pub c_m: f64,
-    pub d_m: f64,
-    pub upper_link_angle_deg: f64,
+    pub upper_link_angle_deg: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -77,14 +75,10 @@ pub struct RawJointGeometry {
 pub struct RawQuarterCar {
     pub body_mass_kg: f64,
     pub wheel_mass_kg: f64,
-    pub spring_rate_n_per_m: f64,
+    /// Exactly one of the coil rate and the wheel rate.
+    pub spring_rate_n_per_m: Option<f64>,
+    pub wheel_rate_n_per_m: Option<f64>,
     pub tire_rate_n_per_m: f64,
-    #[serde(default = "half")]
-    pub spring_seat_fraction: f64,
-}
-
-fn half() -> f64 {
-    0.5
 }
 
 #[derive(Debug, Deserialize)]
@@ -117,18 +111,32 @@ fn two() -> i64 {
     2
 }
 
+/// One corner in 3-D, ISO 8855 (x forward, y left, z up), m.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawHardpoints {
-    pub upper_inner_m: [f64; 2],
-    pub upper_outer_m: [f64; 2],
-    pub lower_inner_m: [f64; 2],
-    pub lower_outer_m: [f64; 2],
-    pub wheel_center_m: [f64; 2],
-    pub wheel_radius_m: f64,
+    pub lca_front_m: [f64; 3],
+    pub lca_rear_m: [f64; 3],
+    pub lca_outer_m: [f64; 3],
+    pub uca_front_m: [f64; 3],
+    pub uca_rear_m: [f64; 3],
+    pub uca_outer_m: [f64; 3],
+    pub tierod_inner_m: [f64; 3],
+    pub tierod_outer_m: [f64; 3],
+    pub spring_lower_m: [f64; 3],
+    pub spring_upper_m: [f64; 3],
+    #[serde(default = "lower")]
+    pub spring_arm: String,
+    pub damper_lower_m: Option<[f64; 3]>,
+    pub damper_upper_m: Option<[f64; 3]>,
+    pub wheel_center_m: [f64; 3],
+    pub spindle_inner_m: [f64; 3],
+    pub tire_radius_m: f64,
     pub tire_width_m: f64,
-    pub arm_spread_m: f64,
-    pub spring_top_m: [f64; 2],
+}
+
+fn lower() -> String {
+    "lower".into()
 }
 
 #[derive(Debug, Deserialize)]

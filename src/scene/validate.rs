@@ -12,36 +12,17 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
     let c = Checker { file: file.into() };
     let vehicle = vehicle(&c, &raw.vehicle)?;
     let speeds_kmh = speeds(&c, "vehicle.speeds_kmh", &raw.vehicle.speeds_kmh)?;
-    let j = &raw.joint_geometry;
-    let joints = JointGeometry {
-        a_m: c.finite("joint_geometry.a_m", j.a_m)?,
-        b_m: c.finite("joint_geometry.b_m", j.b_m)?,
-        c_m: c.positive("joint_geometry.c_m", j.c_m)?,
-        d_m: c.finite("joint_geometry.d_m", j.d_m)?,
-        upper_link_angle_rad: c.angle_deg(
-            "joint_geometry.upper_link_angle_deg",
-            j.upper_link_angle_deg,
-            80.0,
-        )?,
-    };
-    let q = &raw.quarter_car;
-    let quarter_car = QuarterCar {
-        body_mass_kg: c.positive("quarter_car.body_mass_kg", q.body_mass_kg)?,
-        wheel_mass_kg: c.positive("quarter_car.wheel_mass_kg", q.wheel_mass_kg)?,
-        spring_rate_n_per_m: c
-            .positive("quarter_car.spring_rate_n_per_m", q.spring_rate_n_per_m)?,
-        tire_rate_n_per_m: c.positive("quarter_car.tire_rate_n_per_m", q.tire_rate_n_per_m)?,
-        spring_seat_fraction: c.within(
-            "quarter_car.spring_seat_fraction",
-            q.spring_seat_fraction,
-            0.05,
-            0.95,
-        )?,
-    };
+    let corner = super::validate_corner::corner(&c, &raw.hardpoints)?;
+    let joints_from_hardpoints = super::validate_corner::joint_levers(&corner.corner);
+    let joints = super::validate_corner::joints(
+        &c,
+        &joints_from_hardpoints,
+        raw.joint_geometry.upper_link_angle_deg,
+    )?;
+    let (quarter_car, rates) = super::validate_corner::quarter_car(&c, &raw.quarter_car, &corner)?;
     let coil = raw.coil_spring.as_ref().map(|s| coil(&c, s)).transpose()?;
     let section = section(&c, "links.section", &raw.links.section)?;
     let elements_per_arm = c.count("links.elements_per_arm", raw.links.elements_per_arm, 1, 64)?;
-    let (hardpoints, drawing) = hardpoints(&c, &raw.hardpoints)?;
     let damping = damping(&c, "damping", &raw.damping)?;
     let link_loads = match raw.link_loads {
         raw::RawLinkLoads::Explicit { upper_n, lower_n } => LinkLoadSource::Explicit(LinkForces {
@@ -71,12 +52,16 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         vehicle,
         speeds_kmh,
         joints,
+        joints_from_hardpoints,
+        corner: corner.corner,
+        kinematics: corner.design,
+        rates,
         quarter_car,
         coil,
         section,
         elements_per_arm,
-        hardpoints,
-        drawing,
+        hardpoints: corner.hardpoints,
+        drawing: corner.drawing,
         damping,
         link_loads,
         road,
@@ -161,39 +146,6 @@ pub fn section(c: &Checker, key: &str, s: &raw::RawSection) -> Result<Section, S
         second_moment_m4: c.positive(&format!("{key}.second_moment_m4"), s.second_moment_m4)?,
         density_kg_m3: c.non_negative(&format!("{key}.density_kg_m3"), s.density_kg_m3)?,
     })
-}
-
-fn hardpoints(
-    c: &Checker,
-    h: &raw::RawHardpoints,
-) -> Result<(Hardpoints, DrawingGeometry), SceneError> {
-    let p = |name: &str, v| c.point(&format!("hardpoints.{name}"), v);
-    let hp = Hardpoints {
-        upper_inner_m: p("upper_inner_m", h.upper_inner_m)?,
-        upper_outer_m: p("upper_outer_m", h.upper_outer_m)?,
-        lower_inner_m: p("lower_inner_m", h.lower_inner_m)?,
-        lower_outer_m: p("lower_outer_m", h.lower_outer_m)?,
-    };
-    for (name, a, b) in [
-        ("upper_outer_m", hp.upper_inner_m, hp.upper_outer_m),
-        ("lower_outer_m", hp.lower_inner_m, hp.lower_outer_m),
-    ] {
-        let length = (b[0] - a[0]).hypot(b[1] - a[1]);
-        if length < 1e-3 {
-            return Err(c.error(
-                &format!("hardpoints.{name}"),
-                format!("the arm must be at least 1 mm long, got {length} m"),
-            ));
-        }
-    }
-    let drawing = DrawingGeometry {
-        wheel_center_m: p("wheel_center_m", h.wheel_center_m)?,
-        wheel_radius_m: c.positive("hardpoints.wheel_radius_m", h.wheel_radius_m)?,
-        tire_width_m: c.positive("hardpoints.tire_width_m", h.tire_width_m)?,
-        arm_spread_m: c.positive("hardpoints.arm_spread_m", h.arm_spread_m)?,
-        spring_top_m: p("spring_top_m", h.spring_top_m)?,
-    };
-    Ok((hp, drawing))
 }
 
 /// Damping: a ratio in [0, 1), and optionally both explicit coefficients.

@@ -286,6 +286,8 @@ mod tests {
                 spring_rate_n_per_m: 340e3,
                 tire_rate_n_per_m: 235e3,
                 spring_seat_fraction: 0.5,
+                spring_on_upper_arm: false,
+                spring_motion_ratio: 0.5,
             },
             section: Section {
                 youngs_modulus_pa: 2.1e11,
