@@ -7,6 +7,7 @@ mod analysis_args;
 mod comfort;
 mod frf;
 mod json;
+mod kinematics;
 mod load_sweep;
 mod loads;
 mod modes;
@@ -82,6 +83,11 @@ enum Command {
         after_help = "Example:\n  wishbone comfort --class C --speed-kmh 80\n  wishbone comfort --json --class D --speed-kmh 120 --model fe_loaded"
     )]
     Comfort(comfort::ComfortArgs),
+    /// Exact 3-D kinematics of the corner against bump, roll and rack travel: camber, toe, caster, KPI, scrub, trail, roll centre, anti-dive, motion ratios, wheel rate.
+    #[command(
+        after_help = "Example:\n  wishbone kinematics\n  wishbone kinematics scenes/passenger_car.toml --json --bump-mm -60:60 --points 25\n  wishbone kinematics --csv kinematics.csv\n\nSigns (SAE J670 / ISO 8855, left wheel): bump +up; camber − top inboard; toe + toe-in; caster + top rearward; KPI + top inboard; scrub + axis inboard of the contact patch at the ground; trail + ahead; roll + left side up; rack + toward the left; steer + left turn. Full list: --help."
+    )]
+    Kinematics(kinematics::KinematicsArgs),
 }
 
 /// Parses the command line and runs the command.
@@ -95,6 +101,7 @@ pub fn main() -> anyhow::Result<ExitCode> {
         Some(Command::SpeedMap(args)) => speed_map::run(&args),
         Some(Command::LoadSweep(args)) => load_sweep::run(&args),
         Some(Command::Comfort(args)) => comfort::run(&args),
+        Some(Command::Kinematics(args)) => kinematics::run(&args),
         #[cfg(feature = "viz")]
         Some(Command::Run(args)) => run::run(&args),
         #[cfg(feature = "viz")]

@@ -89,8 +89,8 @@ pub struct RollPoint {
     /// Right wheel outputs, in its own (mirrored) frame: camber and toe in
     /// the same conventions as the left.
     pub right: Metrics,
-    /// Kinematic roll centre (y, z) in the road frame: where the two
-    /// wheels' force lines meet; `None` when they are parallel.
+    /// Kinematic roll centre (y, height above the road) in the road frame:
+    /// where the two wheels' force lines meet; `None` when they are parallel.
     pub roll_centre: Option<[f64; 2]>,
 }
 
@@ -127,7 +127,7 @@ pub fn roll(corner: &Corner, roll_rad: &[f64]) -> Result<Vec<RollPoint>, ReachEr
                 roll_rad: phi,
                 left,
                 right,
-                roll_centre: meet(pl, dl, pr, dr),
+                roll_centre: meet(pl, dl, pr, dr).map(|[y, z]| [y, z - linkage.ground_z()]),
             }
         })
         .collect())

@@ -60,16 +60,16 @@ impl Metrics {
         }
     }
 
-    /// Roll-centre height of a symmetric axle: where the line from the
-    /// contact patch through the front-view instant centre meets the
-    /// centreline y = 0, m; `None` when that line is vertical (it never meets it).
+    /// Roll-centre height of a symmetric axle above the road under the
+    /// contact patch: where the line from the contact patch through the
+    /// front-view instant centre meets the centreline y = 0, m; `None` when
+    /// that line is vertical (it never meets it).
     pub fn roll_centre_height_m(&self) -> Option<f64> {
         let [dy, dz] = self.fv_force_line;
-        if dy.abs() < 1e-12 {
+        if !(dy.abs() >= 1e-12) {
             return None;
         }
-        let c = self.contact_patch;
-        Some(c.z + (0.0 - c.y) * dz / dy)
+        Some(-self.contact_patch.y * dz / dy)
     }
 }
 
@@ -170,7 +170,12 @@ fn intersect(a: Line, b: Line, from: Vector2<f64>) -> (Option<Vector2<f64>>, Vec
         let p = Vector2::new((da * nb.y - db * na.y) / det, (na.x * db - nb.x * da) / det);
         let d = p - from;
         let d = if d.x > 0.0 { -d } else { d };
-        (Some(p), d.normalize())
+        if d.norm() > 0.0 {
+            (Some(p), d.normalize())
+        } else {
+            // the centre on the contact patch: the force line is undefined
+            (Some(p), Vector2::new(0.0, 1.0))
+        }
     } else {
         let d = Vector2::new(na.y, -na.x).normalize();
         (None, if d.x > 0.0 { -d } else { d })

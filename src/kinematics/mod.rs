@@ -18,6 +18,7 @@ pub mod corner;
 pub mod curves;
 pub mod design;
 pub mod metrics;
+pub mod scene;
 pub mod solver;
 pub mod sweep;
 

@@ -186,8 +186,8 @@ fn planar_sla_camber_gain_is_minus_one_over_the_swing_arm_and_the_roll_centre_is
     let cp = c.contact_patch();
     let swing_arm = cp.y - yic;
     assert!((d.camber_gain_rad_per_m - -1.0 / swing_arm).abs() < 1e-12 * (1.0 / swing_arm).abs());
-    // the roll centre: the line from the contact patch (y_c, 0) through the IC, at y = 0
-    let rc = cp.z + (0.0 - cp.y) * (zic - cp.z) / (yic - cp.y);
+    // the roll centre: the line from the contact patch (y_c, 0) through the IC, at y = 0, above the road
+    let rc = (0.0 - cp.y) * (zic - cp.z) / (yic - cp.y);
     assert!((d.roll_centre_height_m().unwrap() - rc).abs() < 1e-12);
     // a planar linkage has no bump steer
     assert!(d.bump_steer_rad_per_m.abs() < 1e-12);
