@@ -2,7 +2,8 @@
 //! reference frames and the bad-scene corpus, mutated (lines deleted,
 //! duplicated or swapped; numbers flipped to 0, −1, nan, ±inf, 1e308, …;
 //! random bytes; truncation) or given random `--set` overrides, then read with `wishbone::scene::parse` and, when
-//! valid, solved with `scene::build::solve_scene`. Every case must return
+//! valid, solved with `scene::build::solve_scene` (and, for a double wishbone,
+//! swept through bump, roll and rack travel by `kinematics::curves`). Every case must return
 //! (`Ok` or a `SceneError` naming the file) without panicking, within a time
 //! limit per case.
 //!
@@ -26,12 +27,15 @@ fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
         .unwrap_or(default)
 }
 
-/// The valid scenes at the head of [`seeds`]: thesis.toml and the three reference frames.
-const GOOD_SEEDS: usize = 4;
+/// The valid scenes at the head of [`seeds`]: thesis.toml, passenger_car.toml and the three reference frames.
+const GOOD_SEEDS: usize = 5;
 
 /// The texts mutations start from.
 fn seeds() -> Vec<(String, String)> {
-    let mut paths = vec![repo_root().join("scenes/thesis.toml")];
+    let mut paths = vec![
+        repo_root().join("scenes/thesis.toml"),
+        repo_root().join("scenes/passenger_car.toml"),
+    ];
     for dir in ["scenes/reference", "tests/bad_scenes"] {
         let mut more: Vec<_> = std::fs::read_dir(repo_root().join(dir))
             .unwrap()
@@ -247,7 +251,17 @@ fn run_case(text: &str, overrides: &[String]) -> Result<Outcome, String> {
     let result = catch_unwind(AssertUnwindSafe(|| {
         match parse("fuzz.toml", text, overrides) {
             Err(e) => Err(e),
-            Ok(scene) => solve_scene(&scene).map(|_| ()),
+            Ok(scene) => {
+                // the kinematic sweeps of a valid corner: Ok or a reach error, never a panic
+                if let wishbone::scene::SceneKind::DoubleWishbone(s) = &scene.kind {
+                    let ctx = wishbone::kinematics::scene::context(s);
+                    let travel: Vec<f64> = (-4..=4).map(|i| i as f64 * 0.02).collect();
+                    let _ = wishbone::kinematics::curves::bump(&s.corner, &ctx, &travel);
+                    let _ = wishbone::kinematics::curves::roll(&s.corner, &[-0.05, 0.05]);
+                    let _ = wishbone::kinematics::curves::steer(&s.corner, &ctx, &[-0.02, 0.02]);
+                }
+                solve_scene(&scene).map(|_| ())
+            }
         }
     }));
     match result {

@@ -92,3 +92,45 @@ pub fn model(m: &SolvedModel, reference: Option<&Vec<f64>>) -> Value {
     }
     v
 }
+
+/// The `suspension` block of `modes --json` and `loads --json`: motion
+/// ratios, wheel rate k·MR², ride rate and ride frequency at design
+/// (docs/kinematics.md §4).
+pub fn suspension(r: &crate::kinematics::Rates) -> Value {
+    json!({
+        "spring_motion_ratio": r.spring_motion_ratio,
+        "damper_motion_ratio": r.damper_motion_ratio,
+        "spring_rate_n_per_m": r.spring_rate_n_per_m,
+        "wheel_rate_n_per_m": r.wheel_rate_n_per_m,
+        "tire_rate_n_per_m": r.tire_rate_n_per_m,
+        "ride_rate_n_per_m": r.ride_rate_n_per_m,
+        "ride_frequency_hz": r.ride_frequency_hz,
+    })
+}
+
+/// One line of `modes` and `loads`: the rates at design.
+pub fn suspension_line(r: &crate::kinematics::Rates) -> String {
+    format!(
+        "Suspension at design (3-D kinematics): motion ratio {:.4} (damper {:.4}), wheel rate k·MR² = {:.1} N/mm (coil {:.1} N/mm), ride rate {:.1} N/mm with the tire, ride frequency {:.3} Hz",
+        r.spring_motion_ratio,
+        r.damper_motion_ratio,
+        r.wheel_rate_n_per_m / 1e3,
+        r.spring_rate_n_per_m / 1e3,
+        r.ride_rate_n_per_m / 1e3,
+        r.ride_frequency_hz
+    )
+}
+
+/// The `joint_geometry` block of `loads --json`: the lever arms used, those
+/// of the hardpoints, and whether δ is overridden.
+pub fn joint_geometry(
+    used: &crate::vehicle::joint_forces::JointGeometry,
+    geometry: &crate::vehicle::joint_forces::JointGeometry,
+) -> Value {
+    let one = |j: &crate::vehicle::joint_forces::JointGeometry| json!({ "a_m": j.a_m, "b_m": j.b_m, "c_m": j.c_m, "d_m": j.d_m, "upper_link_angle_deg": j.upper_link_angle_rad.to_degrees() });
+    json!({
+        "used": one(used),
+        "from_hardpoints": one(geometry),
+        "upper_link_angle_override_deg": (used.upper_link_angle_rad - geometry.upper_link_angle_rad).to_degrees(),
+    })
+}

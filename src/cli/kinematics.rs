@@ -93,9 +93,16 @@ pub struct Kinematics {
     pub steer: Vec<SteerPoint>,
 }
 
-fn unreachable(flag: &str, what: &str, unit: &str, scale: f64, e: ReachError) -> anyhow::Error {
+fn unreachable(
+    file: &str,
+    flag: &str,
+    what: &str,
+    unit: &str,
+    scale: f64,
+    e: ReachError,
+) -> anyhow::Error {
     anyhow::anyhow!(
-        "{flag}: the linkage cannot reach {:+.1} {unit} of {what} (solved up to {:+.2} {unit}): {}",
+        "{file}: {flag}: the linkage cannot reach {:+.1} {unit} of {what} (solved up to {:+.2} {unit}): {}",
         e.target * scale,
         e.reached * scale,
         e.reason
@@ -114,11 +121,19 @@ pub fn run(args: &KinematicsArgs) -> anyhow::Result<ExitCode> {
     let c = &s.corner;
     let k = Kinematics {
         bump: curves::bump(c, &ctx, &grid(bump.0, bump.1, points, 1e-3))
-            .map_err(|e| unreachable("--bump-mm", "bump travel", "mm", 1e3, e))?,
-        roll: curves::roll(c, &grid(roll.0, roll.1, points, 1f64.to_radians()))
-            .map_err(|e| unreachable("--roll-deg", "body roll", "°", 1f64.to_degrees(), e))?,
+            .map_err(|e| unreachable(&scene.file, "--bump-mm", "bump travel", "mm", 1e3, e))?,
+        roll: curves::roll(c, &grid(roll.0, roll.1, points, 1f64.to_radians())).map_err(|e| {
+            unreachable(
+                &scene.file,
+                "--roll-deg",
+                "body roll",
+                "°",
+                1f64.to_degrees(),
+                e,
+            )
+        })?,
         steer: curves::steer(c, &ctx, &grid(rack.0, rack.1, points, 1e-3))
-            .map_err(|e| unreachable("--rack-mm", "rack travel", "mm", 1e3, e))?,
+            .map_err(|e| unreachable(&scene.file, "--rack-mm", "rack travel", "mm", 1e3, e))?,
         context: ctx,
         scene: s,
     };

@@ -33,7 +33,9 @@ pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
     let scene = args.scene.load()?;
     let s = wishbone_scene(&scene, "loads")?;
     let report = load_report(&s.vehicle, &s.joints, &s.speeds_kmh);
-    let doc = json::loads(&report);
+    let mut doc = json::loads(&report);
+    doc["joint_geometry"] = json::joint_geometry(&s.joints, &s.joints_from_hardpoints);
+    doc["suspension"] = json::suspension(&s.rates);
     if let Some(at) = json::first_non_finite(&doc) {
         anyhow::bail!(
             "{}: vehicle: the load analysis overflows: `{at}` is not a finite number (a vehicle or joint_geometry value is out of range)",
@@ -43,7 +45,9 @@ pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
     if args.json {
         output::print_json(&doc)?;
     } else {
-        print_table(&mut std::io::stdout().lock(), &report)?;
+        let out = &mut std::io::stdout().lock();
+        print_table(out, &report)?;
+        print_geometry(out, &s)?;
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -93,4 +97,34 @@ fn print_table(out: &mut dyn Write, r: &LoadReport) -> std::io::Result<()> {
         )?;
     }
     Ok(())
+}
+
+/// The lever arms of eqs 2.24–2.26 from the hardpoints, the δ used, and the rates.
+fn print_geometry(out: &mut dyn Write, s: &WishboneScene) -> std::io::Result<()> {
+    let (j, g) = (&s.joints, &s.joints_from_hardpoints);
+    writeln!(
+        out,
+        "\nJoint geometry (eqs 2.24–2.26, Fig. 2.10b) from the hardpoints: a = {:.2} mm, b = {:.2} mm, c = {:.2} mm, d = {:.2} mm",
+        g.a_m * 1e3,
+        g.b_m * 1e3,
+        g.c_m * 1e3,
+        g.d_m * 1e3
+    )?;
+    let (used, drawn) = (
+        j.upper_link_angle_rad.to_degrees(),
+        g.upper_link_angle_rad.to_degrees(),
+    );
+    if used == drawn {
+        writeln!(
+            out,
+            "  upper link angle δ = {used:.3}° (from the hardpoints)"
+        )?;
+    } else {
+        writeln!(
+            out,
+            "  upper link angle δ = {used:.3}° (joint_geometry.upper_link_angle_deg override; the hardpoints give {drawn:.3}°, a difference of {:+.3}°)",
+            used - drawn
+        )?;
+    }
+    writeln!(out, "{}", json::suspension_line(&s.rates))
 }

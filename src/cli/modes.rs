@@ -39,10 +39,17 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
             .iter()
             .map(|m| json::model(m, reference(&scene, &m.model.name)))
             .collect();
-        output::print_json(&json!({ "models": list }))?;
+        let mut doc = json!({ "models": list });
+        if let SceneKind::DoubleWishbone(s) = &scene.kind {
+            doc["suspension"] = json::suspension(&s.rates);
+        }
+        output::print_json(&doc)?;
     } else {
         let out = &mut std::io::stdout().lock();
         writeln!(out, "{}", scene.title)?;
+        if let SceneKind::DoubleWishbone(s) = &scene.kind {
+            writeln!(out, "{}", json::suspension_line(&s.rates))?;
+        }
         for m in &models {
             print_model(out, m, reference(&scene, &m.model.name), args.all)?;
         }

@@ -367,6 +367,21 @@ impl Linkage {
         })
     }
 
+    /// How well the tie rod holds the steering: |cos| of the angle between
+    /// the tie rod and the motion of its outer end as the upright turns
+    /// about the steering axis (0: the tie rod cannot hold the steer).
+    pub fn steering_leverage(&self, state: &State, input: &Input) -> f64 {
+        let p = self.pose(state, input);
+        let k = (p.uca_outer - p.lca_outer).normalize();
+        let v = k.cross(&(p.tierod_outer - p.lca_outer));
+        let e = (p.tierod_outer - p.tierod_inner).normalize();
+        if v.norm() > 0.0 {
+            e.dot(&v.normalize()).abs()
+        } else {
+            0.0
+        }
+    }
+
     /// The tie rod's length, m.
     pub fn tie_rod_m(&self) -> f64 {
         self.tie_rod_m

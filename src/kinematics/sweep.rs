@@ -1,6 +1,7 @@
 //! Sweeps: the linkage solved along bump travel, body roll or rack travel by
 //! continuation from the design position (docs/kinematics.md §2.3). Each
-//! point starts from its neighbour; a step Newton cannot take is halved, and
+//! point starts from its neighbour; a step Newton cannot take is halved (and
+//! doubled again after a success), and
 //! where even a tiny step fails the sweep stops with an error naming the
 //! travel reached and why.
 
@@ -17,8 +18,10 @@ pub struct ReachError {
     pub reason: String,
 }
 
-/// Steps halved at most this often between two requested points.
+/// Steps halved at most this often in a row.
 const MAX_HALVINGS: usize = 40;
+/// Newton solves at most between two requested points.
+const MAX_ATTEMPTS: usize = 2000;
 
 /// Solves the linkage at every `values[i]` of the parameter mapped to an
 /// input by `input`, by continuation from the design position (parameter 0
@@ -52,9 +55,11 @@ fn walk(
     to: f64,
 ) -> Result<State, ReachError> {
     let (mut at, mut x) = (from, *state);
-    let mut step = to - from;
-    let mut halvings = 0;
+    let full = to - from;
+    let mut step = full;
+    let (mut halvings, mut attempts) = (0, 0);
     while at != to {
+        attempts += 1;
         let next = if (to - at).abs() <= step.abs() {
             to
         } else {
@@ -64,10 +69,12 @@ fn walk(
             Ok(solved) => {
                 x = solved;
                 at = next;
+                halvings = 0;
+                step = (2.0 * step).abs().min(full.abs()) * full.signum();
             }
             Err(e) => {
                 halvings += 1;
-                if halvings > MAX_HALVINGS {
+                if halvings > MAX_HALVINGS || attempts > MAX_ATTEMPTS {
                     return Err(ReachError {
                         target: to,
                         reached: at,
@@ -84,16 +91,22 @@ fn walk(
 /// Says why the linkage cannot go on from `state`.
 fn diagnose(linkage: &Linkage, state: &State, input: &Input, e: SolveError) -> String {
     let [lower, upper] = linkage.arm_inclinations(state, input);
-    let worst = if lower.abs() >= upper.abs() {
+    let worst = if lower.abs() > upper.abs() + 1e-9 {
         ("lower", lower)
     } else {
         ("upper", upper)
     };
+    let leverage = linkage.steering_leverage(state, input);
     let reason = if worst.1.abs().to_degrees() > 60.0 {
         format!(
             "the {} arm passes over centre ({:.1}° from the road plane)",
             worst.0,
             worst.1.to_degrees()
+        )
+    } else if leverage < 0.25 {
+        format!(
+            "the tie rod lines up with the steering arm (steering over centre: the tie rod at {:.1}° to its outer end's path, 90° is over centre)",
+            leverage.clamp(-1.0, 1.0).acos().to_degrees()
         )
     } else {
         format!(

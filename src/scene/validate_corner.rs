@@ -26,9 +26,17 @@ pub struct CornerData {
     pub seat_fraction: f64,
 }
 
+/// The largest coordinate of a hardpoint accepted, m: a corner fits in ±10 m.
+pub const MAX_COORDINATE_M: f64 = 10.0;
+
 fn point(c: &Checker, name: &str, p: [f64; 3]) -> Result<Point, SceneError> {
     for (i, v) in p.iter().enumerate() {
-        c.finite(&format!("hardpoints.{name}[{i}]"), *v)?;
+        c.within(
+            &format!("hardpoints.{name}[{i}]"),
+            *v,
+            -MAX_COORDINATE_M,
+            MAX_COORDINATE_M,
+        )?;
     }
     Ok(Point::new(p[0], p[1], p[2]))
 }

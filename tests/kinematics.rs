@@ -1,0 +1,236 @@
+//! The 3-D kinematics through the real binary: the thesis corner (a level
+//! parallelogram, spring vertical in the middle of the lower arm) against
+//! its closed forms, the rates `modes` and `loads` print, the lever arms
+//! of eqs 2.24–2.26 from the hardpoints, the one-of-two spring keys, and the
+//! CSV. The solver's own closed-form tests are in `src/kinematics/tests.rs`.
+
+use crate::util::{rel, repo_root, run, run_json, scene_path};
+use wishbone::scene::load::parse;
+
+/// Table 4.4: k, k_t, m_c.
+const K: f64 = 340.0e3;
+const KT: f64 = 235.0e3;
+const MC: f64 = 750.0;
+
+/// Wheel rate k·f² with f = 0.5 (eq 3.26, 3.32: k/4), ride rate k_w·k_t/(k_w + k_t), f = √(K/m)/2π.
+fn closed_form_rates() -> (f64, f64, f64) {
+    let kw = K / 4.0;
+    let ride = kw * KT / (kw + KT);
+    (kw, ride, (ride / MC).sqrt() / (2.0 * std::f64::consts::PI))
+}
+
+fn f(v: &serde_json::Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+#[test]
+fn modes_and_loads_print_the_motion_ratio_wheel_rate_ride_rate_and_ride_frequency() {
+    let (kw, ride, hz) = closed_form_rates();
+    for doc in [
+        run_json(&["modes", "--json"]),
+        run_json(&["loads", "--json"]),
+    ] {
+        let s = &doc["suspension"];
+        assert!((f(&s["spring_motion_ratio"]) - 0.5).abs() < 1e-12);
+        assert!((f(&s["damper_motion_ratio"]) - 0.5).abs() < 1e-12);
+        assert!(rel(f(&s["wheel_rate_n_per_m"]), kw) < 1e-12);
+        assert!(rel(f(&s["ride_rate_n_per_m"]), ride) < 1e-12);
+        assert!(rel(f(&s["ride_frequency_hz"]), hz) < 1e-12);
+        assert_eq!(f(&s["spring_rate_n_per_m"]), K);
+    }
+    let line = format!(
+        "motion ratio 0.5000 (damper 0.5000), wheel rate k·MR² = {:.1} N/mm (coil 340.0 N/mm), ride rate {:.1} N/mm with the tire, ride frequency {:.3} Hz",
+        kw / 1e3,
+        ride / 1e3,
+        hz
+    );
+    for command in ["modes", "loads"] {
+        let (out, _dir) = run(&[command]);
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(text.contains(&line), "`{command}` lacks `{line}`:\n{text}");
+    }
+}
+
+#[test]
+fn the_lever_arms_of_table_4_3_follow_from_the_hardpoints_and_loads_reports_the_delta_override() {
+    let doc = run_json(&["loads", "--json"]);
+    let g = &doc["joint_geometry"];
+    // Table 4.3 caption, mm → m
+    for (key, caption) in [
+        ("a_m", 0.15468),
+        ("b_m", 0.09668),
+        ("c_m", 0.24817),
+        ("d_m", 0.26567),
+    ] {
+        assert!((f(&g["from_hardpoints"][key]) - caption).abs() < 1e-12);
+        assert_eq!(g["used"][key], g["from_hardpoints"][key]);
+    }
+    // the drawn upper arm is level; the forces use δ = 9°
+    assert!(f(&g["from_hardpoints"]["upper_link_angle_deg"]).abs() < 1e-12);
+    assert!((f(&g["used"]["upper_link_angle_deg"]) - 9.0).abs() < 1e-12);
+    assert!((f(&g["upper_link_angle_override_deg"]) - 9.0).abs() < 1e-12);
+    let (out, _dir) = run(&["loads"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("a = 154.68 mm, b = 96.68 mm, c = 248.17 mm, d = 265.67 mm"));
+    assert!(text.contains("the hardpoints give 0.000°, a difference of +9.000°"));
+}
+
+#[test]
+fn the_thesis_parallelogram_matches_its_closed_forms_along_bump() {
+    let doc = run_json(&["kinematics", "--json", "--points", "17"]);
+    let b = &doc["bump"];
+    let n = b["travel_m"].as_array().unwrap().len();
+    assert_eq!(n, 17);
+    let col = |k: &str, i: usize| f(&b[k][i]);
+    for i in 0..n {
+        let z = col("travel_m", i);
+        // both arms 0.4 m, level at design: θ = asin(z / 0.4), the upright translates
+        let th = (z / 0.4).asin();
+        assert!(col("camber_deg", i).abs() < 1e-10);
+        assert!(col("toe_deg", i).abs() < 1e-10);
+        assert!((col("half_track_change_m", i) + 0.4 * (1.0 - th.cos())).abs() < 1e-12);
+        assert!(col("wheel_recession_m", i).abs() < 1e-12);
+        // the spring seat at 0.2 m along the lower arm, the top fixed at (0.5, 0.76):
+        // L(θ) = √((0.2(cos θ − 1))² + (0.76 − 0.26567 − 0.2 sin θ)²), MR = −(dL/dθ)/(dz/dθ)
+        let (dy, dz) = (0.2 * (th.cos() - 1.0), 0.76 - 0.26567 - 0.2 * th.sin());
+        let length = dy.hypot(dz);
+        let dl = (dy * -0.2 * th.sin() + dz * -0.2 * th.cos()) / length;
+        let mr = -dl / (0.4 * th.cos());
+        assert!(
+            (col("spring_motion_ratio", i) - mr).abs() < 1e-12,
+            "z {z}: {} vs {mr}",
+            col("spring_motion_ratio", i)
+        );
+        assert!(rel(col("wheel_rate_n_per_m", i), K * mr * mr) < 1e-12);
+        // the instant centre is at infinity; the roll centre lies on the line from the
+        // contact patch along the arms: −y_c·tan θ above the road
+        assert!(b["fv_instant_centre_m"][i].is_null());
+        let yc = 0.79668 - 0.4 * (1.0 - th.cos());
+        assert!((col("roll_centre_height_m", i) + yc * th.tan()).abs() < 1e-12);
+        // the side view: level arms, no anti-dive
+        assert!(col("anti_dive_percent", i).abs() < 1e-12);
+    }
+    let d = &doc["design"];
+    assert!(d["fv_swing_arm_m"].is_null());
+    // KPI of the steering axis B → A: atan((a − b)/c) with Table 4.3's a − b = 58 mm, c = 248.17 mm
+    assert!((f(&d["kingpin_deg"]) - (0.058f64 / 0.24817).atan().to_degrees()).abs() < 1e-10);
+    // scrub radius: the axis meets the ground (a − b)·d/c outboard of B, the contact patch is b outboard
+    assert!((f(&d["scrub_radius_m"]) - (0.09668 - 0.058 * 0.26567 / 0.24817)).abs() < 1e-12);
+    assert!(f(&d["caster_deg"]).abs() < 1e-12);
+}
+
+#[test]
+fn roll_and_steer_mirror_left_and_right() {
+    let doc = run_json(&[
+        "kinematics",
+        scene_path("passenger_car.toml").to_str().unwrap(),
+        "--json",
+        "--points",
+        "9",
+    ]);
+    let r = &doc["roll"];
+    let s = &doc["steer"];
+    for i in 0..9 {
+        let j = 8 - i;
+        // the right wheel at +φ is the left wheel at −φ (a symmetric axle)
+        assert!((f(&r["camber_right_deg"][i]) - f(&r["camber_deg"][j])).abs() < 1e-12);
+        assert!((f(&r["toe_right_deg"][i]) - f(&r["toe_deg"][j])).abs() < 1e-12);
+        assert!((f(&s["toe_right_deg"][i]) - f(&s["toe_left_deg"][j])).abs() < 1e-12);
+        // the roll centre moves sideways antisymmetrically, its height symmetrically
+        assert!((f(&r["roll_centre_y_m"][i]) + f(&r["roll_centre_y_m"][j])).abs() < 1e-9);
+        assert!((f(&r["roll_centre_height_m"][i]) - f(&r["roll_centre_height_m"][j])).abs() < 1e-9);
+    }
+    // at zero roll the kinematic roll centre is the symmetric one of the design block
+    assert!(f(&r["roll_centre_y_m"][4]).abs() < 1e-12);
+    assert!(
+        (f(&r["roll_centre_height_m"][4]) - f(&doc["design"]["roll_centre_height_m"])).abs()
+            < 1e-12
+    );
+    assert!(s["ackermann_percent"][4].is_null());
+}
+
+#[test]
+fn ackermann_percent_follows_its_definition() {
+    let doc = run_json(&[
+        "kinematics",
+        scene_path("passenger_car.toml").to_str().unwrap(),
+        "--json",
+        "--points",
+        "5",
+    ]);
+    let s = &doc["steer"];
+    let track = f(&doc["design"]["track_m"]);
+    for i in [0, 1, 3, 4] {
+        let (l, r) = (
+            f(&s["steer_left_deg"][i]).to_radians(),
+            f(&s["steer_right_deg"][i]).to_radians(),
+        );
+        let (inner, outer) = if l + r > 0.0 { (l, r) } else { (-r, -l) };
+        // ideal: cot δ_o − cot δ_i = track / wheelbase (2.700 m in the scene)
+        let ideal = (1.0 / (1.0 / outer.tan() - track / 2.7)).atan();
+        let want = 100.0 * (inner - outer) / (ideal - outer);
+        assert!((f(&s["ackermann_percent"][i]) - want).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn a_wheel_rate_instead_of_the_coil_rate_gives_the_same_car_and_exactly_one_is_required() {
+    let text = std::fs::read_to_string(repo_root().join("scenes/thesis.toml")).unwrap();
+    let coil = "spring_rate_n_per_m = 340.0e3";
+    assert!(text.contains(coil));
+    let wheel = parse(
+        "w.toml",
+        &text.replace(coil, "wheel_rate_n_per_m = 85.0e3"),
+        &[],
+    )
+    .unwrap();
+    let given = parse("c.toml", &text, &[]).unwrap();
+    let (a, b) = (
+        wishbone::scene::build::solve_scene(&wheel).unwrap(),
+        wishbone::scene::build::solve_scene(&given).unwrap(),
+    );
+    for (x, y) in a.iter().zip(&b) {
+        for (wa, wb) in x.modes.omega_rad_s.iter().zip(&y.modes.omega_rad_s) {
+            assert!(rel(*wa, *wb) < 1e-12);
+        }
+    }
+    let e = parse("n.toml", &text.replace(coil, ""), &[]).unwrap_err();
+    assert_eq!(e.key, "quarter_car.spring_rate_n_per_m");
+    assert!(e.problem.contains("missing: give spring_rate_n_per_m"));
+    // the passenger car gives its wheel rate: k = k_w / MR²
+    let doc = run_json(&[
+        "modes",
+        scene_path("passenger_car.toml").to_str().unwrap(),
+        "--json",
+    ]);
+    let s = &doc["suspension"];
+    let mr = f(&s["spring_motion_ratio"]);
+    assert!(rel(f(&s["wheel_rate_n_per_m"]), 30.0e3) < 1e-12);
+    assert!(rel(f(&s["spring_rate_n_per_m"]), 30.0e3 / (mr * mr)) < 1e-12);
+}
+
+#[test]
+fn the_csv_has_one_row_per_sweep_point_and_the_json_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("k.csv");
+    let doc = run_json(&[
+        "kinematics",
+        "--points",
+        "7",
+        "--json",
+        "--csv",
+        path.to_str().unwrap(),
+    ]);
+    let csv = std::fs::read_to_string(&path).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 1 + 3 * 7);
+    let header: Vec<&str> = lines[0].split(',').collect();
+    assert_eq!(header[0], "sweep");
+    let at = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let row: Vec<&str> = lines[3].split(',').collect();
+    assert_eq!(row[0], "bump");
+    let mr: f64 = row[at("spring_motion_ratio")].parse().unwrap();
+    assert_eq!(mr, f(&doc["bump"]["spring_motion_ratio"][2]));
+    let steer: Vec<&str> = lines[1 + 14].split(',').collect();
+    assert_eq!(steer[0], "steer");
+}
