@@ -8,7 +8,11 @@
 //! scene (frequency response, Rayleigh curve, speed map, load sweeps of every
 //! load case, ride comfort), which should take milliseconds.
 //!
+//! The third part times the exact 3-D kinematics (issue 10; `kinematics.rs`).
+//!
 //! Run with `cargo bench --no-default-features --bench bench`.
+
+mod kinematics;
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -162,6 +166,7 @@ fn analyses() {
 }
 
 fn main() {
+    kinematics::run();
     analyses();
     let road = RoadInput::from_kmh(
         RoadProfile::Sine {
