@@ -45,7 +45,10 @@ pub fn run() {
             black_box(curves::bump(&s.corner, &ctx, black_box(&travel)).unwrap());
         });
         let far = per_point_us(reps * 20, 1, || {
-            black_box(link.solve(&bump(black_box(0.05)), &State::design()).unwrap());
+            black_box(
+                link.solve(&bump(black_box(0.05)), &State::design())
+                    .unwrap(),
+            );
         });
         println!(
             "  {file:<28} bump sweep, {n} points of 1 mm: {solve:.2} µs per point solved, {outputs:.2} µs with outputs and motion ratios; one 50 mm solve from design {far:.2} µs"

@@ -234,3 +234,21 @@ fn the_csv_has_one_row_per_sweep_point_and_the_json_values() {
     let steer: Vec<&str> = lines[1 + 14].split(',').collect();
     assert_eq!(steer[0], "steer");
 }
+
+#[test]
+fn help_states_the_sign_conventions() {
+    for flag in ["-h", "--help"] {
+        let (out, _dir) = run(&["kinematics", flag]);
+        let text = String::from_utf8_lossy(&out.stdout);
+        for phrase in [
+            "SAE J670 / ISO 8855",
+            "toe + toe-in",
+            "camber − top inboard",
+        ] {
+            assert!(
+                text.contains(phrase),
+                "`kinematics {flag}` lacks `{phrase}`"
+            );
+        }
+    }
+}
