@@ -45,7 +45,7 @@ pub fn design(corner: &Corner) -> Result<Design, DesignError> {
     let linkage = Linkage::new(corner);
     let (state, input) = (State::design(), Input::default());
     let cond = linkage.conditioning(&state, &input);
-    if !(cond > 1e-10) {
+    if cond.is_nan() || cond <= 1e-10 {
         return Err(DesignError(format!(
             "the linkage is singular at design (Jacobian conditioning {cond:.1e}): the upright is a mechanism or an arm is over centre"
         )));

@@ -66,7 +66,7 @@ impl Metrics {
     /// that line is vertical (it never meets it).
     pub fn roll_centre_height_m(&self) -> Option<f64> {
         let [dy, dz] = self.fv_force_line;
-        if !(dy.abs() >= 1e-12) {
+        if dy.is_nan() || dy.abs() < 1e-12 {
             return None;
         }
         Some(-self.contact_patch.y * dz / dy)

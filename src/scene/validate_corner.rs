@@ -152,7 +152,7 @@ pub fn corner(c: &Checker, h: &RawHardpoints) -> Result<CornerData, SceneError> 
             ),
         ));
     }
-    if !(design.spring_motion_ratio.abs() > 1e-3) {
+    if design.spring_motion_ratio.is_nan() || design.spring_motion_ratio.abs() <= 1e-3 {
         return Err(c.error(
             "hardpoints.spring_upper_m",
             format!(
