@@ -109,6 +109,7 @@ fn log_before_simulation(
     let analyses =
         scene_analyses(s, models).map_err(|e| anyhow::anyhow!("{file}: analyses: {e}"))?;
     viz::log_analyses(rec, s, models, &analyses)?;
+    viz::log_kinematics(rec, s)?;
     Ok(())
 }
 

@@ -185,6 +185,7 @@ pub fn blueprint(speeds_kmh: &[f64], models: &[&str]) -> Blueprint {
         time_response(speeds_kmh),
         mode_views(models),
         analyses(models),
+        super::kinematics::tab(),
         table,
     ]))
     .with_auto_views(false)

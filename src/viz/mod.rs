@@ -11,6 +11,8 @@
 //! - [`table`]: the markdown frequency/loads/scene summary.
 //! - [`analyses`]: frequency response, speed map, load sweep, damping curve,
 //!   ride comfort and the buckling mode, each on its own abscissa timeline.
+//! - [`kinematics`]: the Kinematics tab — the corner through bump travel on
+//!   the sequence timeline `travel_mm`, with its curves.
 //! - [`blueprint`]: the default layout.
 //! - [`recording`]: the entry — setup logging and the simulation observer.
 //!
@@ -21,6 +23,7 @@
 pub mod analyses;
 pub mod blueprint;
 pub mod geometry;
+pub mod kinematics;
 pub mod modes;
 pub mod paths;
 pub mod pose;
@@ -31,4 +34,5 @@ pub mod table;
 
 pub use analyses::log_analyses;
 pub use blueprint::blueprint;
+pub use kinematics::log_kinematics;
 pub use recording::{RerunObserver, log_setup};

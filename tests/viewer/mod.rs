@@ -8,6 +8,7 @@
 mod analyses;
 mod cli;
 mod interruptions;
+mod kinematics;
 mod memory;
 
 use std::path::{Path, PathBuf};
