@@ -252,3 +252,98 @@ fn help_states_the_sign_conventions() {
         }
     }
 }
+
+#[test]
+fn anti_dive_follows_the_side_view_instant_centre_by_hand() {
+    // The passenger car's arms are inclined in side view. By hand: each arm's
+    // plane (pivot axis + ball joint) cut by the longitudinal plane through the
+    // contact patch; the lines' intersection is the side-view IC; anti-dive =
+    // tan θ · L/H · β · 100 with β = (L_R + H·a/g)/L (the scene's vehicle data).
+    let doc = run_json(&[
+        "kinematics",
+        scene_path("passenger_car.toml").to_str().unwrap(),
+        "--json",
+        "--points",
+        "3",
+    ]);
+    let d = &doc["design"];
+    let cp: Vec<f64> = d["contact_patch_m"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(f)
+        .collect();
+    let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    // (front, rear, outer) of each arm, from scenes/passenger_car.toml
+    let line = |front: [f64; 3], rear: [f64; 3], outer: [f64; 3]| {
+        let n = cross(sub(rear, front), sub(outer, front));
+        let c = n[0] * front[0] + n[1] * front[1] + n[2] * front[2] - n[1] * cp[1];
+        (n[0], n[2], c)
+    };
+    let (a1, b1, c1) = line(
+        [0.2, 0.36, 0.155],
+        [-0.18, 0.38, 0.165],
+        [0.005, 0.75, 0.135],
+    );
+    let (a2, b2, c2) = line([0.1, 0.46, 0.485], [-0.14, 0.47, 0.5], [-0.02, 0.69, 0.505]);
+    let det = a1 * b2 - a2 * b1;
+    let (x, z) = ((c1 * b2 - c2 * b1) / det, (a1 * c2 - a2 * c1) / det);
+    let ic = d["sv_instant_centre_m"].as_array().unwrap();
+    assert!((f(&ic[0]) - x).abs() < 1e-9 && (f(&ic[1]) - z).abs() < 1e-9);
+    let tan = (z - cp[2]) / (cp[0] - x);
+    let (l, h, lr, a) = (2.7, 0.55, 1.6, 5.8 / 9.81);
+    let beta = (lr + h * a) / l;
+    assert!((f(&d["front_brake_fraction"]) - beta).abs() < 1e-12);
+    let want = 100.0 * tan * l / h * beta;
+    assert!(
+        (f(&d["anti_dive_percent"]) - want).abs() < 1e-9,
+        "{} vs {want}",
+        d["anti_dive_percent"]
+    );
+}
+
+#[test]
+fn the_design_metrics_for_parameter_studies_are_those_kinematics_prints() {
+    let scene = wishbone::scene::load(&scene_path("passenger_car.toml"), &[]).unwrap();
+    let wishbone::scene::SceneKind::DoubleWishbone(s) = scene.kind else {
+        panic!("wishbone scene")
+    };
+    let m = wishbone::kinematics::scene::design_metrics(&s);
+    let doc = run_json(&[
+        "kinematics",
+        scene_path("passenger_car.toml").to_str().unwrap(),
+        "--json",
+        "--points",
+        "3",
+    ]);
+    let d = &doc["design"];
+    assert_eq!(m.camber_gain_deg_per_m, f(&d["camber_gain_deg_per_m"]));
+    assert_eq!(m.bump_steer_deg_per_m, f(&d["bump_steer_deg_per_m"]));
+    assert_eq!(m.roll_centre_height_m, f(&d["roll_centre_height_m"]));
+    assert_eq!(m.spring_motion_ratio, f(&d["spring_motion_ratio"]));
+    assert_eq!(m.wheel_rate_n_per_m, f(&d["wheel_rate_n_per_m"]));
+    assert_eq!(
+        wishbone::kinematics::scene::motion_ratios(&s),
+        (m.spring_motion_ratio, m.damper_motion_ratio)
+    );
+    // the exact camber gain at design against a central difference of the bump curve
+    let b = run_json(&[
+        "kinematics",
+        scene_path("passenger_car.toml").to_str().unwrap(),
+        "--json",
+        "--bump-mm",
+        "-0.01:0.01",
+        "--points",
+        "3",
+    ]);
+    let camber = &b["bump"]["camber_deg"];
+    let fd = (f(&camber[2]) - f(&camber[0])) / 2e-5;
+    assert!((fd - m.camber_gain_deg_per_m).abs() < 1e-5 * m.camber_gain_deg_per_m.abs());
+}
