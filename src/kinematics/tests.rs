@@ -374,3 +374,23 @@ fn a_static_3d_corner_reports_its_caster_kpi_and_trail_by_their_definitions() {
     assert!((d.metrics.camber_rad - -(s.z).asin()).abs() < 1e-12);
     assert!((d.metrics.toe_rad - (s.x / s.y).atan()).abs() < 1e-12);
 }
+
+#[test]
+fn a_spring_on_the_upper_arm_has_the_motion_ratio_of_its_fraction_too() {
+    for f in [0.4, 0.7] {
+        let c = Corner {
+            spring_arm: SpringArm::Upper,
+            spring_lower: p(0.0, 0.3 + 0.4 * f, 0.5),
+            spring_upper: p(0.0, 0.3 + 0.4 * f, 0.9),
+            damper_lower: p(0.0, 0.3 + 0.4 * f, 0.5),
+            damper_upper: p(0.0, 0.3 + 0.4 * f, 0.9),
+            ..parallelogram(0.5)
+        };
+        let d = design(&c).unwrap();
+        assert!(
+            (d.spring_motion_ratio - f).abs() < 1e-12,
+            "{f}: {}",
+            d.spring_motion_ratio
+        );
+    }
+}
