@@ -75,6 +75,7 @@ pub mod coil_spring;
 pub mod damping;
 pub mod dynamics;
 pub mod fe;
+pub mod kinematics;
 pub mod modal;
 pub mod model;
 pub mod rigid;
