@@ -434,7 +434,7 @@ const CASES: &[Case] = &[
     thesis(
         "modes",
         &["--set", "hardpoints.wheel_center_m=[0.0, nan, 0.33]"],
-        "hardpoints.wheel_center_m[1]",
+        "hardpoints.wheel_center_m.1",
         "must be a finite number, got NaN",
     ),
     thesis(
@@ -446,7 +446,7 @@ const CASES: &[Case] = &[
     thesis(
         "modes",
         &["--set", "hardpoints.wheel_center_m.2=1e20"],
-        "hardpoints.wheel_center_m[2]",
+        "hardpoints.wheel_center_m.2",
         "must lie in [-10, 10], got 100000000000000000000",
     ),
     thesis(

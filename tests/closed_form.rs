@@ -48,9 +48,10 @@ pub fn data() -> &'static Data {
         };
         let damping = s.damping.explicit.expect("explicit a₁, a₂");
         let qc = s.quarter_car;
-        assert_eq!(
-            qc.spring_seat_fraction, 0.5,
-            "the closed form has the seat in the middle"
+        assert!(
+            (qc.spring_seat_fraction - 0.5).abs() < 1e-12,
+            "the closed form has the seat in the middle, got {}",
+            qc.spring_seat_fraction
         );
         Data {
             mc_kg: qc.body_mass_kg,

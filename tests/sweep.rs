@@ -251,6 +251,24 @@ fn a_row_equals_the_single_run_commands_json() {
             }
         }
         same(metric(&h, r, "buckling.lambda_cr_min"), least, "least λ_cr");
+        let kinematics = with(&["kinematics", "--json", "--points", "3"]);
+        for name in [
+            "spring_motion_ratio",
+            "damper_motion_ratio",
+            "wheel_rate_n_per_m",
+            "ride_rate_n_per_m",
+            "ride_frequency_hz",
+            "camber_gain_deg_per_m",
+            "bump_steer_deg_per_m",
+            "roll_centre_height_m",
+        ] {
+            let col = format!("kinematics.{name}");
+            same(
+                metric(&h, r, &col),
+                kinematics["design"][name].as_f64().unwrap(),
+                &col,
+            );
+        }
         same(
             metric(&h, r, "buckling.max_load_ratio"),
             1.0 / least,

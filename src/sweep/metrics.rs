@@ -11,6 +11,7 @@
 //! | `ride` | `ride.<model>.frequency_hz` (mode 1), `ride.<model>.body_transmissibility` (\|X_body\| at ω₁) | eq 3.41, eq 3.40 |
 //! | `comfort` | `comfort.<model>.<V>kmh.a_w_m_s2`, `….tire_load_rms_ratio`, `….travel_rms_m` | ISO 2631-1, ISO 8608 ([`super::road_holding`]) |
 //! | `buckling` | `buckling.<case>.lambda_cr`, `buckling.lambda_cr_min`, `buckling.max_load_ratio` | (K + λS₁)φ = 0 |
+//! | `kinematics` | `kinematics.<name>` at design: spring and damper motion ratio, wheel and ride rate, ride frequency, camber gain, bump steer, roll-centre height (the `kinematics --json` design values) | [`crate::kinematics::scene::design_metrics`] |
 //!
 //! A new group implements [`MetricGroup`] and joins [`group_names`] / [`build_group`].
 
@@ -74,7 +75,7 @@ pub struct MetricOptions {
 
 /// The groups `--metrics` knows, in the default order.
 pub fn group_names() -> &'static [&'static str] {
-    &["modes", "ride", "comfort", "buckling"]
+    &["modes", "ride", "comfort", "buckling", "kinematics"]
 }
 
 /// Builds group `name` for the `base` variant (its columns follow the base).
@@ -88,6 +89,7 @@ pub fn build_group(
         "ride" => Box::new(Ride::new(base)),
         "comfort" => Box::new(Comfort::new(base, options.class, options.comfort_points)?),
         "buckling" => Box::new(BucklingGroup::new(base)),
+        "kinematics" => Box::new(KinematicsGroup::new()),
         other => {
             return Err(format!(
                 "--metrics: unknown group `{other}`: expected one of {}",
@@ -326,6 +328,56 @@ impl MetricGroup for BucklingGroup {
             // No case buckles: no λ_cr, and P/P_cr = 0 as in `load-sweep`.
             out.extend([f64::NAN, 0.0]);
         }
+        Ok(())
+    }
+}
+
+/// The corner's design-point kinematics (`kinematics --json`'s `design`).
+struct KinematicsGroup {
+    columns: Vec<Column>,
+}
+
+/// The kinematics group's columns: name and unit.
+const KINEMATICS_COLUMNS: [(&str, &str); 8] = [
+    ("spring_motion_ratio", "m/m"),
+    ("damper_motion_ratio", "m/m"),
+    ("wheel_rate_n_per_m", "N/m"),
+    ("ride_rate_n_per_m", "N/m"),
+    ("ride_frequency_hz", "Hz"),
+    ("camber_gain_deg_per_m", "°/m"),
+    ("bump_steer_deg_per_m", "°/m"),
+    ("roll_centre_height_m", "m"),
+];
+
+impl KinematicsGroup {
+    fn new() -> KinematicsGroup {
+        let columns = KINEMATICS_COLUMNS
+            .iter()
+            .map(|(name, unit)| Column::new(format!("kinematics.{name}"), unit))
+            .collect();
+        KinematicsGroup { columns }
+    }
+}
+
+impl MetricGroup for KinematicsGroup {
+    fn name(&self) -> &'static str {
+        "kinematics"
+    }
+    fn columns(&self) -> &[Column] {
+        &self.columns
+    }
+    fn evaluate(&self, v: &Solved, out: &mut Vec<f64>) -> Result<(), String> {
+        let d = crate::kinematics::scene::design_metrics(v.scene);
+        out.extend([
+            d.spring_motion_ratio,
+            d.damper_motion_ratio,
+            d.wheel_rate_n_per_m,
+            d.ride_rate_n_per_m,
+            d.ride_frequency_hz,
+            d.camber_gain_deg_per_m,
+            d.bump_steer_deg_per_m,
+            d.roll_centre_height_m,
+        ]);
         Ok(())
     }
 }
