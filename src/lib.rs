@@ -21,10 +21,13 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod animate;
 pub mod cli;
 pub mod damping;
+pub mod drawing;
 pub mod dynamics;
 pub mod fe;
+pub mod figures;
 pub mod modal;
 pub mod model;
 pub mod rigid;

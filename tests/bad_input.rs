@@ -481,6 +481,18 @@ const CASES: &[Case] = &[
         "must be `exact`, `rk45` or `newmark`, got `euler`",
     ),
     thesis(
+        "modes",
+        &["--set", "view.modes_per_model=0"],
+        "view.modes_per_model",
+        "must be a whole number in [1, 100], got 0",
+    ),
+    thesis(
+        "modes",
+        &["--set", "view.modes_per_model=2.5"],
+        "view.modes_per_model",
+        "invalid type: floating point `2.5`, expected i64",
+    ),
+    thesis(
         "simulate",
         &["--set", "simulation.max_steps=0"],
         "simulation.max_steps",

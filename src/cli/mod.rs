@@ -4,7 +4,9 @@
 //! the JSON documented in README.md.
 
 mod analysis_args;
+mod animate;
 mod comfort;
+mod figures;
 mod frf;
 mod json;
 mod load_sweep;
@@ -82,6 +84,16 @@ enum Command {
         after_help = "Example:\n  wishbone comfort --class C --speed-kmh 80\n  wishbone comfort --json --class D --speed-kmh 120 --model fe_loaded"
     )]
     Comfort(comfort::ComfortArgs),
+    /// Publication figures (SVG/PNG) without the viewer: Figs 4.1–4.4, Bode, mode shapes, load sweep, speed map, damping, comfort.
+    #[command(
+        after_help = "Example:\n  wishbone figures --out figures\n  wishbone figures --format both --only bode --only mode_sheet\n  wishbone figures --only list"
+    )]
+    Figures(figures::FiguresArgs),
+    /// A looping GIF or MP4 of a mode or a time response, rendered on the CPU.
+    #[command(
+        after_help = "Example:\n  wishbone animate --mode fe:1 --out fe1.gif\n  wishbone animate --response rigid:80 --out rigid80.mp4 --view iso"
+    )]
+    Animate(animate::AnimateArgs),
 }
 
 /// Parses the command line and runs the command.
@@ -95,6 +107,8 @@ pub fn main() -> anyhow::Result<ExitCode> {
         Some(Command::SpeedMap(args)) => speed_map::run(&args),
         Some(Command::LoadSweep(args)) => load_sweep::run(&args),
         Some(Command::Comfort(args)) => comfort::run(&args),
+        Some(Command::Figures(args)) => figures::run(&args),
+        Some(Command::Animate(args)) => animate::run(&args),
         #[cfg(feature = "viz")]
         Some(Command::Run(args)) => run::run(&args),
         #[cfg(feature = "viz")]

@@ -104,6 +104,8 @@ pub struct ViewSettings {
     pub frame_hz: f64,
     /// Rate of the plotted time series, Hz (at most the output rate).
     pub plot_hz: f64,
+    /// The lowest modes of each model that are displayed and animated.
+    pub modes_per_model: usize,
 }
 
 /// Geometry used only for drawing.

@@ -232,6 +232,8 @@ pub struct RawView {
     pub frame_hz: f64,
     #[serde(default = "plot_hz")]
     pub plot_hz: f64,
+    #[serde(default = "modes_per_model")]
+    pub modes_per_model: i64,
 }
 
 impl Default for RawView {
@@ -243,6 +245,7 @@ impl Default for RawView {
             model_spacing_m: model_spacing_m(),
             frame_hz: frame_hz(),
             plot_hz: plot_hz(),
+            modes_per_model: modes_per_model(),
         }
     }
 }
@@ -264,6 +267,9 @@ fn frame_hz() -> f64 {
 }
 fn model_spacing_m() -> f64 {
     1.6
+}
+fn modes_per_model() -> i64 {
+    4
 }
 
 /// Published values shown beside the computed ones (display only).

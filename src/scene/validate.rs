@@ -322,5 +322,6 @@ pub fn view(c: &Checker, v: &raw::RawView) -> Result<ViewSettings, SceneError> {
         model_spacing_m: c.within("view.model_spacing_m", v.model_spacing_m, 0.0, 100.0)?,
         frame_hz: c.within("view.frame_hz", v.frame_hz, 1.0, 1000.0)?,
         plot_hz: c.within("view.plot_hz", v.plot_hz, 1.0, 100_000.0)?,
+        modes_per_model: c.count("view.modes_per_model", v.modes_per_model, 1, 100)?,
     })
 }

@@ -46,11 +46,11 @@ fn time_response(speeds_kmh: &[f64]) -> ContainerLike {
 
 fn mode_view_title(m: &str) -> String {
     let buckling = if m == BUCKLING_MODEL {
-        format!(" or {}", paths::buckling_timeline(m))
+        format!("timeline {}", paths::buckling_timeline(m))
     } else {
         String::new()
     };
-    format!("Modes of {m} (pick a mode_{m}_<n>{buckling} timeline)")
+    format!("Modes of {m} (press play; {buckling} for the buckling mode)")
 }
 
 /// The "Mode shapes" tab: one view per model.

@@ -1,6 +1,8 @@
-//! Mode shapes: every mode of every model animates sinusoidally on its own
-//! timeline `mode_<model>_<n>` (a duration in seconds), a few cycles at the
-//! scene's period, labelled with ω in rad/s and f in Hz. Each mode is scaled
+//! Mode shapes: the first `view.modes_per_model` modes of every model
+//! animate sinusoidally on `sim_time` (so play animates them all at once),
+//! looping at the scene's period, each captioned by
+//! [`crate::drawing::caption`] (number, name, f, ξ, thesis value); an
+//! overdamped mode is drawn still. Each mode is scaled
 //! to a physical peak translation of [`MODE_AMPLITUDE_M`] and drawn with the
 //! scene's magnification, so FE modes show the arms bending through their
 //! shape functions; the rigid model's modes move body and wheel.
@@ -9,6 +11,7 @@
 use super::paths;
 use super::pose::{Rig, pose};
 use super::scene3d::{Lifetime, log_pose, log_rig};
+use crate::drawing::mode_captions;
 use crate::scene::ViewSettings;
 use crate::scene::build::SolvedModel;
 use nalgebra::DVector;
@@ -23,20 +26,6 @@ pub const FRAMES_PER_PERIOD: usize = 30;
 /// Frames one mode animation has.
 pub fn frames_per_mode(view: &ViewSettings) -> usize {
     (view.mode_cycles * FRAMES_PER_PERIOD as f64).round() as usize + 1
-}
-
-/// The label of mode `i` (from 0) of `m`, with the published value if any.
-pub fn mode_label(m: &SolvedModel, i: usize, published: Option<f64>, magnification: f64) -> String {
-    let w = m.modes.omega_rad_s[i];
-    let thesis = published
-        .map(|p| format!(" (thesis {p:.3} rad/s)"))
-        .unwrap_or_default();
-    format!(
-        "{} mode {}: ω = {w:.3} rad/s{thesis}, f = {:.3} Hz, drawn ×{magnification}",
-        m.model.name,
-        i + 1,
-        w / TAU
-    )
 }
 
 /// The largest drawn translation of mode shape `phi` at unit scales, m.
@@ -90,36 +79,43 @@ pub fn animate_shape(
     Ok(())
 }
 
-/// Logs every mode of `m`; `published` are the thesis ω, rad/s.
+/// Logs the first `view.modes_per_model` modes of `m`, each under its own
+/// root, all on `sim_time` so pressing play animates every displayed mode
+/// at once, looping every `view.mode_period_s` over `duration_s`. An
+/// overdamped mode (ξ ≥ 1) is drawn still at its peak deflection: it does
+/// not oscillate. `published` are the thesis ω, rad/s.
 pub fn log_modes(
     rec: &RecordingStream,
     m: &SolvedModel,
     rig: &Rig,
     view: &ViewSettings,
+    duration_s: f64,
     published: Option<&Vec<f64>>,
 ) -> RecordingStreamResult<()> {
     let name = &m.model.name;
     rec.log_static(paths::modes_model(name), &rerun::ViewCoordinates::FLU())?;
-    for i in 0..m.modes.omega_rad_s.len() {
-        let label = mode_label(
-            m,
-            i,
-            published.and_then(|p| p.get(i).copied()),
-            view.magnification,
-        );
-        let (root, timeline) = (paths::mode(name, i + 1), paths::mode_timeline(name, i + 1));
-        animate_shape(
-            rec,
-            m,
-            rig,
-            view,
-            Animation {
-                root: &root,
-                timeline: &timeline,
-                label: &label,
-            },
-            &m.modes.shape(i),
-        )?;
+    let sim_time = paths::SIM_TIME;
+    for c in mode_captions(m, published, view.modes_per_model) {
+        let root = paths::mode(name, c.number);
+        let label = format!("{}\n{}", c.title(), c.detail());
+        log_rig(rec, &root, rig, 0.0, &label, false, Lifetime::Static)?;
+        let phi = m.modes.shape(c.number - 1);
+        let scale = MODE_AMPLITUDE_M / peak_translation(m, rig, &phi).max(f64::MIN_POSITIVE);
+        let peak = view.magnification * scale;
+        rec.reset_time();
+        if c.overdamped() {
+            rec.set_duration_secs(sim_time, 0.0);
+            log_pose(rec, &root, rig, &pose(m, rig, &phi, peak, peak))?;
+            continue;
+        }
+        let frames = (duration_s / view.mode_period_s * FRAMES_PER_PERIOD as f64).ceil() as usize;
+        for k in 0..=frames.max(FRAMES_PER_PERIOD) {
+            let t = k as f64 * view.mode_period_s / FRAMES_PER_PERIOD as f64;
+            rec.set_duration_secs(sim_time, t);
+            let a = peak * (TAU * t / view.mode_period_s).sin();
+            log_pose(rec, &root, rig, &pose(m, rig, &phi, a, a))?;
+        }
     }
+    rec.reset_time();
     Ok(())
 }

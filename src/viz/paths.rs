@@ -5,7 +5,7 @@
 //! ```text
 //! /sim/<speed>/<model>/…           3-D time response (timeline `sim_time`)
 //! /plots/<speed>/<quantity>/…      time series (timeline `sim_time`)
-//! /modes/<model>/mode_<n>/…        mode animations (timeline `mode_<model>_<n>`)
+//! /modes/<model>/mode_<n>/…        the first view.modes_per_model modes (timeline `sim_time`)
 //! /modes/fe_loaded/buckling/…      the buckling mode (timeline `buckling_fe_loaded`)
 //! /table                           the markdown summary (static)
 //! /analyses/frf/<channel>/{magnitude,phase}/<model>, …/magnitude/marks   timeline `frequency_hz`
@@ -85,11 +85,6 @@ pub fn modes_model(model: &str) -> String {
 /// One mode (numbered from 1) of one model: `/modes/fe/mode_3`.
 pub fn mode(model: &str, number: usize) -> String {
     format!("{}/mode_{number}", modes_model(model))
-}
-
-/// The timeline a mode animates on: `mode_fe_3`.
-pub fn mode_timeline(model: &str, number: usize) -> String {
-    format!("mode_{model}_{number}")
 }
 
 /// Parts of one drawn suspension, relative to its root. The body and the

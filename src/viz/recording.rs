@@ -65,6 +65,7 @@ pub fn log_setup(
             m,
             &rig,
             &s.view,
+            s.simulation.duration_s,
             s.reference.natural_frequencies_rad_s.get(&m.model.name),
         )?;
     }

@@ -43,11 +43,21 @@ fn check_recording(rerun: &std::path::Path, dir: &std::path::Path, rrd: &str) {
     for e in ENTITIES.iter().chain(&ANALYSIS_ENTITIES) {
         assert!(stats.contains(&format!("{e}:")), "{rrd} lacks {e}");
     }
+    // Only the first view.modes_per_model = 4 modes are drawn, all on sim_time.
+    assert!(
+        stats.contains("/modes/fe/mode_4/upper_arm:"),
+        "{rrd} lacks fe mode 4"
+    );
+    assert!(
+        !stats.contains("/modes/fe/mode_5/"),
+        "{rrd} draws more than 4 modes"
+    );
+    assert!(
+        !stats.contains("mode_fe_1:"),
+        "{rrd} still has a timeline per mode"
+    );
     for t in [
         "sim_time:",
-        "mode_rigid_1:",
-        "mode_fe_1:",
-        "mode_fe_loaded_1:",
         "frequency_hz:",
         "speed_kmh:",
         "load_factor:",
@@ -59,12 +69,14 @@ fn check_recording(rerun: &std::path::Path, dir: &std::path::Path, rrd: &str) {
     let (ok, print) = rerun_out(rerun, &["rrd", "print", rrd], dir);
     assert!(ok, "rrd print failed");
     // 5 s of 3-D frames at view.frame_hz = 50 Hz: 251 per model and speed;
-    // 3 cycles × 30 frames + 1 per mode.
+    // A mode on sim_time: 30 frames per view.mode_period_s = 1 s over the
+    // 5 s simulated, + 1; an overdamped mode (fe mode 3, ξ ≈ 10) is one still frame.
     assert_eq!(rows_of(&print, "/sim/80_kmh/fe/spring"), 251);
     assert_eq!(rows_of(&print, "/sim/120_kmh/rigid/upper_arm"), 251);
     // The series: its static style row plus one scalar per plotted step (5 s at view.plot_hz = 200 Hz).
     assert_eq!(rows_of(&print, "/plots/80_kmh/tire_force/fe"), 1 + 1001);
-    assert_eq!(rows_of(&print, "/modes/fe/mode_1/spring"), 91);
+    assert_eq!(rows_of(&print, "/modes/fe/mode_1/spring"), 151);
+    assert_eq!(rows_of(&print, "/modes/fe/mode_3/spring"), 1);
     assert_eq!(rows_of(&print, "/modes/fe_loaded/buckling/spring"), 91);
     // A whole curve: its static style row plus one scalar per grid point
     // (400 frequencies, 196 speeds, 50 load factors and λ = 1).

@@ -1,0 +1,158 @@
+//! Animation files: a GIF that loops forever (the `gif` crate, one
+//! quantised palette per frame, delay 100/fps centiseconds) or an H.264 MP4
+//! made by piping raw RGB frames into `ffmpeg`
+//! (`-f rawvideo -pix_fmt rgb24 … -c:v libx264 -pix_fmt yuv420p`). Both
+//! write to a temporary file beside the target and rename it when complete.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+
+/// The fix named when `ffmpeg` is missing.
+pub const FFMPEG_FIX: &str = "MP4 output needs `ffmpeg` on PATH: install it (Debian/Ubuntu: `apt-get install ffmpeg`, macOS: `brew install ffmpeg`) or write a .gif instead";
+
+fn temp_beside(path: &Path, ext: &str) -> anyhow::Result<tempfile::NamedTempFile> {
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    tempfile::Builder::new()
+        .prefix(".wishbone-")
+        .suffix(&format!(".part.{ext}"))
+        .tempfile_in(dir)
+        .map_err(|e| anyhow::anyhow!("--out: {}: cannot write there: {e}", dir.display()))
+}
+
+/// A GIF being written.
+pub struct Gif {
+    encoder: gif::Encoder<std::io::BufWriter<std::fs::File>>,
+    file: tempfile::TempPath,
+    target: PathBuf,
+    size: (u16, u16),
+    delay_cs: u16,
+}
+
+impl Gif {
+    /// Starts `path` for frames of `size` at `fps`.
+    pub fn create(path: &Path, size: (u32, u32), fps: f64) -> anyhow::Result<Gif> {
+        let tmp = temp_beside(path, "gif")?;
+        let (file, tmp_path) = tmp.into_parts();
+        let size = (size.0 as u16, size.1 as u16);
+        let mut encoder = gif::Encoder::new(std::io::BufWriter::new(file), size.0, size.1, &[])?;
+        encoder.set_repeat(gif::Repeat::Infinite)?;
+        Ok(Gif {
+            encoder,
+            file: tmp_path,
+            target: path.to_path_buf(),
+            size,
+            delay_cs: (100.0 / fps).round().max(1.0) as u16,
+        })
+    }
+
+    /// Appends one RGB frame.
+    pub fn push(&mut self, rgb: &[u8]) -> anyhow::Result<()> {
+        let mut f = gif::Frame::from_rgb_speed(self.size.0, self.size.1, rgb, 10);
+        f.delay = self.delay_cs;
+        self.encoder.write_frame(&f)?;
+        Ok(())
+    }
+
+    /// Finishes and renames the file into place.
+    pub fn finish(self) -> anyhow::Result<PathBuf> {
+        let mut w = self.encoder.into_inner()?;
+        w.flush()?;
+        drop(w);
+        self.file
+            .persist(&self.target)
+            .map_err(|e| anyhow::anyhow!("--out: {}: {e}", self.target.display()))?;
+        Ok(self.target)
+    }
+}
+
+/// An MP4 being written by `ffmpeg`.
+pub struct Mp4 {
+    child: Child,
+    file: tempfile::TempPath,
+    target: PathBuf,
+}
+
+impl Mp4 {
+    /// Starts `ffmpeg` writing `path` from frames of `size` at `fps`.
+    pub fn create(path: &Path, size: (u32, u32), fps: f64) -> anyhow::Result<Mp4> {
+        if size.0 % 2 == 1 || size.1 % 2 == 1 {
+            anyhow::bail!(
+                "--size: an MP4 (H.264, yuv420p) needs an even width and height, got {}x{}",
+                size.0,
+                size.1
+            );
+        }
+        let file = temp_beside(path, "mp4")?.into_temp_path();
+        let child = Command::new("ffmpeg")
+            .args([
+                "-y",
+                "-loglevel",
+                "error",
+                "-f",
+                "rawvideo",
+                "-pix_fmt",
+                "rgb24",
+            ])
+            .args([
+                "-s",
+                &format!("{}x{}", size.0, size.1),
+                "-r",
+                &format!("{fps}"),
+                "-i",
+                "-",
+            ])
+            .args([
+                "-c:v",
+                "libx264",
+                "-pix_fmt",
+                "yuv420p",
+                "-movflags",
+                "+faststart",
+                "-f",
+                "mp4",
+            ])
+            .arg(file.as_os_str())
+            .stdin(Stdio::piped())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .map_err(|e| match e.kind() {
+                std::io::ErrorKind::NotFound => anyhow::anyhow!("{FFMPEG_FIX}"),
+                _ => anyhow::anyhow!("cannot start ffmpeg: {e}"),
+            })?;
+        Ok(Mp4 {
+            child,
+            file,
+            target: path.to_path_buf(),
+        })
+    }
+
+    /// Appends one RGB frame.
+    pub fn push(&mut self, rgb: &[u8]) -> anyhow::Result<()> {
+        let stdin = self.child.stdin.as_mut().expect("piped stdin");
+        stdin
+            .write_all(rgb)
+            .map_err(|e| anyhow::anyhow!("ffmpeg stopped reading frames: {e}"))
+    }
+
+    /// Waits for `ffmpeg` and renames the file into place.
+    pub fn finish(mut self) -> anyhow::Result<PathBuf> {
+        drop(self.child.stdin.take());
+        let out = self.child.wait_with_output()?;
+        if !out.status.success() {
+            anyhow::bail!(
+                "ffmpeg failed ({}): {}",
+                out.status,
+                String::from_utf8_lossy(&out.stderr).trim()
+            );
+        }
+        self.file
+            .persist(&self.target)
+            .map_err(|e| anyhow::anyhow!("--out: {}: {e}", self.target.display()))?;
+        Ok(self.target)
+    }
+}

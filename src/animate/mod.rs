@@ -1,0 +1,266 @@
+//! Animations rendered on the CPU without the viewer (`wishbone animate`):
+//! a mode shape oscillating between its ±max over the undeformed ghost, or a
+//! model's time response to the scene's road, drawn with the parts of
+//! [`crate::drawing`] from the front or an iso camera ([`raster`]), and
+//! written as a looping GIF ([`encode::Gif`]) or, through `ffmpeg`, an MP4
+//! ([`encode::Mp4`]).
+
+pub mod encode;
+pub mod raster;
+
+use crate::drawing::{
+    DrawnState, FrontRig, ModeCaption, View, drawn_state, mode_captions, mode_scale, parts,
+    picture_bounds,
+};
+use crate::dynamics::{Observer, Sample, SimulationSpec, simulate};
+use crate::figures::modes::Fit;
+use crate::scene::WishboneScene;
+use crate::scene::build::{SolvedModel, road_input};
+use nalgebra::DVector;
+use std::f64::consts::TAU;
+use std::ops::ControlFlow;
+use tiny_skia::{Color, Pixmap};
+
+/// What is animated.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Subject {
+    /// Mode `number` (from 1) of `model`.
+    Mode {
+        /// Model name.
+        model: String,
+        /// Mode number, from 1.
+        number: usize,
+    },
+    /// The time response of `model` at `speed_kmh`.
+    Response {
+        /// Model name.
+        model: String,
+        /// Vehicle speed, km/h.
+        speed_kmh: f64,
+    },
+}
+
+/// How it is rendered.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Frames per second.
+    pub fps: f64,
+    /// Frame size, px.
+    pub size: (u32, u32),
+    /// Mode periods shown (modes only).
+    pub cycles: f64,
+    /// Camera.
+    pub view: View,
+}
+
+/// The frames of an animation, handed one by one (RGB, row-major) to `sink`;
+/// returns the frame count.
+pub fn render(
+    s: &WishboneScene,
+    models: &[SolvedModel],
+    subject: &Subject,
+    set: &Settings,
+    sink: &mut dyn FnMut(&[u8]) -> anyhow::Result<()>,
+) -> anyhow::Result<usize> {
+    let rig = crate::drawing::front_rig(s);
+    let name = match subject {
+        Subject::Mode { model, .. } | Subject::Response { model, .. } => model,
+    };
+    let m = models
+        .iter()
+        .find(|m| &m.model.name == name)
+        .ok_or_else(|| {
+            let known: Vec<&str> = models.iter().map(|m| m.model.name.as_str()).collect();
+            anyhow::anyhow!(
+                "unknown model `{name}`; the models are: {}",
+                known.join(", ")
+            )
+        })?;
+    match subject {
+        Subject::Mode { number, .. } => mode_frames(s, m, &rig, *number, set, sink),
+        Subject::Response { speed_kmh, .. } => response_frames(s, m, &rig, *speed_kmh, set, sink),
+    }
+}
+
+fn frame(
+    rig: &FrontRig,
+    set: &Settings,
+    fit: &Fit,
+    ghost: &DrawnState,
+    state: &DrawnState,
+    road_m: f64,
+    caption: &[(String, f64)],
+) -> anyhow::Result<Vec<u8>> {
+    let (w, h) = set.size;
+    let mut pix =
+        Pixmap::new(w, h).ok_or_else(|| anyhow::anyhow!("--size: {w}x{h} is too large"))?;
+    pix.fill(Color::WHITE);
+    let line = (2.5 * w.min(h * 16 / 9) as f64 / 960.0).max(1.0);
+    raster::draw_parts(
+        &mut pix,
+        fit,
+        set.view,
+        &parts(rig, ghost, Some(0.0)),
+        true,
+        line,
+    );
+    raster::draw_parts(
+        &mut pix,
+        fit,
+        set.view,
+        &parts(rig, state, Some(road_m)),
+        false,
+        line,
+    );
+    let mut rgb = raster::to_rgb(&pix);
+    raster::draw_caption(&mut rgb, set.size, caption)?;
+    Ok(rgb)
+}
+
+fn fit_for(rig: &FrontRig, set: &Settings, reach_m: f64, caption_px: f64) -> Fit {
+    let (w, h) = (set.size.0 as f64, set.size.1 as f64);
+    let b = picture_bounds(rig, set.view, reach_m);
+    let mut f = Fit::new(b, w, h - caption_px, 0.03 * w.min(h));
+    // Below the caption.
+    f = f.shifted(caption_px);
+    f
+}
+
+fn text_px(set: &Settings) -> f64 {
+    (set.size.1 as f64 / 22.0).clamp(10.0, 48.0)
+}
+
+fn mode_frames(
+    s: &WishboneScene,
+    m: &SolvedModel,
+    rig: &FrontRig,
+    number: usize,
+    set: &Settings,
+    sink: &mut dyn FnMut(&[u8]) -> anyhow::Result<()>,
+) -> anyhow::Result<usize> {
+    let count = m.modes.omega_rad_s.len();
+    if number == 0 || number > count {
+        anyhow::bail!(
+            "--mode: model `{}` has modes 1–{count}, got {number}",
+            m.model.name
+        );
+    }
+    let published = s.reference.natural_frequencies_rad_s.get(&m.model.name);
+    let c: ModeCaption = mode_captions(m, published, number)
+        .pop()
+        .expect("mode exists");
+    let phi = m.modes.shape(number - 1);
+    let k = mode_scale(m, &phi, s.view.magnification);
+    let zero = DVector::zeros(m.model.dof_count());
+    let ghost = drawn_state(m, &zero, 1.0, 1.0);
+    let t = text_px(set);
+    let caption = vec![
+        (c.title(), t),
+        (c.detail(), 0.7 * t),
+        (
+            format!(
+                "front-view drawing ×{} (peak {:.0} mm drawn), undeformed ghost in grey",
+                s.view.magnification,
+                1e3 * k * drawn_state(m, &phi, 1.0, 1.0).peak_m()
+            ),
+            0.6 * t,
+        ),
+    ];
+    let fit = fit_for(
+        rig,
+        set,
+        s.view.magnification * crate::drawing::MODE_AMPLITUDE_M,
+        3.6 * t,
+    );
+    let n = ((set.fps * s.view.mode_period_s * set.cycles).round() as usize).max(2);
+    for i in 0..n {
+        let x = i as f64 / n as f64;
+        let a = if c.overdamped() {
+            // No oscillation: released from +max, it creeps back to rest.
+            k * (-5.0 * x).exp()
+        } else {
+            k * (TAU * set.cycles * x).sin()
+        };
+        sink(&frame(
+            rig,
+            set,
+            &fit,
+            &ghost,
+            &drawn_state(m, &(&phi * a), 1.0, 1.0),
+            0.0,
+            &caption,
+        )?)?;
+    }
+    Ok(n)
+}
+
+/// Keeps the coordinates at each frame time.
+struct AtFrames {
+    period_s: f64,
+    next_s: f64,
+    states: Vec<(f64, DVector<f64>, f64)>,
+}
+
+impl Observer for AtFrames {
+    fn observe(&mut self, s: &Sample) -> ControlFlow<()> {
+        if s.t_s >= self.next_s - 1e-9 {
+            self.states.push((s.t_s, s.q.clone(), s.road_m));
+            self.next_s += self.period_s;
+        }
+        ControlFlow::Continue(())
+    }
+}
+
+fn response_frames(
+    s: &WishboneScene,
+    m: &SolvedModel,
+    rig: &FrontRig,
+    speed_kmh: f64,
+    set: &Settings,
+    sink: &mut dyn FnMut(&[u8]) -> anyhow::Result<()>,
+) -> anyhow::Result<usize> {
+    let c = &s.simulation;
+    let spec = SimulationSpec {
+        duration_s: c.duration_s,
+        output_hz: c.output_hz,
+        integrator: c.integrator,
+        rtol: c.relative_tolerance,
+        atol: c.absolute_tolerance,
+        max_steps: c.max_steps as u64,
+        initial: None,
+    };
+    let road = road_input(&s.road, speed_kmh);
+    let mut keep = AtFrames {
+        period_s: 1.0 / set.fps,
+        next_s: 0.0,
+        states: Vec::new(),
+    };
+    simulate(&m.model, &road, &spec, &mut keep)
+        .map_err(|e| anyhow::anyhow!("model `{}` at {speed_kmh} km/h: {e}", m.model.name))?;
+    let zero = DVector::zeros(m.model.dof_count());
+    let ghost = drawn_state(m, &zero, 1.0, 1.0);
+    let t = text_px(set);
+    let fit = fit_for(rig, set, 0.06, 3.0 * t);
+    let n = keep.states.len();
+    for (time, q, h) in &keep.states {
+        let st = drawn_state(m, q, 1.0, s.view.magnification);
+        let caption = vec![
+            (
+                format!("{} at {speed_kmh} km/h — t = {time:.2} s", m.model.name),
+                t,
+            ),
+            (
+                format!(
+                    "body {:+.1} mm, wheel {:+.1} mm, road {:+.1} mm (true scale; link bending ×{})",
+                    1e3 * st.body_dz_m,
+                    1e3 * st.wheel_dz_m,
+                    1e3 * h,
+                    s.view.magnification
+                ),
+                0.65 * t,
+            ),
+        ];
+        sink(&frame(rig, set, &fit, &ghost, &st, *h, &caption)?)?;
+    }
+    Ok(n)
+}

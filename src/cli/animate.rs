@@ -1,0 +1,126 @@
+//! `wishbone animate`: a looping GIF or an MP4 of one mode or one time
+//! response, rendered on the CPU without the viewer ([`crate::animate`]).
+
+use super::SceneArgs;
+use super::figures::parse_size;
+use super::loads::wishbone_scene;
+use crate::animate::encode::{Gif, Mp4};
+use crate::animate::{Settings, Subject, render};
+use crate::drawing::View;
+use crate::scene::build::solve_scene;
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Arguments of `wishbone animate`.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("subject").required(true).args(["mode", "response"])))]
+pub struct AnimateArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// Mode N (from 1) of MODEL, e.g. `fe:1`.
+    #[arg(long, value_name = "MODEL:N")]
+    mode: Option<String>,
+    /// The time response of MODEL at SPEED_KMH, e.g. `rigid:80`.
+    #[arg(long, value_name = "MODEL:SPEED_KMH")]
+    response: Option<String>,
+    /// Output file, `.gif` or `.mp4`.
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
+    /// Frames per second, in [1, 120].
+    #[arg(long, default_value_t = 30.0)]
+    fps: f64,
+    /// Frame size in pixels, WxH.
+    #[arg(long, value_name = "WxH", default_value = "800x450")]
+    size: String,
+    /// Mode periods (of `view.mode_period_s`) shown; the file loops.
+    #[arg(long, value_name = "N", default_value_t = 1.0)]
+    cycles: f64,
+    /// Camera: `front` (the suspension plane) or `iso`.
+    #[arg(long, default_value = "front")]
+    view: String,
+}
+
+fn split<'a>(flag: &str, text: &'a str, what: &str) -> anyhow::Result<(&'a str, &'a str)> {
+    text.split_once(':')
+        .filter(|(a, b)| !a.is_empty() && !b.is_empty())
+        .ok_or_else(|| anyhow::anyhow!("{flag}: expected {what}, got `{text}`"))
+}
+
+fn subject(args: &AnimateArgs) -> anyhow::Result<Subject> {
+    if let Some(m) = &args.mode {
+        let (model, n) = split("--mode", m, "MODEL:N")?;
+        let number = n.parse().map_err(|_| {
+            anyhow::anyhow!("--mode: the mode number must be a whole number ≥ 1, got `{n}`")
+        })?;
+        return Ok(Subject::Mode {
+            model: model.into(),
+            number,
+        });
+    }
+    let r = args
+        .response
+        .as_deref()
+        .expect("clap requires --mode or --response");
+    let (model, v) = split("--response", r, "MODEL:SPEED_KMH")?;
+    let speed_kmh: f64 = v
+        .parse()
+        .ok()
+        .filter(|v: &f64| v.is_finite() && *v > 0.0 && *v <= 500.0)
+        .ok_or_else(|| {
+            anyhow::anyhow!("--response: the speed must be in (0, 500] km/h, got `{v}`")
+        })?;
+    Ok(Subject::Response {
+        model: model.into(),
+        speed_kmh,
+    })
+}
+
+/// Runs the command.
+pub fn run(args: &AnimateArgs) -> anyhow::Result<ExitCode> {
+    let ext = args
+        .out
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    if ext != "gif" && ext != "mp4" {
+        anyhow::bail!("--out: {}: must end in .gif or .mp4", args.out.display());
+    }
+    if !(1.0..=120.0).contains(&args.fps) {
+        anyhow::bail!("--fps: must be in [1, 120], got {}", args.fps);
+    }
+    if !(args.cycles.is_finite() && (0.25..=100.0).contains(&args.cycles)) {
+        anyhow::bail!("--cycles: must be in [0.25, 100], got {}", args.cycles);
+    }
+    let view = View::parse(&args.view)
+        .ok_or_else(|| anyhow::anyhow!("--view: must be `front` or `iso`, got `{}`", args.view))?;
+    let size = parse_size("--size", &args.size, 64, 4096)?;
+    let subject = subject(args)?;
+    let scene = args.scene.load()?;
+    let s = wishbone_scene(&scene, "animate")?;
+    let models = solve_scene(&scene)?;
+    let set = Settings {
+        fps: args.fps,
+        size,
+        cycles: args.cycles,
+        view,
+    };
+    let (frames, path) = if ext == "gif" {
+        let mut gif = Gif::create(&args.out, size, args.fps)?;
+        let n = render(&s, &models, &subject, &set, &mut |f| gif.push(f))?;
+        (n, gif.finish()?)
+    } else {
+        let mut mp4 = Mp4::create(&args.out, size, args.fps)?;
+        let n = render(&s, &models, &subject, &set, &mut |f| mp4.push(f))?;
+        (n, mp4.finish()?)
+    };
+    eprintln!(
+        "wrote {} ({frames} frames, {}x{}, {} fps)",
+        path.display(),
+        size.0,
+        size.1,
+        args.fps
+    );
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,97 @@
+//! `wishbone figures`: publication figures as SVG and/or PNG files, drawn
+//! without the viewer ([`crate::figures`]).
+
+use super::SceneArgs;
+use super::loads::wishbone_scene;
+use crate::analysis::suite::scene_analyses;
+use crate::figures::output::{Format, render};
+use crate::figures::{Inputs, names};
+use crate::scene::build::solve_scene;
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Arguments of `wishbone figures`.
+#[derive(Debug, Args)]
+pub struct FiguresArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// Folder the figures go to (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "figures")]
+    out: PathBuf,
+    /// `svg`, `png` or `both`.
+    #[arg(long, value_name = "FORMAT", default_value = "svg")]
+    format: String,
+    /// Picture size in pixels, WxH.
+    #[arg(long, value_name = "WxH", default_value = "1600x900")]
+    size: String,
+    /// Only this figure (repeatable); `--only list` prints the names.
+    #[arg(long, value_name = "NAME")]
+    only: Vec<String>,
+}
+
+/// Parses `WxH` with each side in [`lo`, `hi`] px.
+pub fn parse_size(flag: &str, text: &str, lo: u32, hi: u32) -> anyhow::Result<(u32, u32)> {
+    let bad =
+        || anyhow::anyhow!("{flag}: expected WxH with whole numbers in [{lo}, {hi}], got `{text}`");
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h): (u32, u32) = (
+        w.trim().parse().map_err(|_| bad())?,
+        h.trim().parse().map_err(|_| bad())?,
+    );
+    if !(lo..=hi).contains(&w) || !(lo..=hi).contains(&h) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+fn parse_format(text: &str) -> anyhow::Result<Format> {
+    Ok(match text {
+        "svg" => Format::Svg,
+        "png" => Format::Png,
+        "both" => Format::Both,
+        _ => anyhow::bail!("--format: must be `svg`, `png` or `both`, got `{text}`"),
+    })
+}
+
+/// Runs the command.
+pub fn run(args: &FiguresArgs) -> anyhow::Result<ExitCode> {
+    let format = parse_format(&args.format)?;
+    let size = parse_size("--size", &args.size, 200, 8000)?;
+    let scene = args.scene.load()?;
+    let s = wishbone_scene(&scene, "figures")?;
+    let models = solve_scene(&scene)?;
+    let analyses = scene_analyses(&s, &models)
+        .map_err(|e| anyhow::anyhow!("{}: analyses: {e}", scene.file))?;
+    let inputs = Inputs {
+        scene: &s,
+        models: &models,
+        analyses: &analyses,
+    };
+    let all = names(&inputs);
+    if args.only.iter().any(|n| n == "list") {
+        for n in &all {
+            println!("{n}");
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    if let Some(bad) = args.only.iter().find(|n| !all.contains(n)) {
+        anyhow::bail!(
+            "--only: unknown figure `{bad}`; the figures are: {}",
+            all.join(", ")
+        );
+    }
+    let wanted: Vec<&String> = if args.only.is_empty() {
+        all.iter().collect()
+    } else {
+        all.iter().filter(|n| args.only.contains(n)).collect()
+    };
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| anyhow::anyhow!("--out: {}: cannot create: {e}", args.out.display()))?;
+    for name in wanted {
+        for path in render(name, &inputs, &args.out, format, size)? {
+            println!("{}", path.display());
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,25 @@
+//! Viewer-independent drawings of the suspension for the static figures and
+//! the CPU-rendered animations (no `rerun`, no `glam`): the parts of one
+//! model — body, chassis brackets, A-arms, upright, coil spring, tire, rim,
+//! road — as polylines in plain `f64`, for a displacement or a mode shape,
+//! projected to a front view (the suspension plane of the thesis' Fig. 3.5)
+//! or an isometric one, and the captions of the modes.
+//!
+//! - [`rig`]: the drawing geometry, read from a scene through one adapter,
+//!   [`rig::front_rig`].
+//! - [`parts`]: the parts of a drawn state in 3-D (x forward, y left, z up).
+//! - [`project`]: front and iso projections to 2-D.
+//! - [`caption`]: mode number, name, f, ξ, thesis value; overdamped modes.
+
+pub mod caption;
+pub mod parts;
+pub mod project;
+pub mod rig;
+
+pub use caption::{ModeCaption, mode_captions};
+pub use parts::{
+    DrawnState, MODE_AMPLITUDE_M, Part, PartKind, Stroke, draw_model, drawn_state, mode_scale,
+    parts, picture_bounds,
+};
+pub use project::{View, project};
+pub use rig::{FrontRig, front_rig};

@@ -1,0 +1,147 @@
+//! Figure files: SVG through plotters' SVG backend (text as `<text>`, no
+//! font needed to read it; the axis calibration appended as metadata) and
+//! PNG through the bitmap backend with the embedded font, encoded with the
+//! `png` crate. Files are written to a temporary name and renamed, so a
+//! failed figure leaves nothing half-written.
+
+use super::chart::{Calibration, draw_figure};
+use super::modes::draw_mode_grid;
+use super::{Content, Inputs};
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// SVG, PNG or both.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// Scalable vector graphics.
+    Svg,
+    /// Portable network graphics.
+    Png,
+    /// One of each.
+    Both,
+}
+
+impl Format {
+    /// The extensions written.
+    pub fn extensions(self) -> &'static [&'static str] {
+        match self {
+            Format::Svg => &["svg"],
+            Format::Png => &["png"],
+            Format::Both => &["svg", "png"],
+        }
+    }
+}
+
+/// Text and line scale of a picture `size` (1 at 1600×900).
+pub fn scale_of(size: (u32, u32)) -> f64 {
+    (size.0 as f64 / 1600.0)
+        .min(size.1 as f64 / 900.0)
+        .max(0.25)
+}
+
+fn draw<DB: DrawingBackend>(
+    root: DrawingArea<DB, plotters::coord::Shift>,
+    c: &Content,
+    inputs: &Inputs,
+    scale: f64,
+) -> anyhow::Result<Vec<Calibration>> {
+    let out = match c {
+        Content::Chart(f) => draw_figure(&root, f, scale)?,
+        Content::Modes(title, rows) => {
+            let rig = super::rig(inputs);
+            draw_mode_grid(
+                &root,
+                title,
+                rows,
+                &rig,
+                inputs.scene.view.magnification,
+                scale,
+            )?;
+            vec![]
+        }
+    };
+    root.present().map_err(super::chart::err)?;
+    Ok(out)
+}
+
+/// The SVG text of `c`.
+pub fn svg(c: &Content, inputs: &Inputs, size: (u32, u32)) -> anyhow::Result<String> {
+    let mut text = String::new();
+    let cal = {
+        let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
+        draw(root, c, inputs, scale_of(size))?
+    };
+    if !cal.is_empty() {
+        let meta = format!(
+            "<metadata id=\"wishbone-axes\">{}</metadata>\n</svg>",
+            serde_json::to_string(&cal)?
+                .replace('&', "&amp;")
+                .replace('<', "&lt;")
+        );
+        if let Some(i) = text.rfind("</svg>") {
+            text.replace_range(i.., &meta);
+        }
+    }
+    Ok(text)
+}
+
+/// The PNG bytes of `c`.
+pub fn png(c: &Content, inputs: &Inputs, size: (u32, u32)) -> anyhow::Result<Vec<u8>> {
+    let mut rgb = vec![255u8; size.0 as usize * size.1 as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
+        draw(root, c, inputs, scale_of(size))?;
+    }
+    encode_png(&rgb, size)
+}
+
+/// PNG-encodes an RGB buffer.
+pub fn encode_png(rgb: &[u8], size: (u32, u32)) -> anyhow::Result<Vec<u8>> {
+    let mut out = Vec::new();
+    let mut enc = ::png::Encoder::new(&mut out, size.0, size.1);
+    enc.set_color(::png::ColorType::Rgb);
+    enc.set_depth(::png::BitDepth::Eight);
+    let mut w = enc.write_header()?;
+    w.write_image_data(rgb)?;
+    w.finish()?;
+    Ok(out)
+}
+
+/// Writes `bytes` to `path` atomically (temporary file in the same folder, renamed).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".wishbone-")
+        .suffix(".part")
+        .tempfile_in(dir)
+        .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", dir.display()))?;
+    std::io::Write::write_all(&mut tmp, bytes)?;
+    tmp.persist(path)
+        .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
+    Ok(())
+}
+
+/// Renders figure `name` into `dir` in `format`; returns the files written.
+pub fn render(
+    name: &str,
+    inputs: &Inputs,
+    dir: &Path,
+    format: Format,
+    size: (u32, u32),
+) -> anyhow::Result<Vec<PathBuf>> {
+    let c = super::content(name, inputs)?;
+    let mut out = Vec::new();
+    for ext in format.extensions() {
+        let path = dir.join(format!("{name}.{ext}"));
+        let bytes = match *ext {
+            "svg" => svg(&c, inputs, size)?.into_bytes(),
+            _ => png(&c, inputs, size)?,
+        };
+        write_atomic(&path, &bytes)?;
+        out.push(path);
+    }
+    Ok(out)
+}
