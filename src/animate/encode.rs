@@ -65,6 +65,7 @@ impl Gif {
         self.file
             .persist(&self.target)
             .map_err(|e| anyhow::anyhow!("--out: {}: {e}", self.target.display()))?;
+        crate::figures::output::readable(&self.target)?;
         Ok(self.target)
     }
 }
@@ -153,6 +154,7 @@ impl Mp4 {
         self.file
             .persist(&self.target)
             .map_err(|e| anyhow::anyhow!("--out: {}: {e}", self.target.display()))?;
+        crate::figures::output::readable(&self.target)?;
         Ok(self.target)
     }
 }

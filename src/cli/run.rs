@@ -121,8 +121,10 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     let mut sinks = args.sinks.open()?;
     let models = solve_scene(&scene)?;
     let loads = load_report(&s.vehicle, &s.joints, &s.speeds_kmh);
-    let names: Vec<&str> = models.iter().map(|m| m.model.name.as_str()).collect();
-    let rec = sinks.stream("wishbone", viz::blueprint(&s.speeds_kmh, &names))?;
+    let rec = sinks.stream(
+        "wishbone",
+        &viz::blueprint::layout_for(&s, &models, Default::default()),
+    )?;
     let mut stop = sinks.stop_check();
     let result = log_before_simulation(&rec, &scene.file, &scene.title, &s, &models, &loads)
         .and_then(|()| simulate_all(&rec, &s, &models, args, &mut stop));

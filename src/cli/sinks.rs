@@ -344,9 +344,9 @@ impl Sinks {
     pub fn stream(
         &mut self,
         app: &'static str,
-        blueprint: rerun::blueprint::Blueprint,
+        layout: &crate::viz::blueprint_tree::Layout,
     ) -> anyhow::Result<rerun::RecordingStream> {
-        let builder = rerun::RecordingStreamBuilder::new(app).with_blueprint(blueprint);
+        let builder = rerun::RecordingStreamBuilder::new(app);
         let sinks = std::mem::take(&mut self.sinks);
         let rec = if sinks.len() == 1 {
             let config = sinks[0].default_batcher_config();
@@ -354,6 +354,7 @@ impl Sinks {
         } else {
             builder.set_sinks(sinks)?
         };
+        crate::viz::blueprint_tree::send_layout(&rec, app, layout)?;
         Ok(rec)
     }
 

@@ -344,7 +344,6 @@ pub fn comfort(a: &SceneAnalyses) -> Figure {
         x_label: "frequency f (Hz)".into(),
         y_label: "|W_k| (–)".into(),
         x_log: true,
-        y_log: true,
         series: vec![series(
             "W_k weighting".into(),
             style::INK,

@@ -96,7 +96,20 @@ pub fn tick(v: f64) -> String {
     if v == 0.0 {
         "0".into()
     } else if !(1e-3..1e5).contains(&a) {
-        format!("{v:.0e}")
+        let e = a.log10().round();
+        if (a / 10f64.powf(e) - 1.0).abs() < 1e-6 {
+            let sup: String = format!("{}", e as i64)
+                .chars()
+                .map(|c| match c {
+                    '-' => '⁻',
+                    d => ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹']
+                        [d as usize - '0' as usize],
+                })
+                .collect();
+            format!("{}10{sup}", if v < 0.0 { "−" } else { "" })
+        } else {
+            format!("{v:.0e}")
+        }
     } else {
         let s = format!("{v:.4}");
         let s = s.trim_end_matches('0').trim_end_matches('.');
@@ -167,6 +180,16 @@ pub fn draw_figure<DB: DrawingBackend>(
         } else {
             tight(p).unwrap_or((x0, x1))
         };
+        let mut p = p.clone();
+        // A log axis spanning under 1.5 decades gets too few labels: draw it linear.
+        if p.y_log {
+            let (lo, hi) = range(
+                p.series.iter().flat_map(|s| s.points.iter().map(|q| q.1)),
+                true,
+            );
+            p.y_log = (hi / lo).log10() >= 1.5;
+        }
+        let p = &p;
         let (y0, y1) = range(ys, p.y_log);
         out.push(match (p.x_log, p.y_log) {
             (false, false) => panel(area, p, x0..x1, y0..y1, scale)?,

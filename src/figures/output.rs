@@ -121,6 +121,17 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
     std::io::Write::write_all(&mut tmp, bytes)?;
     tmp.persist(path)
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
+    readable(path)
+}
+
+/// Gives a finished file the usual permissions (temporary files are 0600).
+pub fn readable(path: &Path) -> anyhow::Result<()> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o644))?;
+    }
+    let _ = path;
     Ok(())
 }
 

@@ -10,6 +10,7 @@
 mod buckling;
 mod comfort;
 mod curves;
+pub mod figures;
 mod frf;
 mod load_sweep;
 mod rayleigh;
@@ -27,6 +28,7 @@ pub fn log_analyses(
     models: &[SolvedModel],
     a: &SceneAnalyses,
 ) -> RecordingStreamResult<()> {
+    figures::log_figures(rec, s, models, a)?;
     frf::log_frf(rec, &a.models)?;
     rayleigh::log_rayleigh(rec, &a.models)?;
     comfort::log_psd(rec, &a.models)?;

@@ -1,123 +1,196 @@
-//! The viewer layout, built in Rust from small functions returning
-//! containers: a "Time response" tab with the 3-D view large and the plots
-//! beside it (one tab per speed), a "Mode shapes" tab with one 3-D view per
-//! model, an "Analyses" tab (frequency response, speed map, load sweep,
-//! damping and comfort; each sub-tab names the timeline its plots are on,
-//! picked in the time panel), and a "Tables" tab with the markdown summary.
+//! The viewer layout, logged by hand ([`super::blueprint_tree`]) so views
+//! carry cameras and legend settings: a "Time response" tab per speed with a
+//! front view in the suspension plane (the thesis' Fig. 3.5) framing every
+//! model side by side and an iso view beside it, and the plots without a
+//! legend over the data (titles carry the colour key); a "Mode shapes" tab
+//! with one front view per displayed mode, one row per model, all animating
+//! on `sim_time`; an "Analyses" tab (frequency response, speed map, load
+//! sweep, damping and comfort, each on a sequence timeline in a named
+//! integer unit); and a "Tables" tab with the markdown summary. The time
+//! panel opens on `sim_time`, playing and looping.
 
+use super::blueprint_tree::{Layout, Node};
 use super::paths::{self, analysis as an};
 use crate::analysis::suite::BUCKLING_MODEL;
-use rerun::blueprint::components::PanelState;
-use rerun::blueprint::{
-    Blueprint, BlueprintPanel, ContainerLike, Grid, Horizontal, SelectionPanel, Spatial3DView,
-    Tabs, TextDocumentView, TimePanel, TimeSeriesView, Vertical,
-};
+use rerun::external::re_sdk_types::blueprint::archetypes::{EyeControls3D, PlotLegend, TimeAxis};
+use rerun::external::re_sdk_types::blueprint::components::Eye3DKind;
+use rerun::external::re_sdk_types::blueprint::components::TimeRange;
+use rerun::external::re_sdk_types::datatypes::{self, TimeRangeBoundary};
 
-/// The 3-D views of the time response, one tab per speed.
-fn sim_views(speeds_kmh: &[f64]) -> ContainerLike {
-    let views = speeds_kmh.iter().map(|&v| {
-        Spatial3DView::new(format!("3-D suspension, {} km/h", v.round()))
-            .with_origin(paths::sim_speed(v))
-            .into()
+/// Where the drawn suspensions are, for the cameras: the lateral and
+/// vertical extent of everything drawn, m (ISO 8855 y, z).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extent {
+    /// Lateral range (y).
+    pub y_m: [f64; 2],
+    /// Height range (z).
+    pub z_m: [f64; 2],
+}
+
+/// The colour key the plot titles carry instead of a legend.
+pub const COLOUR_KEY: &str = "rigid blue · fe orange · fe_loaded green";
+
+/// A camera looking rearward along −x at `e` from far enough ahead to
+/// frame it (front view), or from ahead, outboard and above (iso).
+/// The viewer's vertical field of view as 2 tan(fov/2), measured in its
+/// screenshots (about 51°).
+const FOV_SPAN: f64 = 0.96;
+
+fn camera(e: Extent, aspect: f64, iso: bool) -> EyeControls3D {
+    let (yc, zc) = ((e.y_m[0] + e.y_m[1]) / 2.0, (e.z_m[0] + e.z_m[1]) / 2.0);
+    let height = (e.z_m[1] - e.z_m[0]).max((e.y_m[1] - e.y_m[0]) / aspect);
+    let d = 1.1 * height / FOV_SPAN;
+    let (pos, look) = if iso {
+        ([1.2 * d, yc + 0.8 * d, zc + 0.75 * d], [0.0, yc, zc - 0.05])
+    } else {
+        ([d, yc, zc], [0.0, yc, zc])
+    };
+    let f = |p: [f64; 3]| [p[0] as f32, p[1] as f32, p[2] as f32];
+    EyeControls3D::new()
+        .with_kind(Eye3DKind::Orbital)
+        .with_position(f(pos))
+        .with_look_target(f(look))
+        .with_eye_up([0.0f32, 0.0, 1.0])
+}
+
+/// A 3-D view framing `e` in a view of width/height `aspect`.
+fn view3d(
+    name: impl Into<String>,
+    origin: impl Into<String>,
+    e: Extent,
+    aspect: f64,
+    iso: bool,
+) -> Node {
+    Node::view("3D", name, origin).with_property("EyeControls3D", &camera(e, aspect, iso))
+}
+
+/// A time series view without a legend over its data, showing the whole
+/// abscissa (a sequence timeline would otherwise show a window around the
+/// cursor).
+fn series(name: impl Into<String>, origin: impl Into<String>) -> Node {
+    let everything = TimeRange(datatypes::TimeRange {
+        start: TimeRangeBoundary::Infinite,
+        end: TimeRangeBoundary::Infinite,
     });
-    Tabs::new(views).with_name("3-D").into()
+    Node::view("TimeSeries", name, origin)
+        .with_property("PlotLegend", &PlotLegend::new().with_visible(false))
+        .with_property("TimeAxis", &TimeAxis::new().with_view_range(everything))
 }
 
 /// The plots of one speed, stacked.
-fn plots(speed_kmh: f64) -> ContainerLike {
-    let views = paths::QUANTITIES.iter().map(|(q, title)| {
-        TimeSeriesView::new(*title)
-            .with_origin(paths::plot(speed_kmh, q))
-            .into()
-    });
-    Vertical::new(views)
-        .with_name(format!("Plots, {} km/h", speed_kmh.round()))
-        .into()
+fn plots(speed_kmh: f64) -> Node {
+    let views = paths::QUANTITIES
+        .iter()
+        .map(|(q, title)| series(format!("{title} — {COLOUR_KEY}"), paths::plot(speed_kmh, q)))
+        .collect();
+    Node::vertical(format!("Plots, {} km/h", speed_kmh.round()), views)
 }
 
-/// The "Time response" tab.
-fn time_response(speeds_kmh: &[f64]) -> ContainerLike {
-    let plot_tabs = Tabs::new(speeds_kmh.iter().map(|&v| plots(v))).into();
-    Horizontal::new([sim_views(speeds_kmh), plot_tabs])
-        .with_name("Time response")
-        .with_column_shares([0.62, 0.38])
-        .into()
+/// One speed of the time response: front and iso views, the plots beside.
+fn time_response_at(speed_kmh: f64, all: Extent) -> Node {
+    let v = speed_kmh.round();
+    let views = Node::vertical(
+        format!("3-D, {v} km/h"),
+        vec![
+            view3d(
+                format!("Front view, {v} km/h (rigid · fe · fe_loaded)"),
+                paths::sim_speed(speed_kmh),
+                all,
+                2.2,
+                false,
+            ),
+            view3d(
+                format!("Iso view, {v} km/h"),
+                paths::sim_speed(speed_kmh),
+                all,
+                2.9,
+                true,
+            ),
+        ],
+    )
+    .with_row_shares(&[0.58, 0.42]);
+    Node::horizontal(
+        format!("Time response {v} km/h"),
+        vec![views, plots(speed_kmh)],
+    )
+    .with_col_shares(&[0.6, 0.4])
 }
 
-fn mode_view_title(m: &str) -> String {
-    let buckling = if m == BUCKLING_MODEL {
-        format!("timeline {}", paths::buckling_timeline(m))
-    } else {
-        String::new()
-    };
-    format!("Modes of {m} (press play; {buckling} for the buckling mode)")
-}
-
-/// The "Mode shapes" tab: one view per model.
-fn mode_views(models: &[&str]) -> ContainerLike {
-    let views = models.iter().map(|m| {
-        Spatial3DView::new(mode_view_title(m))
-            .with_origin(paths::modes_model(m))
-            .into()
-    });
-    Grid::new(views).with_name("Mode shapes").into()
+/// The "Mode shapes" tab: one front view per displayed mode, a row per model.
+pub fn mode_views(modes: &[(String, Vec<(usize, String)>)], one: Extent) -> Node {
+    let rows = modes
+        .iter()
+        .map(|(m, list)| {
+            let views = list
+                .iter()
+                .map(|(n, title)| view3d(title.clone(), paths::mode(m, *n), one, 1.0, false))
+                .collect();
+            Node::horizontal(format!("Modes of {m}"), views)
+        })
+        .collect();
+    Node::vertical("Mode shapes", rows)
 }
 
 /// A time series plot of `origin` titled `title`, its abscissa `x`.
-fn plot(title: &str, x: &str, origin: String) -> ContainerLike {
-    TimeSeriesView::new(format!("{title} vs {x}"))
-        .with_origin(origin)
-        .into()
+fn plot(title: &str, x: &str, origin: String) -> Node {
+    series(format!("{title} vs {x} — {COLOUR_KEY}"), origin)
 }
 
-/// Frequency response: magnitudes beside phases, one row per channel.
-pub fn frequency_response() -> ContainerLike {
+/// Frequency response: magnitudes (dB) beside phases, one row per channel.
+pub fn frequency_response() -> Node {
+    let x = format!("{} (mHz)", an::FREQUENCY_MHZ);
     let column = |part: an::Part| {
-        let views = an::FRF_CHANNELS.iter().map(move |(key, title)| match part {
-            an::Part::Magnitude => plot(title, "f (Hz)", an::frf(key, part)),
-            an::Part::Phase => plot(
-                &format!(
-                    "{} phase arg H (°)",
-                    title.split(" |").next().unwrap_or(title)
+        let views = an::FRF_CHANNELS
+            .iter()
+            .map(|(key, title)| match part {
+                an::Part::Magnitude => plot(&format!("{title} in dB"), &x, an::frf(key, part)),
+                an::Part::Phase => plot(
+                    &format!(
+                        "{} phase arg H (°)",
+                        title.split(" |").next().unwrap_or(title)
+                    ),
+                    &x,
+                    an::frf(key, part),
                 ),
-                "f (Hz)",
-                an::frf(key, part),
-            ),
-        });
-        Vertical::new(views).into()
+            })
+            .collect();
+        Node::vertical("", views)
     };
-    Horizontal::new([column(an::Part::Magnitude), column(an::Part::Phase)])
-        .with_name(format!(
-            "Frequency response (timeline {})",
-            an::FREQUENCY_HZ
-        ))
-        .into()
+    Node::horizontal(
+        format!("Frequency response (timeline {})", an::FREQUENCY_MHZ),
+        vec![column(an::Part::Magnitude), column(an::Part::Phase)],
+    )
 }
 
 /// Speed map: one plot per amplitude.
-pub fn speed_map() -> ContainerLike {
+pub fn speed_map() -> Node {
     let views = an::SPEED_QUANTITIES
         .iter()
-        .map(|(q, title)| plot(title, "speed (km/h)", an::speed_map(q)));
-    Grid::new(views)
-        .with_name(format!("Speed map (timeline {})", an::SPEED_KMH))
-        .into()
+        .map(|(q, title)| plot(title, "speed_kmh (km/h)", an::speed_map(q)))
+        .collect();
+    Node::grid(format!("Speed map (timeline {})", an::SPEED_KMH), views)
 }
 
 /// Load sweep: one plot per followed mode, the buckling mode and the margins.
-pub fn load_sweep(models: &[&str]) -> ContainerLike {
-    let views = (1..=an::SWEEP_MODES).map(|n| {
-        plot(
-            &format!("Natural frequency ω{n} (rad/s)"),
-            "load factor λ (–) or % of λ_cr",
-            an::load_sweep(n),
-        )
-    });
-    let mut side = vec![
-        TextDocumentView::new("Buckling margins")
-            .with_origin(an::SWEEP_TABLE)
-            .into(),
-    ];
+pub fn load_sweep(models: &[&str], one: Extent) -> Node {
+    let views = (1..=an::SWEEP_MODES)
+        .map(|n| {
+            plot(
+                &format!("Natural frequency ω{n} (rad/s)"),
+                &format!(
+                    "{} (‰ of λ = 1) or {} (% of λ_cr)",
+                    an::LOAD_FACTOR,
+                    an::LOAD_PERCENT
+                ),
+                an::load_sweep(n),
+            )
+        })
+        .collect();
+    let mut side = vec![Node::view(
+        "TextDocument",
+        "Buckling margins",
+        an::SWEEP_TABLE,
+    )];
     if models.contains(&BUCKLING_MODEL) {
         let title = format!(
             "Buckling mode of {BUCKLING_MODEL} (timeline {})",
@@ -125,74 +198,151 @@ pub fn load_sweep(models: &[&str]) -> ContainerLike {
         );
         side.insert(
             0,
-            Spatial3DView::new(title)
-                .with_origin(paths::buckling(BUCKLING_MODEL))
-                .into(),
+            view3d(title, paths::buckling(BUCKLING_MODEL), one, 1.0, false),
         );
     }
-    Horizontal::new([Vertical::new(views).into(), Vertical::new(side).into()])
-        .with_name(format!(
+    Node::horizontal(
+        format!(
             "Load sweep (timeline {} or {})",
             an::LOAD_FACTOR,
             an::LOAD_PERCENT
-        ))
-        .into()
+        ),
+        vec![Node::vertical("", views), Node::vertical("", side)],
+    )
 }
 
 /// Damping curve and ride comfort.
-pub fn damping_and_comfort() -> ContainerLike {
-    let plots = [
+pub fn damping_and_comfort() -> Node {
+    let x = format!("{} (mHz)", an::FREQUENCY_MHZ);
+    let plots = vec![
+        plot("Rayleigh damping ratio ξ (–)", &x, an::RAYLEIGH.into()),
         plot(
-            "Rayleigh damping ratio ξ (–)",
-            "f (Hz)",
-            an::RAYLEIGH.into(),
-        ),
-        plot(
-            "W_k-weighted body acceleration PSD ((m/s²)²/Hz)",
-            "f (Hz)",
+            "W_k-weighted body acceleration PSD in dB re 1 (m/s²)²/Hz",
+            &x,
             an::COMFORT_PSD.into(),
         ),
     ];
-    let table = TextDocumentView::new("Ride comfort a_w")
-        .with_origin(an::COMFORT_TABLE)
-        .into();
-    Horizontal::new([Vertical::new(plots).into(), table])
-        .with_name(format!(
-            "Damping and comfort (timeline {})",
-            an::FREQUENCY_HZ
-        ))
-        .into()
+    Node::horizontal(
+        format!("Damping and comfort (timeline {})", an::FREQUENCY_MHZ),
+        vec![
+            Node::vertical("", plots),
+            Node::view("TextDocument", "Ride comfort a_w", an::COMFORT_TABLE),
+        ],
+    )
 }
 
-/// The "Analyses" tab: one sub-tab per abscissa.
-pub fn analyses(models: &[&str]) -> ContainerLike {
-    Tabs::new([
-        frequency_response(),
-        speed_map(),
-        load_sweep(models),
-        damping_and_comfort(),
-    ])
-    .with_name("Analyses")
-    .into()
+/// The static figures as images (visible on any timeline).
+pub fn figures() -> Node {
+    let views = super::analyses::figures::SHOWN
+        .iter()
+        .map(|n| Node::view("2D", n.replace('_', " "), an::figure(n)))
+        .collect();
+    Node::grid("Figures (static, log axes)", views)
 }
 
-/// The whole layout for `speeds_kmh` and `models`.
-pub fn blueprint(speeds_kmh: &[f64], models: &[&str]) -> Blueprint {
-    let table = TextDocumentView::new("Frequencies, loads, scene")
-        .with_origin(paths::TABLE)
-        .into();
-    Blueprint::new(Tabs::new([
-        time_response(speeds_kmh),
-        mode_views(models),
-        analyses(models),
-        table,
-    ]))
-    .with_auto_views(false)
-    .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
-    .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
-    .with_time_panel(
-        TimePanel::new()
-            .with_timeline(paths::SIM_TIME)
-            .with_state(PanelState::Collapsed),
+/// The "Analyses" tab: the static figures, then one sub-tab per abscissa;
+/// `active` picks the sub-tab shown first.
+pub fn analyses(models: &[&str], one: Extent, active: usize) -> Node {
+    Node::tabs(
+        "Analyses",
+        vec![
+            figures(),
+            frequency_response(),
+            speed_map(),
+            load_sweep(models, one),
+            damping_and_comfort(),
+        ],
+    )
+    .with_active(active)
+}
+
+/// What the layout needs to know about the recording.
+pub struct LayoutInput<'a> {
+    /// Scene speeds, km/h.
+    pub speeds_kmh: &'a [f64],
+    /// Model names.
+    pub models: &'a [&'a str],
+    /// Displayed modes per model: (model, [(number, title)]).
+    pub modes: Vec<(String, Vec<(usize, String)>)>,
+    /// Extent of all models side by side.
+    pub all: Extent,
+    /// Extent of one model.
+    pub one: Extent,
+}
+
+/// Which tab a recording opens on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Opening {
+    /// 0 time response, 1 mode shapes, 2 analyses, 3 tables.
+    pub tab: usize,
+    /// Analyses sub-tab: 0 figures, 1 frequency response, 2 speed map, 3 load sweep, 4 damping and comfort.
+    pub analyses_tab: usize,
+}
+
+/// The whole layout, opening as `open` says.
+pub fn layout(input: &LayoutInput, open: Opening) -> Layout {
+    let time = Node::tabs(
+        "Time response",
+        input
+            .speeds_kmh
+            .iter()
+            .map(|&v| time_response_at(v, input.all))
+            .collect(),
+    );
+    let root = Node::tabs(
+        "",
+        vec![
+            time,
+            mode_views(&input.modes, input.one),
+            analyses(input.models, input.one, open.analyses_tab),
+            Node::view("TextDocument", "Frequencies, loads, scene", paths::TABLE),
+        ],
+    )
+    .with_active(open.tab);
+    Layout {
+        root,
+        timeline: paths::SIM_TIME.into(),
+        play: true,
+    }
+}
+
+/// The layout of scene `s` with its solved `models`, opening as `open` says.
+pub fn layout_for(
+    s: &crate::scene::WishboneScene,
+    models: &[crate::scene::build::SolvedModel],
+    open: Opening,
+) -> Layout {
+    let rig = crate::drawing::front_rig(s);
+    let y = rig.lateral_extent_m();
+    let one = Extent {
+        y_m: [y[0] - 0.05, y[1] + 0.05],
+        z_m: [-0.05, rig.body_z_m()[1] + 0.1],
+    };
+    let half = (models.len() as f64 - 1.0) / 2.0 * s.view.model_spacing_m;
+    let all = Extent {
+        y_m: [one.y_m[0] - half, one.y_m[1] + half],
+        ..one
+    };
+    let names: Vec<&str> = models.iter().map(|m| m.model.name.as_str()).collect();
+    let modes = models
+        .iter()
+        .map(|m| {
+            let published = s.reference.natural_frequencies_rad_s.get(&m.model.name);
+            let list = crate::drawing::mode_captions(m, published, s.view.modes_per_model)
+                .into_iter()
+                .map(|c| (c.number, c.line()))
+                .collect();
+            (m.model.name.clone(), list)
+        })
+        .collect();
+    layout(
+        &LayoutInput {
+            speeds_kmh: &s.speeds_kmh,
+            models: &names,
+            modes,
+            all,
+            one,
+        },
+        open,
     )
 }

@@ -11,15 +11,17 @@
 //! - [`table`]: the markdown frequency/loads/scene summary.
 //! - [`analyses`]: frequency response, speed map, load sweep, damping curve,
 //!   ride comfort and the buckling mode, each on its own abscissa timeline.
-//! - [`blueprint`]: the default layout.
+//! - [`blueprint`]: the default layout, logged by hand through
+//!   [`blueprint_tree`] so views carry cameras and legend settings.
 //! - [`recording`]: the entry — setup logging and the simulation observer.
 //!
 //! Frame: ISO 8855 vehicle axes, x forward, y left, z up
 //! (`ViewCoordinates::FLU`); the suspension plane is y–z, plane coordinate 0
-//! is lateral y and 1 is height z; the models stand side by side along x.
+//! is lateral y and 1 is height z; the models stand side by side across (y).
 
 pub mod analyses;
 pub mod blueprint;
+pub mod blueprint_tree;
 pub mod geometry;
 pub mod modes;
 pub mod paths;
@@ -30,5 +32,4 @@ pub mod series;
 pub mod table;
 
 pub use analyses::log_analyses;
-pub use blueprint::blueprint;
 pub use recording::{RerunObserver, log_setup};

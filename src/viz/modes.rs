@@ -97,7 +97,11 @@ pub fn log_modes(
     let sim_time = paths::SIM_TIME;
     for c in mode_captions(m, published, view.modes_per_model) {
         let root = paths::mode(name, c.number);
-        let label = format!("{}\n{}", c.title(), c.detail());
+        let label = match (c.overdamped(), &c.name) {
+            (true, _) => format!("mode {} · overdamped, not oscillating", c.number),
+            (false, Some(n)) => format!("mode {} · {n} · {:.3} Hz", c.number, c.frequency_hz()),
+            (false, None) => format!("mode {} · {:.3} Hz", c.number, c.frequency_hz()),
+        };
         log_rig(rec, &root, rig, 0.0, &label, false, Lifetime::Static)?;
         let phi = m.modes.shape(c.number - 1);
         let scale = MODE_AMPLITUDE_M / peak_translation(m, rig, &phi).max(f64::MIN_POSITIVE);

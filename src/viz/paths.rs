@@ -8,24 +8,19 @@
 //! /modes/<model>/mode_<n>/…        the first view.modes_per_model modes (timeline `sim_time`)
 //! /modes/fe_loaded/buckling/…      the buckling mode (timeline `buckling_fe_loaded`)
 //! /table                           the markdown summary (static)
-//! /analyses/frf/<channel>/{magnitude,phase}/<model>, …/magnitude/marks   timeline `frequency_hz`
-//! /analyses/rayleigh/<model>, /analyses/rayleigh/marks                   timeline `frequency_hz`
-//! /analyses/comfort/psd/<model>, /analyses/comfort/table                 timeline `frequency_hz`
+//! /analyses/frf/<channel>/{magnitude,phase}/<model>, …/magnitude/marks   timeline `frequency_mhz` (magnitude in dB)
+//! /analyses/rayleigh/<model>, /analyses/rayleigh/marks                   timeline `frequency_mhz`
+//! /analyses/comfort/psd/<model>, /analyses/comfort/table                 timeline `frequency_mhz`
 //! /analyses/speed_map/<quantity>/<model>, …/<quantity>/marks             timeline `speed_kmh`
-//! /analyses/load_sweep/mode_<n>/<case>, …/mode_<n>/{marks,buckling}      timelines `load_factor`, `buckling_load_percent`
+//! /analyses/load_sweep/mode_<n>/<case>, …/mode_<n>/{marks,buckling}      timelines `load_factor_permille`, `load_percent`
 //! /analyses/load_sweep/table                                             margins (static)
 //! ```
 //!
-//! The analyses' abscissae are duration timelines whose milliseconds stand
-//! for the abscissa's unit: 1 ms on `frequency_hz` is 1 Hz, on `speed_kmh`
-//! 1 km/h, on `load_factor` λ = 1, on `buckling_load_percent` 1 % of λ_cr. Rerun
-//! timelines are integer sequences or nanosecond durations: a duration keeps
-//! fractional abscissae (a log-spaced frequency grid, a mode-exciting speed
-//! of 31.3 km/h, λ_cr = 3.676) to 1e-6 where a sequence would round them,
-//! and the viewer shows a time series' whole range only while it spans at
-//! most 60 s (2 000 steps of a sequence), so one unit is a millisecond, not
-//! a second. The plot axis then reads "+20 ms" for 20 Hz. Each series is
-//! sent whole with `send_columns`.
+//! The analyses' abscissae are sequence timelines whose integer value is
+//! the quantity in the unit its name says: `frequency_mhz` (mHz),
+//! `speed_kmh` (km/h), `load_factor_permille` (‰ of the service load λ = 1),
+//! `load_percent` (% of λ_cr), so no axis shows a unit it does not mean.
+//! Each series is sent whole with `send_columns`.
 
 /// The time-response timeline, seconds of simulated time.
 pub const SIM_TIME: &str = "sim_time";
@@ -108,6 +103,8 @@ pub mod part {
     pub const UPRIGHT: &str = "wheel/upright";
     /// The ball joints (child of [`WHEEL`]).
     pub const BALL_JOINTS: &str = "wheel/ball_joints";
+    /// The ball joints' names, in a light colour (child of [`WHEEL`]).
+    pub const JOINT_LABELS: &str = "wheel/joint_labels";
     /// The upper A-arm, re-logged each frame.
     pub const UPPER_ARM: &str = "upper_arm";
     /// The lower A-arm, re-logged each frame.
@@ -137,17 +134,24 @@ pub fn join(root: &str, part: &str) -> String {
 
 /// The analyses' paths, timelines and plot titles (see the layout above).
 pub mod analysis {
-    /// Duration-timeline seconds per abscissa unit (1 ms ≡ 1 Hz, 1 km/h, λ = 1).
-    pub const SECONDS_PER_UNIT: f64 = 1e-3;
-    /// Frequency abscissa: a duration timeline, 1 ms ≡ 1 Hz.
-    pub const FREQUENCY_HZ: &str = "frequency_hz";
-    /// Speed abscissa: a duration timeline, 1 ms ≡ 1 km/h.
+    /// Frequency abscissa: a sequence timeline in millihertz.
+    pub const FREQUENCY_MHZ: &str = "frequency_mhz";
+    /// Speed abscissa: a sequence timeline in km/h (the exciting speeds
+    /// rounded to 1 km/h).
     pub const SPEED_KMH: &str = "speed_kmh";
-    /// Load factor abscissa: a duration timeline, 1 ms ≡ λ = 1.
-    pub const LOAD_FACTOR: &str = "load_factor";
+    /// Load factor abscissa: a sequence timeline in per mille of λ = 1.
+    pub const LOAD_FACTOR: &str = "load_factor_permille";
     /// Load as a percentage of the buckling load, 100 λ/λ_cr (cases that
-    /// buckle): a duration timeline, 1 ms ≡ 1 %, every case's curve on 0–100.
-    pub const LOAD_PERCENT: &str = "buckling_load_percent";
+    /// buckle): a sequence timeline in %, every case's curve on 0–100.
+    pub const LOAD_PERCENT: &str = "load_percent";
+
+    /// Integer steps per abscissa unit of `timeline` (1000 mHz per Hz, …).
+    pub fn steps_per_unit(timeline: &str) -> f64 {
+        match timeline {
+            FREQUENCY_MHZ | LOAD_FACTOR => 1000.0,
+            _ => 1.0,
+        }
+    }
     /// Root of the analyses.
     pub const ANALYSES: &str = "analyses";
 
@@ -229,6 +233,11 @@ pub mod analysis {
             Some(v) => format!("{name}_{}", super::speed(v)),
             None => name.to_string(),
         }
+    }
+
+    /// A static figure image: `/analyses/figures/bode`.
+    pub fn figure(name: &str) -> String {
+        format!("{ANALYSES}/figures/{name}")
     }
 
     /// The leaf of a plot's marks (resonances, mode speeds, service loads).

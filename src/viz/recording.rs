@@ -15,21 +15,21 @@ use crate::vehicle::report::LoadReport;
 use rerun::{RecordingStream, RecordingStreamError, RecordingStreamResult};
 use std::ops::ControlFlow;
 
-/// Fore–aft position of model `index` of `count`: side by side, centred, the
-/// first in front, `spacing_m` apart.
-pub fn model_x_m(index: usize, count: usize, spacing_m: f64) -> f64 {
-    ((count as f64 - 1.0) / 2.0 - index as f64) * spacing_m
+/// Lateral offset of model `index` of `count`: side by side across, centred,
+/// `spacing_m` apart, so a front view (looking rearward, +y to the right)
+/// shows them left to right in the scene's order, none hiding another.
+pub fn model_offset_m(index: usize, count: usize, spacing_m: f64) -> f64 {
+    (index as f64 - (count as f64 - 1.0) / 2.0) * spacing_m
 }
 
 /// The label drawn over a model.
 pub fn model_label(m: &SolvedModel) -> String {
     match (m.model.name.as_str(), m.link_forces) {
-        ("rigid", _) => "rigid: rigid links, 2 DOF".into(),
-        (name, Some(f)) if f.upper_n != 0.0 || f.lower_n != 0.0 => format!(
-            "{name}: flexible links, axial {:+.0} N / {:+.0} N",
-            f.upper_n, f.lower_n
-        ),
-        (name, _) => format!("{name}: flexible links, {} DOF", m.model.dof_count()),
+        ("rigid", _) => "rigid · 2 DOF".into(),
+        (name, Some(f)) if f.upper_n != 0.0 || f.lower_n != 0.0 => {
+            format!("{name} · axial {:+.0} / {:+.0} N", f.upper_n, f.lower_n)
+        }
+        (name, _) => format!("{name} · flexible, {} DOF", m.model.dof_count()),
     }
 }
 
@@ -45,7 +45,7 @@ pub fn log_setup(
     for &v in &s.speeds_kmh {
         rec.log_static(paths::sim_speed(v), &rerun::ViewCoordinates::FLU())?;
         for (i, m) in models.iter().enumerate() {
-            let x = model_x_m(i, models.len(), s.view.model_spacing_m);
+            let x = model_offset_m(i, models.len(), s.view.model_spacing_m);
             log_rig(
                 rec,
                 &paths::sim_model(v, &m.model.name),

@@ -86,7 +86,7 @@ fn translation(dz_m: f64) -> rerun::Transform3D {
     rerun::Transform3D::from_translation([0.0, 0.0, dz_m as f32])
 }
 
-/// Logs the fixed shapes of one suspension under `root`, placed at `x_m`;
+/// Logs the fixed shapes of one suspension under `root`, offset laterally by `x_m`;
 /// `label` names the model, `hardpoint_labels` adds names to the pivots.
 pub fn log_rig(
     rec: &RecordingStream,
@@ -100,7 +100,7 @@ pub fn log_rig(
     let at = |p: &str| join(root, p);
     rec.log_static(
         root.to_string(),
-        &rerun::Transform3D::from_translation([x_m as f32, 0.0, 0.0]),
+        &rerun::Transform3D::from_translation([0.0, x_m as f32, 0.0]),
     )?;
     let inboard = rig.upper_inner_m[0].min(rig.lower_inner_m[0]) - 0.05;
     let z = [rig.lower_inner_m[1] - 0.1, rig.spring_top_m[1] + 0.04];
@@ -180,13 +180,19 @@ fn log_wheel(
     rims.extend((0..5).map(|k| vec![outer_face, wheel_ring(outer_face, rim_r, 5)[k]]));
     put(rec, at(part::RIM), life, &strips(rims, 0.006, colour::RIM))?;
     let joints = [to_3d(rig.upper_outer_m, 0.0), to_3d(rig.lower_outer_m, 0.0)];
-    let mut points = rerun::Points3D::new(joints.map(f32s))
+    let points = rerun::Points3D::new(joints.map(f32s))
         .with_radii([0.02])
         .with_colors([colour::UPRIGHT]);
+    put(rec, at(part::BALL_JOINTS), life, &points)?;
     if hardpoint_labels {
-        points = points.with_labels(["A upper ball joint", "B lower ball joint"]);
+        // Light labels (readable over the dark tire), at the joints.
+        let labels = rerun::Points3D::new(joints.map(f32s))
+            .with_radii([0.001])
+            .with_colors([colour::LABEL])
+            .with_labels(["A upper ball joint", "B lower ball joint"]);
+        put(rec, at(part::JOINT_LABELS), life, &labels)?;
     }
-    put(rec, at(part::BALL_JOINTS), life, &points)
+    Ok(())
 }
 
 /// Logs one drawn state under `root` at the stream's current time.

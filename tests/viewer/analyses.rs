@@ -2,18 +2,12 @@
 //! scene's results, and a recording of the Analyses tab alone, opened in the
 //! real viewer for a screenshot.
 
-use super::rerun_cli;
-use rerun::blueprint::components::{PanelState, PlayState};
-use rerun::blueprint::{Blueprint, BlueprintPanel, ContainerLike, SelectionPanel, TimePanel};
-use std::path::Path;
-use std::process::Command;
 use wishbone::analysis::suite::{SceneAnalyses, scene_analyses};
 use wishbone::scene::build::{SolvedModel, solve_scene};
 use wishbone::scene::{SceneKind, WishboneScene, load_embedded_thesis};
-use wishbone::viz::paths::analysis::FREQUENCY_HZ;
-use wishbone::viz::{blueprint, log_analyses};
+use wishbone::viz::log_analyses;
 
-fn thesis() -> (WishboneScene, Vec<SolvedModel>, SceneAnalyses) {
+pub fn thesis() -> (WishboneScene, Vec<SolvedModel>, SceneAnalyses) {
     let scene = load_embedded_thesis(&[]).unwrap();
     let SceneKind::DoubleWishbone(s) = scene.kind.clone() else {
         panic!("wishbone scene")
@@ -40,59 +34,18 @@ fn the_thesis_analyses_log_into_memory() {
     );
 }
 
-/// Saves a recording of the analyses alone under a layout of `tab` alone,
-/// paused on `timeline`, the side panels collapsed.
-pub fn save_analyses(
-    dir: &Path,
-    tab: impl FnOnce(&[&str]) -> ContainerLike,
-    timeline: &str,
-) -> std::path::PathBuf {
-    let (s, models, a) = thesis();
-    let names: Vec<&str> = models.iter().map(|m| m.model.name.as_str()).collect();
-    let time = TimePanel::new()
-        .with_timeline(timeline)
-        .with_state(PanelState::Collapsed)
-        .with_play_state(PlayState::Paused);
-    let layout = Blueprint::new(tab(&names))
-        .with_auto_views(false)
-        .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
-        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
-        .with_time_panel(time);
-    let path = dir.join("analyses.rrd");
-    let rec = rerun::RecordingStreamBuilder::new("wishbone")
-        .with_blueprint(layout)
-        .save(&path)
-        .unwrap();
-    log_analyses(&rec, &s, &models, &a).unwrap();
-    rec.flush_blocking().unwrap();
-    path
-}
-
 #[test]
 fn a_screenshot_of_the_analyses_tab_shows_the_curves() {
-    let rerun = rerun_cli();
-    assert!(
-        Command::new("xvfb-run").arg("--help").output().is_ok(),
-        "the screenshot test needs xvfb-run: run `bash .ci/run`"
-    );
     let dir = tempfile::tempdir().unwrap();
-    let rrd = save_analyses(dir.path(), blueprint::analyses, FREQUENCY_HZ);
-    let _display = super::XVFB.lock().unwrap_or_else(|e| e.into_inner());
-    let _ = Command::new("xvfb-run")
-        .args([
-            "-a",
-            rerun.to_str().unwrap(),
-            rrd.to_str().unwrap(),
-            "--screenshot-to",
-            "shot.png",
-            "--window-size",
-            "1600x900",
-        ])
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
-    let png = std::fs::read(dir.path().join("shot.png")).expect("a screenshot was written");
-    assert_eq!(&png[1..4], b"PNG");
+    let rrd = super::presentation::save_tab(
+        dir.path(),
+        wishbone::viz::blueprint::Opening {
+            tab: 2,
+            analyses_tab: 1,
+        },
+        wishbone::viz::paths::analysis::FREQUENCY_MHZ,
+    );
+    let png = super::presentation::screenshot(dir.path(), &rrd, "analyses.png");
     // The plots (right of the tab bar, the whole window) carry curves: many
     // colours, the dark background not nearly everything.
     let (colours, commonest) = super::colour_stats(&png, 0.0..1.0, 0.05..0.95);
@@ -102,12 +55,15 @@ fn a_screenshot_of_the_analyses_tab_shows_the_curves() {
         "one colour covers {:.0} % of the analyses tab",
         commonest * 100.0
     );
-    // WISHBONE_SHOT_DIR keeps the screenshot (e.g. to refresh assets/analyses.png).
-    if let Some(keep) = std::env::var_os("WISHBONE_SHOT_DIR") {
-        std::fs::copy(
-            dir.path().join("shot.png"),
-            Path::new(&keep).join("analyses.png"),
-        )
-        .unwrap();
+    // Every plot of the frequency response sub-tab (5 rows × magnitude, phase) has a curve.
+    for row in 0..5 {
+        for col in 0..2 {
+            let (x0, y0) = (col as f64 * 0.5, 0.12 + row as f64 * 0.165);
+            let (n, _) = super::colour_stats(&png, x0 + 0.05..x0 + 0.45, y0 + 0.04..y0 + 0.13);
+            assert!(
+                n > 12,
+                "frequency response plot row {row} column {col} looks empty ({n} colours)"
+            );
+        }
     }
 }

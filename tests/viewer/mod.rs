@@ -9,6 +9,7 @@ mod analyses;
 mod cli;
 mod interruptions;
 mod memory;
+mod presentation;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -4,7 +4,7 @@
 
 use super::curves;
 use crate::analysis::suite::{ModelAnalyses, SceneAnalyses};
-use crate::viz::paths::analysis::{COMFORT_PSD, COMFORT_TABLE, FREQUENCY_HZ, series};
+use crate::viz::paths::analysis::{COMFORT_PSD, COMFORT_TABLE, FREQUENCY_MHZ, series};
 use crate::viz::series::model_colour;
 use rerun::{RecordingStream, RecordingStreamResult};
 use std::fmt::Write;
@@ -19,9 +19,11 @@ pub fn log_psd(rec: &RecordingStream, models: &[ModelAnalyses]) -> RecordingStre
             &series(COMFORT_PSD, &m.name),
             &label,
             model_colour(i),
-            FREQUENCY_HZ,
+            FREQUENCY_MHZ,
             &r.frequencies_hz,
-            r.weighted_psd_m2_per_s4_per_hz.iter().copied(),
+            r.weighted_psd_m2_per_s4_per_hz
+                .iter()
+                .map(|p| 10.0 * p.log10()),
         )?;
     }
     Ok(())

@@ -3,7 +3,7 @@
 //! stand alone (wrapped phases; and the marks — resonances, mode speeds,
 //! service and buckling loads — one series per plot, in [`MARK`] colour).
 
-use crate::viz::paths::analysis::SECONDS_PER_UNIT;
+use crate::viz::paths::analysis::steps_per_unit;
 use rerun::{Color, RecordingStream, RecordingStreamResult};
 
 /// Logs the static style of a line series at `path`.
@@ -38,10 +38,16 @@ pub fn marker_style(
     rec.log_static(path, &points)
 }
 
-/// Abscissa values `x` on the duration timeline `timeline`
-/// ([`SECONDS_PER_UNIT`] per unit of the abscissa).
+/// Abscissa values `x` on the sequence timeline `timeline`, rounded to its
+/// integer unit ([`steps_per_unit`]).
 pub fn abscissa(timeline: &'static str, x: &[f64]) -> rerun::TimeColumn {
-    rerun::TimeColumn::new_duration_secs(timeline, x.iter().map(|v| v * SECONDS_PER_UNIT))
+    let k = steps_per_unit(timeline);
+    rerun::TimeColumn::new_sequence(timeline, x.iter().map(|v| (v * k).round() as i64))
+}
+
+/// 20 log₁₀ of an amplitude ratio, dB.
+pub fn db(amplitude: f64) -> f64 {
+    20.0 * amplitude.log10()
 }
 
 /// Sends the series `y` to `path` indexed by `columns` (one value each).

@@ -7,7 +7,7 @@
 use super::curves;
 use crate::analysis::frequency_response::QuarterCarResponse;
 use crate::analysis::suite::ModelAnalyses;
-use crate::viz::paths::analysis::{FREQUENCY_HZ, FRF_CHANNELS, MARKS, Part, frf, series};
+use crate::viz::paths::analysis::{FREQUENCY_MHZ, FRF_CHANNELS, MARKS, Part, frf, series};
 use crate::viz::series::model_colour;
 use nalgebra::Complex;
 use rerun::{RecordingStream, RecordingStreamResult};
@@ -39,16 +39,16 @@ pub fn log_frf(rec: &RecordingStream, models: &[ModelAnalyses]) -> RecordingStre
                 &series(&magnitude, name),
                 name,
                 colour,
-                FREQUENCY_HZ,
+                FREQUENCY_MHZ,
                 f,
-                c.magnitudes(),
+                c.magnitudes().into_iter().map(curves::db),
             )?;
             let phase = series(&frf(key, Part::Phase), name);
             curves::marker_style(rec, &phase, name, colour, 1.5)?;
             curves::send(
                 rec,
                 &phase,
-                FREQUENCY_HZ,
+                FREQUENCY_MHZ,
                 f,
                 c.phases_rad().into_iter().map(f64::to_degrees),
             )?;
@@ -56,16 +56,19 @@ pub fn log_frf(rec: &RecordingStream, models: &[ModelAnalyses]) -> RecordingStre
         let at = models
             .iter()
             .flat_map(|m| {
-                m.resonances
-                    .iter()
-                    .map(|r| (r.omega_rad_s / TAU, pick(&r.response, key).norm()))
+                m.resonances.iter().map(|r| {
+                    (
+                        r.omega_rad_s / TAU,
+                        curves::db(pick(&r.response, key).norm()),
+                    )
+                })
             })
             .collect();
         curves::marks(
             rec,
             &series(&magnitude, MARKS),
             "natural frequencies",
-            FREQUENCY_HZ,
+            FREQUENCY_MHZ,
             at,
         )?;
     }

@@ -4,7 +4,7 @@
 
 use super::curves;
 use crate::analysis::suite::ModelAnalyses;
-use crate::viz::paths::analysis::{FREQUENCY_HZ, MARKS, RAYLEIGH, series};
+use crate::viz::paths::analysis::{FREQUENCY_MHZ, MARKS, RAYLEIGH, series};
 use crate::viz::series::model_colour;
 use rerun::{RecordingStream, RecordingStreamResult};
 use std::f64::consts::TAU;
@@ -24,7 +24,7 @@ pub fn log_rayleigh(rec: &RecordingStream, models: &[ModelAnalyses]) -> Recordin
             &series(RAYLEIGH, &m.name),
             &label,
             model_colour(i),
-            FREQUENCY_HZ,
+            FREQUENCY_MHZ,
             &f,
             c.damping_ratios.iter().copied(),
         )?;
@@ -43,7 +43,7 @@ pub fn log_rayleigh(rec: &RecordingStream, models: &[ModelAnalyses]) -> Recordin
         rec,
         &series(RAYLEIGH, MARKS),
         "modes' damping ratios",
-        FREQUENCY_HZ,
+        FREQUENCY_MHZ,
         at,
     )
 }
