@@ -480,6 +480,61 @@ const CASES: &[Case] = &[
         "simulation.integrator",
         "must be `exact`, `rk45` or `newmark`, got `euler`",
     ),
+    // --- figures and animate flags (issue 9) ---------------------------------
+    thesis(
+        "figures",
+        &["--format", "bmp"],
+        "--format",
+        "must be `svg`, `png` or `both`, got `bmp`",
+    ),
+    thesis(
+        "figures",
+        &["--size", "10x10"],
+        "--size",
+        "expected WxH with whole numbers in [200, 8000], got `10x10`",
+    ),
+    thesis(
+        "figures",
+        &["--only", "nope"],
+        "--only",
+        "unknown figure `nope`",
+    ),
+    thesis(
+        "animate",
+        &["--mode", "fe:0", "--out", "a.gif"],
+        "--mode",
+        "model `fe` has modes 1–14, got `0`",
+    ),
+    thesis(
+        "animate",
+        &["--mode", "wheelbarrow:1", "--out", "a.gif"],
+        "--mode",
+        "unknown model `wheelbarrow`",
+    ),
+    thesis(
+        "animate",
+        &["--response", "rigid:-5", "--out", "a.gif"],
+        "--response",
+        "the speed must be in (0, 500] km/h",
+    ),
+    thesis(
+        "animate",
+        &["--mode", "fe:1", "--out", "a.avi"],
+        "--out",
+        "must end in .gif or .mp4",
+    ),
+    thesis(
+        "animate",
+        &["--mode", "fe:1", "--out", "a.gif", "--view", "top"],
+        "--view",
+        "must be `front` or `iso`, got `top`",
+    ),
+    thesis(
+        "animate",
+        &["--mode", "fe:1", "--out", "a.mp4", "--size", "801x450"],
+        "--out",
+        "needs an even --size",
+    ),
     thesis(
         "modes",
         &["--set", "view.modes_per_model=0"],

@@ -9,6 +9,7 @@ mod fuzz;
 mod invariants;
 mod loads;
 mod numerical_guards;
+mod presentation_files;
 mod readme;
 mod reference_frames;
 mod response;

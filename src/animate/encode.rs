@@ -20,7 +20,7 @@ fn temp_beside(path: &Path, ext: &str) -> anyhow::Result<tempfile::NamedTempFile
         .prefix(".wishbone-")
         .suffix(&format!(".part.{ext}"))
         .tempfile_in(dir)
-        .map_err(|e| anyhow::anyhow!("--out: {}: cannot write there: {e}", dir.display()))
+        .map_err(|e| anyhow::anyhow!("{}: cannot write there: {e}", dir.display()))
 }
 
 /// A GIF being written.
@@ -82,7 +82,7 @@ impl Mp4 {
     pub fn create(path: &Path, size: (u32, u32), fps: f64) -> anyhow::Result<Mp4> {
         if size.0 % 2 == 1 || size.1 % 2 == 1 {
             anyhow::bail!(
-                "--size: an MP4 (H.264, yuv420p) needs an even width and height, got {}x{}",
+                "an MP4 (H.264, yuv420p) needs an even --size, got {}x{}",
                 size.0,
                 size.1
             );

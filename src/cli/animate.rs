@@ -7,7 +7,7 @@ use super::loads::wishbone_scene;
 use crate::animate::encode::{Gif, Mp4};
 use crate::animate::{Settings, Subject, render};
 use crate::drawing::View;
-use crate::scene::build::solve_scene;
+use crate::scene::build::{SolvedModel, solve_scene};
 use clap::Args;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -41,34 +41,54 @@ pub struct AnimateArgs {
     view: String,
 }
 
-fn split<'a>(flag: &str, text: &'a str, what: &str) -> anyhow::Result<(&'a str, &'a str)> {
+fn split<'a>(
+    file: &str,
+    flag: &str,
+    text: &'a str,
+    what: &str,
+) -> anyhow::Result<(&'a str, &'a str)> {
     text.split_once(':')
         .filter(|(a, b)| !a.is_empty() && !b.is_empty())
-        .ok_or_else(|| anyhow::anyhow!("{flag}: expected {what}, got `{text}`"))
+        .ok_or_else(|| anyhow::anyhow!("{file}: {flag}: expected {what}, got `{text}`"))
 }
 
-fn subject(args: &AnimateArgs) -> anyhow::Result<Subject> {
-    if let Some(m) = &args.mode {
-        let (model, n) = split("--mode", m, "MODEL:N")?;
-        let number = n.parse().map_err(|_| {
-            anyhow::anyhow!("--mode: the mode number must be a whole number ≥ 1, got `{n}`")
-        })?;
+/// The subject, checked against the scene's models.
+fn subject(file: &str, args: &AnimateArgs, models: &[SolvedModel]) -> anyhow::Result<Subject> {
+    let (flag, text, what) = match (&args.mode, &args.response) {
+        (Some(m), _) => ("--mode", m.as_str(), "MODEL:N"),
+        (None, Some(r)) => ("--response", r.as_str(), "MODEL:SPEED_KMH"),
+        (None, None) => unreachable!("clap requires --mode or --response"),
+    };
+    let (model, value) = split(file, flag, text, what)?;
+    let Some(m) = models.iter().find(|m| m.model.name == model) else {
+        let known: Vec<&str> = models.iter().map(|m| m.model.name.as_str()).collect();
+        anyhow::bail!(
+            "{file}: {flag}: unknown model `{model}`: expected one of {}",
+            known.join(", ")
+        );
+    };
+    if flag == "--mode" {
+        let count = m.modes.omega_rad_s.len();
+        let number = value
+            .parse::<usize>()
+            .ok()
+            .filter(|n| (1..=count).contains(n))
+            .ok_or_else(|| {
+                anyhow::anyhow!(
+                    "{file}: --mode: model `{model}` has modes 1–{count}, got `{value}`"
+                )
+            })?;
         return Ok(Subject::Mode {
             model: model.into(),
             number,
         });
     }
-    let r = args
-        .response
-        .as_deref()
-        .expect("clap requires --mode or --response");
-    let (model, v) = split("--response", r, "MODEL:SPEED_KMH")?;
-    let speed_kmh: f64 = v
+    let speed_kmh: f64 = value
         .parse()
         .ok()
         .filter(|v: &f64| v.is_finite() && *v > 0.0 && *v <= 500.0)
         .ok_or_else(|| {
-            anyhow::anyhow!("--response: the speed must be in (0, 500] km/h, got `{v}`")
+            anyhow::anyhow!("{file}: --response: the speed must be in (0, 500] km/h, got `{value}`")
         })?;
     Ok(Subject::Response {
         model: model.into(),
@@ -78,6 +98,8 @@ fn subject(args: &AnimateArgs) -> anyhow::Result<Subject> {
 
 /// Runs the command.
 pub fn run(args: &AnimateArgs) -> anyhow::Result<ExitCode> {
+    let scene = args.scene.load()?;
+    let file = &scene.file;
     let ext = args
         .out
         .extension()
@@ -85,21 +107,30 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<ExitCode> {
         .unwrap_or("")
         .to_ascii_lowercase();
     if ext != "gif" && ext != "mp4" {
-        anyhow::bail!("--out: {}: must end in .gif or .mp4", args.out.display());
+        anyhow::bail!(
+            "{file}: --out: {}: must end in .gif or .mp4",
+            args.out.display()
+        );
     }
     if !(1.0..=120.0).contains(&args.fps) {
-        anyhow::bail!("--fps: must be in [1, 120], got {}", args.fps);
+        anyhow::bail!("{file}: --fps: must be in [1, 120], got {}", args.fps);
     }
     if !(args.cycles.is_finite() && (0.25..=100.0).contains(&args.cycles)) {
-        anyhow::bail!("--cycles: must be in [0.25, 100], got {}", args.cycles);
+        anyhow::bail!(
+            "{file}: --cycles: must be in [0.25, 100], got {}",
+            args.cycles
+        );
     }
-    let view = View::parse(&args.view)
-        .ok_or_else(|| anyhow::anyhow!("--view: must be `front` or `iso`, got `{}`", args.view))?;
-    let size = parse_size("--size", &args.size, 64, 4096)?;
-    let subject = subject(args)?;
-    let scene = args.scene.load()?;
+    let view = View::parse(&args.view).ok_or_else(|| {
+        anyhow::anyhow!(
+            "{file}: --view: must be `front` or `iso`, got `{}`",
+            args.view
+        )
+    })?;
+    let size = parse_size(file, "--size", &args.size, 64, 4096)?;
     let s = wishbone_scene(&scene, "animate")?;
     let models = solve_scene(&scene)?;
+    let subject = subject(file, args, &models)?;
     let set = Settings {
         fps: args.fps,
         size,
@@ -107,11 +138,13 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<ExitCode> {
         view,
     };
     let (frames, path) = if ext == "gif" {
-        let mut gif = Gif::create(&args.out, size, args.fps)?;
+        let mut gif = Gif::create(&args.out, size, args.fps)
+            .map_err(|e| anyhow::anyhow!("{file}: --out: {e}"))?;
         let n = render(&s, &models, &subject, &set, &mut |f| gif.push(f))?;
         (n, gif.finish()?)
     } else {
-        let mut mp4 = Mp4::create(&args.out, size, args.fps)?;
+        let mut mp4 = Mp4::create(&args.out, size, args.fps)
+            .map_err(|e| anyhow::anyhow!("{file}: --out: {e}"))?;
         let n = render(&s, &models, &subject, &set, &mut |f| mp4.push(f))?;
         (n, mp4.finish()?)
     };

@@ -30,10 +30,19 @@ pub struct FiguresArgs {
     only: Vec<String>,
 }
 
-/// Parses `WxH` with each side in [`lo`, `hi`] px.
-pub fn parse_size(flag: &str, text: &str, lo: u32, hi: u32) -> anyhow::Result<(u32, u32)> {
-    let bad =
-        || anyhow::anyhow!("{flag}: expected WxH with whole numbers in [{lo}, {hi}], got `{text}`");
+/// Parses `WxH` with each side in [`lo`, `hi`] px; errors name `file` and `flag`.
+pub fn parse_size(
+    file: &str,
+    flag: &str,
+    text: &str,
+    lo: u32,
+    hi: u32,
+) -> anyhow::Result<(u32, u32)> {
+    let bad = || {
+        anyhow::anyhow!(
+            "{file}: {flag}: expected WxH with whole numbers in [{lo}, {hi}], got `{text}`"
+        )
+    };
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
     let (w, h): (u32, u32) = (
         w.trim().parse().map_err(|_| bad())?,
@@ -45,20 +54,21 @@ pub fn parse_size(flag: &str, text: &str, lo: u32, hi: u32) -> anyhow::Result<(u
     Ok((w, h))
 }
 
-fn parse_format(text: &str) -> anyhow::Result<Format> {
+fn parse_format(file: &str, text: &str) -> anyhow::Result<Format> {
     Ok(match text {
         "svg" => Format::Svg,
         "png" => Format::Png,
         "both" => Format::Both,
-        _ => anyhow::bail!("--format: must be `svg`, `png` or `both`, got `{text}`"),
+        _ => anyhow::bail!("{file}: --format: must be `svg`, `png` or `both`, got `{text}`"),
     })
 }
 
 /// Runs the command.
 pub fn run(args: &FiguresArgs) -> anyhow::Result<ExitCode> {
-    let format = parse_format(&args.format)?;
-    let size = parse_size("--size", &args.size, 200, 8000)?;
     let scene = args.scene.load()?;
+    let file = &scene.file;
+    let format = parse_format(file, &args.format)?;
+    let size = parse_size(file, "--size", &args.size, 200, 8000)?;
     let s = wishbone_scene(&scene, "figures")?;
     let models = solve_scene(&scene)?;
     let analyses = scene_analyses(&s, &models)
@@ -77,7 +87,7 @@ pub fn run(args: &FiguresArgs) -> anyhow::Result<ExitCode> {
     }
     if let Some(bad) = args.only.iter().find(|n| !all.contains(n)) {
         anyhow::bail!(
-            "--only: unknown figure `{bad}`; the figures are: {}",
+            "{file}: --only: unknown figure `{bad}`; the figures are: {}",
             all.join(", ")
         );
     }
@@ -86,8 +96,9 @@ pub fn run(args: &FiguresArgs) -> anyhow::Result<ExitCode> {
     } else {
         all.iter().filter(|n| args.only.contains(n)).collect()
     };
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| anyhow::anyhow!("--out: {}: cannot create: {e}", args.out.display()))?;
+    std::fs::create_dir_all(&args.out).map_err(|e| {
+        anyhow::anyhow!("{file}: --out: {}: cannot create: {e}", args.out.display())
+    })?;
     for name in wanted {
         for path in render(name, &inputs, &args.out, format, size)? {
             println!("{}", path.display());
