@@ -4,9 +4,12 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-/// The binary cargo built for these tests.
+/// The binary cargo built for these tests (`WISHBONE_BIN` overrides it,
+/// e.g. a copy taken when several checkouts share one target directory).
 pub fn wishbone_bin() -> PathBuf {
-    PathBuf::from(env!("CARGO_BIN_EXE_wishbone"))
+    std::env::var_os("WISHBONE_BIN")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_BIN_EXE_wishbone")))
 }
 
 /// The repository root (where `scenes/` lives).

@@ -82,6 +82,43 @@ pub fn colour_stats(png: &[u8], x: std::ops::Range<f64>, y: std::ops::Range<f64>
     (counts.len(), commonest as f64 / total.max(1) as f64)
 }
 
+/// Pixels of a region (fractions of width and height) whose RGB satisfies
+/// `is`: e.g. the saturated orange of the A-arms, which no empty view has.
+pub fn count_pixels(
+    png: &[u8],
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    is: impl Fn([u8; 3]) -> bool,
+) -> usize {
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(png));
+    decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
+    let mut reader = decoder.read_info().expect("a PNG header");
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).expect("a PNG frame");
+    let c = info.color_type.samples();
+    let (w, h) = (info.width as usize, info.height as usize);
+    let mut n = 0;
+    for row in (y.start * h as f64) as usize..(y.end * h as f64) as usize {
+        for col in (x.start * w as f64) as usize..(x.end * w as f64) as usize {
+            let i = (row * w + col) * c;
+            n += usize::from(is([buf[i], buf[i + 1], buf[i + 2]]));
+        }
+    }
+    n
+}
+
+/// The A-arms' orange (lit or shaded).
+pub fn arm_orange(p: [u8; 3]) -> bool {
+    let [r, g, b] = p.map(i32::from);
+    r > 150 && r - g > 40 && g - b > 20 && b < 90
+}
+
+/// The spring's green.
+pub fn spring_green(p: [u8; 3]) -> bool {
+    let [r, g, b] = p.map(i32::from);
+    g > 140 && g - r > 60 && g - b > 40
+}
+
 /// Held while a test runs the viewer under `xvfb-run -a`, whose choice of a
 /// free display races when two start at once.
 pub static XVFB: std::sync::Mutex<()> = std::sync::Mutex::new(());

@@ -4,7 +4,7 @@
 //! layout carries its cameras and legend settings in the blueprint.
 
 use super::analyses::thesis;
-use super::{colour_stats, rerun_cli};
+use super::{arm_orange, colour_stats, count_pixels, rerun_cli, spring_green};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use wishbone::viz::blueprint::{Opening, layout_for};
@@ -74,16 +74,18 @@ fn the_time_response_opens_on_a_front_view_showing_every_model() {
     // holds drawn parts (many colours, not all background).
     for third in 0..3 {
         let x0 = 0.02 + third as f64 * 0.19;
-        let (n, commonest) = colour_stats(&png, x0..x0 + 0.19, 0.15..0.55);
+        let (arms, spring) = (
+            count_pixels(&png, x0..x0 + 0.19, 0.15..0.55, arm_orange),
+            count_pixels(&png, x0..x0 + 0.19, 0.15..0.55, spring_green),
+        );
         assert!(
-            n > 40 && commonest < 0.9,
-            "front view third {third} looks empty ({n} colours, commonest {:.0} %)",
-            commonest * 100.0
+            arms > 200 && spring > 100,
+            "front view third {third} shows no suspension ({arms} arm, {spring} spring pixels)"
         );
     }
     // The iso view below it and the plots beside are drawn too.
-    let (n, _) = colour_stats(&png, 0.02..0.58, 0.65..0.95);
-    assert!(n > 40, "the iso view looks empty ({n} colours)");
+    let arms = count_pixels(&png, 0.02..0.58, 0.65..0.95, arm_orange);
+    assert!(arms > 200, "the iso view shows no arms ({arms} pixels)");
     let (n, _) = colour_stats(&png, 0.62..0.98, 0.1..0.95);
     assert!(n > 40, "the plots look empty ({n} colours)");
 }
@@ -107,15 +109,12 @@ fn the_mode_shapes_tab_shows_every_displayed_mode_of_every_model() {
         for col in 0..modes {
             let w = 1.0 / modes as f64;
             let (x0, y0) = (col as f64 * w, top + row as f64 * row_h);
-            let (n, commonest) = colour_stats(
-                &png,
-                x0 + 0.15 * w..x0 + 0.85 * w,
-                y0 + 0.2 * row_h..y0 + 0.9 * row_h,
-            );
+            let (xs, ys) = (x0..x0 + w, y0 + 0.1 * row_h..y0 + row_h);
+            let arms = count_pixels(&png, xs.clone(), ys.clone(), arm_orange);
+            let spring = count_pixels(&png, xs, ys, spring_green);
             assert!(
-                n > 30 && commonest < 0.95,
-                "mode view row {row} column {col} looks empty ({n} colours, commonest {:.0} %)",
-                commonest * 100.0
+                arms > 200 && spring > 100,
+                "mode view row {row} column {col} shows no suspension ({arms} arm, {spring} spring pixels)"
             );
         }
     }
