@@ -8,6 +8,10 @@
 //! scene (frequency response, Rayleigh curve, speed map, load sweeps of every
 //! load case, ride comfort), which should take milliseconds.
 //!
+//! The third part (issue 9) times `wishbone figures` (SVG and PNG of a few
+//! figures, then all of them) and `wishbone animate` (frames rendered, and
+//! with GIF encoding).
+//!
 //! Run with `cargo bench --no-default-features --bench bench`.
 
 use std::hint::black_box;
@@ -161,7 +165,112 @@ fn analyses() {
     println!("  {:<58} {total:>8.3} ms", "all of the above");
 }
 
+/// Milliseconds per call of `f`, best of `reps`.
+fn best_ms(reps: usize, mut f: impl FnMut()) -> f64 {
+    (0..reps)
+        .map(|_| {
+            let start = Instant::now();
+            f();
+            start.elapsed().as_secs_f64() * 1e3
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Issue 9: the static figures (plotters) and animation frames (tiny-skia)
+/// of the thesis scene, without the viewer.
+fn presentation() {
+    use wishbone::animate::{Settings, Subject, render};
+    use wishbone::figures::output::{png, svg};
+    use wishbone::figures::{DEFAULT_SIZE, Inputs, content, names};
+    let scene = wishbone::scene::load::load_embedded_thesis(&[]).unwrap();
+    let wishbone::scene::SceneKind::DoubleWishbone(s) = &scene.kind else {
+        panic!("the thesis scene is a double wishbone")
+    };
+    let models = wishbone::scene::build::solve_scene(&scene).unwrap();
+    let a = wishbone::analysis::suite::scene_analyses(s, &models).unwrap();
+    let inputs = Inputs {
+        scene: s,
+        models: &models,
+        analyses: &a,
+    };
+    println!("figures, 1600×900 (best of 5):");
+    for name in ["bode", "mode_sheet", "comfort", "displacements_fe_80kmh"] {
+        let c = content(name, &inputs).unwrap();
+        let t_svg = best_ms(5, || {
+            black_box(svg(&c, &inputs, DEFAULT_SIZE).unwrap());
+        });
+        let t_png = best_ms(5, || {
+            black_box(png(&c, &inputs, DEFAULT_SIZE).unwrap());
+        });
+        println!("  {name:>24}: SVG {t_svg:.1} ms, PNG {t_png:.1} ms");
+    }
+    let all = names(&inputs);
+    let t_all = best_ms(2, || {
+        for n in &all {
+            let c = content(n, &inputs).unwrap();
+            black_box(svg(&c, &inputs, DEFAULT_SIZE).unwrap());
+        }
+    });
+    println!(
+        "  all {} figures as SVG (time responses simulated): {t_all:.0} ms",
+        all.len()
+    );
+    println!("animate, 800×450, 30 frames (best of 3):");
+    for (label, subject) in [
+        (
+            "mode fe:1",
+            Subject::Mode {
+                model: "fe".into(),
+                number: 1,
+            },
+        ),
+        (
+            "response rigid:80 (1 s)",
+            Subject::Response {
+                model: "rigid".into(),
+                speed_kmh: 80.0,
+            },
+        ),
+    ] {
+        for view in [wishbone::drawing::View::Front, wishbone::drawing::View::Iso] {
+            let set = Settings {
+                fps: 30.0,
+                size: (800, 450),
+                cycles: 1.0,
+                view,
+            };
+            let mut short = s.as_ref().clone();
+            short.simulation.duration_s = 29.0 / 30.0;
+            let mut frames = 0;
+            let t = best_ms(3, || {
+                frames = render(&short, &models, &subject, &set, &mut |f| {
+                    black_box(f);
+                    Ok(())
+                })
+                .unwrap();
+            });
+            let mut gif_bytes = 0;
+            let t_gif = best_ms(1, || {
+                let mut gif = gif::Encoder::new(Vec::new(), 800, 450, &[]).unwrap();
+                render(&short, &models, &subject, &set, &mut |f| {
+                    gif.write_frame(&gif::Frame::from_rgb_speed(800, 450, f, 10))?;
+                    Ok(())
+                })
+                .unwrap();
+                gif_bytes = gif.into_inner().unwrap().len();
+            });
+            println!(
+                "  {label:>24} {view:?}: {:.2} ms/frame rendered ({frames} frames), {:.1} ms/frame with GIF encoding ({} kB)",
+                t / frames as f64,
+                t_gif / frames as f64,
+                gif_bytes / 1000
+            );
+        }
+    }
+}
+
 fn main() {
+    presentation();
     analyses();
     let road = RoadInput::from_kmh(
         RoadProfile::Sine {
