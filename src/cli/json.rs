@@ -68,7 +68,7 @@ pub fn model(m: &SolvedModel, reference: Option<&Vec<f64>>) -> Value {
         .map(|i| {
             let phi = m.modes.shape(i);
             let shape: serde_json::Map<String, Value> = m.model.dof_labels.iter().zip(phi.iter()).map(|(l, v)| (l.clone(), json!(v))).collect();
-            json!({ "omega_rad_s": w[i], "frequency_hz": m.modes.frequencies_hz()[i], "damping_ratio": ratios[i], "shape": shape })
+            json!({ "omega_rad_s": w[i], "frequency_hz": m.modes.frequencies_hz()[i], "damping_ratio": ratios[i], "overdamped": ratios[i] >= 1.0, "shape": shape })
         })
         .collect();
     let mut v = json!({

@@ -89,13 +89,16 @@ fn print_model(
             .and_then(|r| r.get(i))
             .map(|p| format!("{p:.3}"))
             .unwrap_or_default();
+        let xi = d.ratio_at(w);
+        // ξ ≥ 1: the mode decays without oscillating at its f.
+        let note = if xi >= 1.0 { "  overdamped" } else { "" };
         writeln!(
             out,
-            "  {:>4}  {:>14.4}  {:>12.4}  {:>8.4}  {:>12}",
+            "  {:>4}  {:>14.4}  {:>12.4}  {:>8.4}  {:>12}{note}",
             i + 1,
             w,
             f,
-            d.ratio_at(w),
+            xi,
             published
         )?;
     }

@@ -142,3 +142,73 @@ pub fn mode_captions(
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::build::solve_scene;
+    use crate::scene::load_embedded_thesis;
+
+    fn thesis() -> (Vec<SolvedModel>, crate::scene::WishboneScene) {
+        let scene = load_embedded_thesis(&[]).unwrap();
+        let crate::scene::SceneKind::DoubleWishbone(s) = &scene.kind else {
+            panic!("wishbone scene")
+        };
+        (solve_scene(&scene).unwrap(), (**s).clone())
+    }
+
+    #[test]
+    fn the_thesis_modes_are_named_by_where_their_energy_is() {
+        let (models, s) = thesis();
+        for m in &models {
+            let c = mode_captions(m, None, s.view.modes_per_model);
+            assert_eq!(
+                c[0].name.as_deref(),
+                Some("body bounce"),
+                "{}",
+                m.model.name
+            );
+            assert_eq!(c[1].name.as_deref(), Some("wheel hop"), "{}", m.model.name);
+            // Kinetic-energy shares of a mass-normalised mode sum to 1.
+            let phi = m.modes.shape(0);
+            assert!((phi.dot(&(&m.model.mass * &phi)) - 1.0).abs() < 1e-9);
+        }
+        let fe = mode_captions(&models[1], None, 4);
+        assert!(
+            fe[2].name.as_deref().is_some_and(|n| n.contains("-link")),
+            "{:?}",
+            fe[2]
+        );
+    }
+
+    #[test]
+    fn damping_ratio_is_eq_3_37_and_overdamped_modes_say_so() {
+        let (models, s) = thesis();
+        for m in &models {
+            let published = s.reference.natural_frequencies_rad_s.get(&m.model.name);
+            for c in mode_captions(m, published, 4) {
+                let (a1, a2, w) = (
+                    m.model.damping.a1_per_s,
+                    m.model.damping.a2_s,
+                    c.omega_rad_s,
+                );
+                assert!((c.damping_ratio - (a1 / (2.0 * w) + a2 * w / 2.0)).abs() < 1e-12);
+                assert_eq!(c.overdamped(), c.damping_ratio >= 1.0);
+                assert_eq!(
+                    c.detail().starts_with("overdamped"),
+                    c.overdamped(),
+                    "{}",
+                    c.line()
+                );
+                assert_eq!(
+                    c.thesis_rad_s,
+                    published.and_then(|p| p.get(c.number - 1).copied())
+                );
+            }
+        }
+        // The FE axial/bending link modes are far past critical damping; the
+        // two quarter-car modes are not (thesis §4.2: ξ ≈ 0.2).
+        let fe = mode_captions(&models[1], None, 4);
+        assert!(!fe[0].overdamped() && !fe[1].overdamped() && fe[2].overdamped());
+    }
+}

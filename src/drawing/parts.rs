@@ -441,3 +441,44 @@ pub fn picture_bounds(rig: &FrontRig, view: super::View, reach_m: f64) -> [f64; 
         b[3] + reach_m,
     ]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::drawing::{View, front_rig, project};
+    use crate::scene::build::solve_scene;
+    use crate::scene::load_embedded_thesis;
+
+    #[test]
+    fn drawn_arms_end_on_the_moved_joints_and_modes_peak_at_the_set_amplitude() {
+        let scene = load_embedded_thesis(&[]).unwrap();
+        let crate::scene::SceneKind::DoubleWishbone(s) = &scene.kind else {
+            panic!("wishbone scene")
+        };
+        let rig = front_rig(s);
+        assert_eq!(rig.upper_outer_m, s.hardpoints.upper_outer_m);
+        for m in solve_scene(&scene).unwrap() {
+            let phi = m.modes.shape(0);
+            let k = mode_scale(&m, &phi, 20.0);
+            let st = drawn_state(&m, &(&phi * k), 1.0, 1.0);
+            assert!((st.peak_m() - 20.0 * MODE_AMPLITUDE_M).abs() < 1e-12);
+            let out = m.model.outputs.as_ref().unwrap();
+            let wheel = k * phi[out.wheel_dof];
+            let ps = parts(&rig, &st, Some(0.0));
+            let upper: Vec<&Part> = ps.iter().filter(|p| p.kind == PartKind::UpperArm).collect();
+            assert_eq!(upper.len(), 2, "two members per A-arm");
+            for arm in upper {
+                let end = *arm.points.last().unwrap();
+                // The outer joint moves with the wheel (the upright shares v₃).
+                assert!(
+                    (end[2] - (rig.upper_outer_m[1] + wheel)).abs() < 1e-9,
+                    "{}",
+                    m.model.name
+                );
+                assert!(end[0].abs() < 1e-12);
+            }
+            // The front view is the suspension plane: picture (x, y) = (y, z).
+            assert_eq!(project(View::Front, [0.3, 0.5, 0.7]).0, [0.5, 0.7]);
+        }
+    }
+}

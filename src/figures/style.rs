@@ -34,7 +34,7 @@ pub fn model_rgb(name: &str) -> Rgb {
     match name {
         "rigid" => (60, 130, 230),
         "fe" => (240, 140, 30),
-        "fe_loaded" => (60, 170, 90),
+        "fe_loaded" => (60, 190, 90),
         _ => (110, 110, 110),
     }
 }

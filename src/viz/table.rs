@@ -3,6 +3,7 @@
 //! Text building is pure; [`log_table`] sends it.
 
 use super::paths;
+use crate::drawing::mode_captions;
 use crate::scene::WishboneScene;
 use crate::scene::build::SolvedModel;
 use crate::vehicle::report::LoadReport;
@@ -10,25 +11,42 @@ use rerun::{RecordingStream, RecordingStreamResult};
 use std::f64::consts::TAU;
 use std::fmt::Write;
 
-/// The frequency table: one row per mode of each model.
+/// The frequency table: one row per displayed mode (`view.modes_per_model`)
+/// of each model, with its name and, for ξ ≥ 1, "overdamped".
 pub fn frequency_table(s: &WishboneScene, models: &[SolvedModel]) -> String {
     let mut md = String::from(
-        "## Natural frequencies\n\n| model | mode | ω (rad/s) | thesis ω (rad/s) | Δ | f (Hz) | ξ |\n|---|---:|---:|---:|---:|---:|---:|\n",
+        "## Natural frequencies\n\n| model | mode | ω (rad/s) | thesis ω (rad/s) | Δ | f (Hz) | ξ | mode |\n|---|---:|---:|---:|---:|---:|---:|---|\n",
     );
     for m in models {
         let published = s.reference.natural_frequencies_rad_s.get(&m.model.name);
-        for (i, &w) in m.modes.omega_rad_s.iter().enumerate() {
-            let p = published.and_then(|p| p.get(i));
-            let (thesis, delta) = p.map_or(("–".into(), "–".into()), |p| {
+        for c in mode_captions(m, published, s.view.modes_per_model) {
+            let w = c.omega_rad_s;
+            let (thesis, delta) = c.thesis_rad_s.map_or(("–".into(), "–".into()), |p| {
                 (format!("{p:.3}"), format!("{:+.2} %", 100.0 * (w - p) / p))
             });
+            let mut note = c.name.clone().unwrap_or_default();
+            if c.overdamped() {
+                note = format!("{note} — overdamped (ξ ≥ 1): decays, does not oscillate");
+            }
             let _ = writeln!(
                 md,
-                "| {} | {} | {w:.3} | {thesis} | {delta} | {:.3} | {:.3} |",
+                "| {} | {} | {w:.3} | {thesis} | {delta} | {:.3} | {:.3} | {note} |",
                 m.model.name,
-                i + 1,
+                c.number,
                 w / TAU,
-                m.model.damping.ratio_at(w)
+                c.damping_ratio
+            );
+        }
+        let more = m
+            .modes
+            .omega_rad_s
+            .len()
+            .saturating_sub(s.view.modes_per_model);
+        if more > 0 {
+            let _ = writeln!(
+                md,
+                "| {} | … {more} more (`wishbone modes --all`) | | | | | | |",
+                m.model.name
             );
         }
     }
