@@ -70,11 +70,14 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod animate;
 pub mod cli;
 pub mod coil_spring;
 pub mod damping;
+pub mod drawing;
 pub mod dynamics;
 pub mod fe;
+pub mod figures;
 pub mod kinematics;
 pub mod modal;
 pub mod model;

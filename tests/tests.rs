@@ -10,6 +10,7 @@ mod invariants;
 mod kinematics;
 mod loads;
 mod numerical_guards;
+mod presentation_files;
 mod readme;
 mod reference_frames;
 mod response;

@@ -4,7 +4,9 @@
 //! the JSON documented in README.md.
 
 mod analysis_args;
+mod animate;
 mod comfort;
+mod figures;
 mod frf;
 mod json;
 mod kinematics;
@@ -99,6 +101,16 @@ enum Command {
         after_help = "Example:\n  wishbone kinematics\n  wishbone kinematics scenes/passenger_car.toml --json --bump-mm -60:60 --points 25\n  wishbone kinematics --csv kinematics.csv\n\nSigns (SAE J670 / ISO 8855, left wheel): bump +up; camber − top inboard; toe + toe-in; caster + top rearward; KPI + top inboard; scrub + axis inboard of the contact patch at the ground; trail + ahead; roll + left side up; rack + toward the left; steer + left turn. Full list: --help."
     )]
     Kinematics(kinematics::KinematicsArgs),
+    /// Publication figures (SVG/PNG) without the viewer: Figs 4.1–4.4, Bode, mode shapes, load sweep, speed map, damping, comfort.
+    #[command(
+        after_help = "Example:\n  wishbone figures --out figures\n  wishbone figures --format both --only bode --only mode_sheet\n  wishbone figures --only list"
+    )]
+    Figures(figures::FiguresArgs),
+    /// A looping GIF or MP4 of a mode or a time response, rendered on the CPU.
+    #[command(
+        after_help = "Example:\n  wishbone animate --mode fe:1 --out fe1.gif\n  wishbone animate --response rigid:80 --out rigid80.mp4 --view iso"
+    )]
+    Animate(animate::AnimateArgs),
 }
 
 /// Parses the command line and runs the command.
@@ -127,6 +139,8 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(Command::Sweep(args)) => sweep::run(&args),
         Some(Command::Merge(args)) => merge::run(&args),
         Some(Command::Kinematics(args)) => kinematics::run(&args),
+        Some(Command::Figures(args)) => figures::run(&args),
+        Some(Command::Animate(args)) => animate::run(&args),
         #[cfg(feature = "viz")]
         Some(Command::Run(args)) => run::run(&args),
         #[cfg(feature = "viz")]

@@ -6,13 +6,13 @@
 //! (docs/kinematics.md §3), and the K&C curves beside it on the same
 //! timeline. Everything is read off [`crate::kinematics`].
 
+use super::blueprint_tree::Node;
 use crate::kinematics::corner::{Point, axis_point_at_x};
 use crate::kinematics::curves;
 use crate::kinematics::scene::context;
 use crate::kinematics::solver::{Input, Linkage, Pose};
 use crate::kinematics::sweep::sweep;
 use crate::scene::WishboneScene;
-use rerun::blueprint::{ContainerLike, Grid, Horizontal, Spatial3DView, TimeSeriesView};
 use rerun::{Color, RecordingStream, RecordingStreamResult, datatypes::Rgba32};
 
 /// The sequence timeline: wheel-centre travel, whole millimetres, bump +.
@@ -279,19 +279,24 @@ fn log_construction(
 }
 
 /// The Kinematics tab: the corner beside its curves.
-pub fn tab() -> ContainerLike {
-    let view = Spatial3DView::new("Corner through bump travel (timeline travel_mm)")
-        .with_origin(CORNER)
-        .into();
-    let plots: Vec<ContainerLike> = CURVE_NAMES
+pub fn tab() -> Node {
+    let view = Node::view(
+        "3D",
+        "Corner through bump travel (timeline travel_mm)",
+        CORNER,
+    );
+    let plots = CURVE_NAMES
         .iter()
         .map(|(name, title)| {
-            TimeSeriesView::new(format!("{title} vs travel (mm)"))
-                .with_origin(format!("{CURVES}/{name}"))
-                .into()
+            Node::view(
+                "TimeSeries",
+                format!("{title} vs travel (mm)"),
+                format!("{CURVES}/{name}"),
+            )
         })
         .collect();
-    Horizontal::new([view, Grid::new(plots).into()])
-        .with_name(format!("Kinematics (timeline {TRAVEL_MM})"))
-        .into()
+    Node::horizontal(
+        format!("Kinematics (timeline {TRAVEL_MM})"),
+        vec![view, Node::grid("", plots)],
+    )
 }

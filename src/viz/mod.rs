@@ -13,15 +13,17 @@
 //!   ride comfort and the buckling mode, each on its own abscissa timeline.
 //! - [`kinematics`]: the Kinematics tab — the corner through bump travel on
 //!   the sequence timeline `travel_mm`, with its curves.
-//! - [`mod@blueprint`]: the default layout.
+//! - [`mod@blueprint`]: the default layout, logged by hand through
+//!   [`blueprint_tree`] so views carry cameras and legend settings.
 //! - [`recording`]: the entry — setup logging and the simulation observer.
 //!
 //! Frame: ISO 8855 vehicle axes, x forward, y left, z up
 //! (`ViewCoordinates::FLU`); the suspension plane is y–z, plane coordinate 0
-//! is lateral y and 1 is height z; the models stand side by side along x.
+//! is lateral y and 1 is height z; the models stand side by side across (y).
 
 pub mod analyses;
 pub mod blueprint;
+pub mod blueprint_tree;
 pub mod geometry;
 pub mod kinematics;
 pub mod modes;
@@ -34,6 +36,5 @@ pub mod sweep;
 pub mod table;
 
 pub use analyses::log_analyses;
-pub use blueprint::blueprint;
 pub use kinematics::log_kinematics;
 pub use recording::{RerunObserver, log_setup};
