@@ -3,12 +3,11 @@
 //! the real viewer.
 
 use super::{rerun_cli, rerun_out, rows_of};
-use rerun::blueprint::components::{PanelState, PlayState};
-use rerun::blueprint::{Blueprint, BlueprintPanel, SelectionPanel, TimePanel};
 use std::path::Path;
 use std::process::Command;
 use wishbone::scene::{SceneKind, load};
 use wishbone::viz::kinematics::{CORNER, CURVE_NAMES, CURVES, TRAVEL_MM, TRAVEL_RANGE_MM, tab};
+use wishbone::viz::blueprint_tree::{Layout, send_layout};
 use wishbone::viz::log_kinematics;
 
 /// Saves the kinematics of `scene` under a layout of the Kinematics tab
@@ -18,20 +17,16 @@ fn save(dir: &Path, scene: &str) -> std::path::PathBuf {
     let SceneKind::DoubleWishbone(s) = scene.kind else {
         panic!("wishbone scene")
     };
-    let time = TimePanel::new()
-        .with_timeline(TRAVEL_MM)
-        .with_state(PanelState::Collapsed)
-        .with_play_state(PlayState::Paused);
-    let layout = Blueprint::new(tab())
-        .with_auto_views(false)
-        .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
-        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
-        .with_time_panel(time);
+    let layout = Layout {
+        root: tab(),
+        timeline: TRAVEL_MM.into(),
+        play: false,
+    };
     let rrd = dir.join("kinematics.rrd");
     let rec = rerun::RecordingStreamBuilder::new("wishbone")
-        .with_blueprint(layout)
         .save(&rrd)
         .unwrap();
+    send_layout(&rec, "wishbone", &layout).unwrap();
     log_kinematics(&rec, &s).unwrap();
     rec.flush_blocking().unwrap();
     rrd
