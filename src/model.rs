@@ -86,6 +86,10 @@ pub struct QuarterCarOutputs {
     /// Tire vertical stiffness k_t, N/m; dynamic tire force, N, compression
     /// positive, is `k_t · (y_g − q[wheel_dof])`.
     pub tire_stiffness_n_per_m: f64,
+    /// The static wheel load F₀, N, when the tyre is unilateral (it lifts
+    /// off instead of pulling): the dynamic tire force is then
+    /// max(k_t·s, −F₀). `None`: the linear tyre of the thesis.
+    pub tire_static_load_n: Option<f64>,
     /// Axial force increment of each link, N, tension positive (empty for the
     /// rigid model, whose links carry no elastic axial strain).
     pub link_axial_force_n: Vec<Probe>,
@@ -113,6 +117,10 @@ pub struct Model {
     pub damping: Rayleigh,
     /// Quarter-car outputs; `None` for a frame with no body or wheel.
     pub outputs: Option<QuarterCarOutputs>,
+    /// A damper between body and wheel, stops and a unilateral tyre
+    /// ([`crate::dynamics::nonlinear::elements`]); `None` for the thesis'
+    /// Rayleigh-damped linear model.
+    pub suspension: Option<Box<crate::dynamics::nonlinear::elements::SuspensionElements>>,
 }
 
 impl Model {
@@ -126,8 +134,41 @@ impl Model {
         &self.elastic_stiffness + &self.geometric_stiffness
     }
 
-    /// The damping matrix C = a₁ M + a₂ (K + S) (eq 3.36).
+    /// The damping matrix C = a₁ M + a₂ (K + S) (eq 3.36), plus c·ℓℓᵀ for
+    /// a damper of (linear) coefficient c on the suspension line ℓ.
     pub fn damping_matrix(&self) -> DMatrix<f64> {
-        &self.mass * self.damping.a1_per_s + self.total_stiffness() * self.damping.a2_s
+        let mut c = &self.mass * self.damping.a1_per_s + self.total_stiffness() * self.damping.a2_s;
+        if let Some(s) = &self.suspension {
+            c += &s.line * s.line.transpose() * s.linear_damper_n_s_per_m();
+        }
+        c
+    }
+
+    /// Whether the damping is Rayleigh alone (what the exact integrator and
+    /// the Rayleigh ratio curve assume).
+    pub fn is_rayleigh_only(&self) -> bool {
+        self.suspension
+            .as_ref()
+            .is_none_or(|s| s.linear_damper_n_s_per_m() == 0.0 && !s.is_nonlinear())
+    }
+
+    /// Whether a stop, a unilateral tyre or a damper curve makes the model nonlinear.
+    pub fn is_nonlinear(&self) -> bool {
+        self.suspension.as_ref().is_some_and(|s| s.is_nonlinear())
+    }
+
+    /// The damping ratio of mode `phi` (mass-normalised) of frequency
+    /// `omega_rad_s`: eq 3.37 for Rayleigh damping, plus the damper's
+    /// diagonal modal term c·(ℓ·φ)²/(2ω) (exact for Rayleigh damping, the
+    /// usual proportional-damping estimate with a damper).
+    pub fn damping_ratio(&self, omega_rad_s: f64, phi: &DVector<f64>) -> f64 {
+        let mut xi = self.damping.ratio_at(omega_rad_s);
+        if let Some(s) = &self.suspension {
+            let c = s.linear_damper_n_s_per_m();
+            if c != 0.0 {
+                xi += c * s.line.dot(phi).powi(2) / (2.0 * omega_rad_s);
+            }
+        }
+        xi
     }
 }

@@ -40,6 +40,7 @@ pub fn rigid_model(qc: &QuarterCar, damping: Rayleigh) -> Model {
         geometric_stiffness: DMatrix::zeros(2, 2),
         road_input_n_per_m: DVector::from_vec(vec![0.0, kt]),
         damping,
+        suspension: None,
         outputs: Some(QuarterCarOutputs {
             body_dof: 0,
             wheel_dof: 1,
@@ -49,6 +50,7 @@ pub fn rigid_model(qc: &QuarterCar, damping: Rayleigh) -> Model {
                 weights: DVector::from_vec(vec![-s, s]),
             },
             tire_stiffness_n_per_m: kt,
+            tire_static_load_n: None,
             link_axial_force_n: Vec::new(),
         }),
     }

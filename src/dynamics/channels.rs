@@ -70,7 +70,10 @@ impl ChannelSample {
             body_acceleration_m_s2: s.qdd[outputs.body_dof],
             wheel_displacement_m: wheel,
             suspension_deflection_m: outputs.suspension_deflection.value(s.q),
-            tire_force_n: outputs.tire_stiffness_n_per_m * (s.road_m - wheel),
+            tire_force_n: {
+                let f = outputs.tire_stiffness_n_per_m * (s.road_m - wheel);
+                outputs.tire_static_load_n.map_or(f, |f0| f.max(-f0))
+            },
             link_axial_force_n: outputs
                 .link_axial_force_n
                 .iter()

@@ -6,14 +6,18 @@
 //! - [`exact`] (default, with [`expm`]), [`dopri`], [`newmark`]: integrators.
 //! - [`observer`], [`channels`], [`steady_state`]: the streaming results.
 //! - [`simulate`](mod@simulate): the run loop.
+//! - [`damper`], [`nonlinear`]: the damper law, tyre lift-off, stops, and
+//!   the event-locating and Newton integrators for them (issue 11).
 //! - [`reference_models`]: hand-built systems for tests and benchmarks.
 
 pub mod channels;
+pub mod damper;
 pub mod dopri;
 pub mod exact;
 pub mod expm;
 pub mod iso8608;
 pub mod newmark;
+pub mod nonlinear;
 pub mod observer;
 pub mod reference_models;
 pub mod response;

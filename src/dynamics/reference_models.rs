@@ -35,6 +35,7 @@ pub fn thesis_rigid_2dof() -> Model {
         geometric_stiffness: DMatrix::zeros(2, 2),
         road_input_n_per_m: DVector::from_vec(vec![0.0, kt]),
         damping: THESIS_DAMPING,
+        suspension: None,
         outputs: Some(QuarterCarOutputs {
             body_dof: 0,
             wheel_dof: 1,
@@ -43,6 +44,7 @@ pub fn thesis_rigid_2dof() -> Model {
                 weights: DVector::from_vec(vec![-0.5, 0.5]),
             },
             tire_stiffness_n_per_m: kt,
+            tire_static_load_n: None,
             link_axial_force_n: vec![],
         }),
     }
@@ -104,6 +106,7 @@ pub fn stiff_chain(stub_count: usize) -> Model {
         elastic_stiffness: k,
         road_input_n_per_m: r,
         damping: THESIS_DAMPING,
+        suspension: None,
         outputs: Some(outputs),
     }
 }

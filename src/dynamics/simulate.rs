@@ -6,6 +6,7 @@
 use super::dopri::{DopriError, DormandPrince};
 use super::exact::ExactDiscretisation;
 use super::newmark::{Newmark, NewmarkState};
+use super::nonlinear::{NonlinearReport, Plant, event_dopri, newmark_newton};
 use super::observer::{Observer, Sample};
 use super::road::RoadInput;
 use super::system::LinearSystem;
@@ -28,6 +29,10 @@ pub enum IntegratorKind {
     Rk45,
     /// Newmark average acceleration, one step per output step ([`super::newmark`]).
     Newmark,
+    /// `exact` for a Rayleigh-damped linear model; otherwise `rk45` (with
+    /// event location when nonlinear) for the rigid model and `newmark`
+    /// (with Newton iterations when nonlinear) for the FE models.
+    Auto,
 }
 
 impl IntegratorKind {
@@ -37,15 +42,29 @@ impl IntegratorKind {
             IntegratorKind::Exact => "exact",
             IntegratorKind::Rk45 => "rk45",
             IntegratorKind::Newmark => "newmark",
+            IntegratorKind::Auto => "auto",
         }
     }
 
-    /// Parses `exact`, `rk45` or `newmark`.
+    /// The integrator `model` runs with: `Auto` resolved as documented there.
+    pub fn resolve(self, model: &Model) -> IntegratorKind {
+        match self {
+            IntegratorKind::Auto if model.is_rayleigh_only() => IntegratorKind::Exact,
+            IntegratorKind::Auto if model.kind == crate::model::ModelKind::Rigid => {
+                IntegratorKind::Rk45
+            }
+            IntegratorKind::Auto => IntegratorKind::Newmark,
+            k => k,
+        }
+    }
+
+    /// Parses `exact`, `rk45`, `newmark` or `auto`.
     pub fn parse(name: &str) -> Option<IntegratorKind> {
         [
             IntegratorKind::Exact,
             IntegratorKind::Rk45,
             IntegratorKind::Newmark,
+            IntegratorKind::Auto,
         ]
         .into_iter()
         .find(|k| k.as_str() == name)
@@ -203,7 +222,7 @@ fn check_spec(model: &Model, spec: &SimulationSpec) -> Result<u64, SimulationErr
             "duration_s · output_hz = {steps:e} output steps exceeds the limit {MAX_OUTPUT_STEPS:e}"
         ));
     }
-    if spec.integrator == IntegratorKind::Rk45 {
+    if spec.integrator.resolve(model) == IntegratorKind::Rk45 {
         if !(spec.rtol.is_finite()
             && spec.rtol > 0.0
             && spec.rtol < 1.0
@@ -285,12 +304,58 @@ pub fn simulate(
     spec: &SimulationSpec,
     observer: &mut dyn Observer,
 ) -> Result<RunStats, SimulationError> {
+    simulate_reporting(model, road, spec, observer).map(|(stats, _)| stats)
+}
+
+/// [`simulate`], also returning what the nonlinear path found (switching
+/// instants, energy balance) when the model is nonlinear.
+pub fn simulate_reporting(
+    model: &Model,
+    road: &RoadInput,
+    spec: &SimulationSpec,
+    observer: &mut dyn Observer,
+) -> Result<(RunStats, Option<NonlinearReport>), SimulationError> {
     let steps = check_spec(model, spec)?;
     road.validate().map_err(SimulationError::InvalidRoad)?;
     let system = LinearSystem::new(model).map_err(|reason| SimulationError::InvalidModel {
         model: model.name.clone(),
         reason,
     })?;
+    let kind = spec.integrator.resolve(model);
+    if kind == IntegratorKind::Exact && !model.is_rayleigh_only() {
+        return Err(SimulationError::InvalidModel {
+            model: model.name.clone(),
+            reason: "the exact integrator needs Rayleigh damping and linear elements; this model has a damper, stops or a unilateral tyre (use `auto`, `rk45` or `newmark`)".into(),
+        });
+    }
+    if model.is_nonlinear() {
+        let plant = Plant::new(model, &system)?;
+        let mut stats = RunStats::default();
+        let mut emit_fn =
+            |s: &Sample, obs: &mut dyn Observer, st: &mut RunStats| emit(model, obs, s, st);
+        let report = if kind == IntegratorKind::Rk45 {
+            event_dopri::run(
+                &plant,
+                road,
+                spec,
+                steps,
+                observer,
+                &mut emit_fn,
+                &mut stats,
+            )?
+        } else {
+            newmark_newton::run(
+                &plant,
+                road,
+                spec,
+                steps,
+                observer,
+                &mut emit_fn,
+                &mut stats,
+            )?
+        };
+        return Ok((stats, Some(report)));
+    }
     let n = system.dof_count();
     let (q0, qd0) = spec
         .initial
@@ -300,8 +365,8 @@ pub fn simulate(
     let time = |k: u64| k as f64 * h;
     let mut stats = RunStats::default();
     let (mut q, mut qd, mut qdd) = (q0.clone(), qd0.clone(), DVector::zeros(n));
-    match spec.integrator {
-        IntegratorKind::Exact => {
+    match kind {
+        IntegratorKind::Exact | IntegratorKind::Auto => {
             let exact =
                 ExactDiscretisation::new(&system, model.damping.a1_per_s, model.damping.a2_s, h)
                     .map_err(|reason| SimulationError::InvalidModel {
@@ -365,7 +430,7 @@ pub fn simulate(
         }
         IntegratorKind::Rk45 => run_rk45(model, &system, road, spec, steps, observer, &mut stats)?,
     }
-    Ok(stats)
+    Ok((stats, None))
 }
 
 /// The Rk45 loop on the first-order form y = [q; q̇] (eqs 3.43–3.46).

@@ -160,6 +160,7 @@ pub fn frame_model(
         road_input_n_per_m: reduced.road_input,
         damping,
         outputs: None,
+        suspension: None,
     };
     Ok((FrameModel { model, layout }, assembled))
 }
@@ -220,6 +221,7 @@ pub fn wishbone_model(
             weights: deflection,
         },
         tire_stiffness_n_per_m: spec.quarter_car.tire_rate_n_per_m,
+        tire_static_load_n: None,
         link_axial_force_n,
     });
     Ok(built)
