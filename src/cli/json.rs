@@ -63,7 +63,9 @@ fn dotted(rest: &str) -> String {
 /// One model of `wishbone modes --json`.
 pub fn model(m: &SolvedModel, reference: Option<&Vec<f64>>) -> Value {
     let w = &m.modes.omega_rad_s;
-    let ratios: Vec<f64> = w.iter().map(|&w| m.model.damping.ratio_at(w)).collect();
+    let ratios: Vec<f64> = (0..w.len())
+        .map(|i| m.model.damping_ratio(w[i], &m.modes.shape(i)))
+        .collect();
     let modes: Vec<Value> = (0..w.len())
         .map(|i| {
             let phi = m.modes.shape(i);

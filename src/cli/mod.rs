@@ -15,6 +15,7 @@ mod output;
 mod run;
 mod scene_args;
 mod simulate;
+mod simulate_ride;
 #[cfg(feature = "viz")]
 mod sinks;
 mod speed_map;

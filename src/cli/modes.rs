@@ -66,6 +66,18 @@ fn print_model(
         d.a1_per_s,
         d.a2_s
     )?;
+    if let Some(c) = m
+        .model
+        .suspension
+        .as_ref()
+        .map(|s| s.linear_damper_n_s_per_m())
+        .filter(|c| *c > 0.0)
+    {
+        writeln!(
+            out,
+            "  damper between body and wheel: {c:.1} N·s/m on the suspension line (ξ below: diagonal modal estimate)"
+        )?;
+    }
     if let Some(r) = m.rayleigh_from_ratio {
         writeln!(
             out,
@@ -95,7 +107,7 @@ fn print_model(
             i + 1,
             w,
             f,
-            d.ratio_at(w),
+            m.model.damping_ratio(w, &m.modes.shape(i)),
             published
         )?;
     }

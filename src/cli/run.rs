@@ -78,6 +78,10 @@ fn simulate_all(
             if stop.reason().is_some() {
                 return Ok(frames);
             }
+            let spec = crate::dynamics::SimulationSpec {
+                duration_s: crate::scene::durations::run_duration_s(s, models, v),
+                ..spec.clone()
+            };
             let mut logger = RerunObserver::new(rec, s, m, i, v, &road, args.realtime);
             let mut pacer = Pacer {
                 start: Instant::now(),

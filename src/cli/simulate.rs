@@ -9,6 +9,7 @@ use crate::dynamics::observer::{Observer, Sample};
 use crate::dynamics::response::{ResponseSummary, run_response};
 use crate::dynamics::simulate::SimulationSpec;
 use crate::scene::build::{SolvedModel, WISHBONE_MODELS, road_input, solve_scene};
+use crate::scene::build_suspension::static_wheel_load_n;
 use crate::scene::{SimulationSettings, WishboneScene};
 use anyhow::Context;
 use clap::Args;
@@ -129,8 +130,13 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
         write_csv_header(file.writer())?;
     }
     let spec = spec(&s.simulation);
-    let total = (models.len() * s.speeds_kmh.len()) as u64
-        * ((spec.duration_s * spec.output_hz) as u64 + 1);
+    let duration = |speed| crate::scene::durations::run_duration_s(&s, &models, speed);
+    let total: u64 = s
+        .speeds_kmh
+        .iter()
+        .map(|&v| (duration(v) * spec.output_hz) as u64 + 1)
+        .sum::<u64>()
+        * models.len() as u64;
     let progress = Progress::new(total);
     progress.bar.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps {msg}")
@@ -150,16 +156,30 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
                 progress: &progress,
                 error: None,
             };
-            let summary = run_response(&m.model, &road, &spec, &mut sink).with_context(|| {
-                format!(
-                    "{}: simulation: simulating `{}` at {speed} km/h",
-                    scene.file, m.model.name
-                )
-            })?;
+            let run_spec = SimulationSpec {
+                duration_s: duration(speed),
+                ..spec.clone()
+            };
+            let static_load =
+                static_wheel_load_n(&m.model, s.vehicle.gravity_m_s2).unwrap_or(f64::NAN);
+            let summary = run_response(&m.model, &road, &run_spec, static_load, &mut sink)
+                .with_context(|| {
+                    format!(
+                        "{}: simulation: simulating `{}` at {speed} km/h",
+                        scene.file, m.model.name
+                    )
+                })?;
             if let Some(e) = sink.error {
                 return Err(e).context("writing the CSV file");
             }
-            runs.push((m.model.name.clone(), speed, summary));
+            let integrator = spec.integrator.resolve(&m.model).as_str();
+            runs.push((
+                m.model.name.clone(),
+                speed,
+                integrator,
+                run_spec.duration_s,
+                summary,
+            ));
         }
     }
     progress.bar.finish_and_clear();
@@ -168,13 +188,16 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     }
     if args.json {
         print_json(
-            &json!({ "runs": runs.iter().map(|(m, v, r)| run_json(m, *v, spec.integrator.as_str(), r)).collect::<Vec<_>>() }),
+            &json!({ "runs": runs.iter().map(|(m, v, i, d, r)| run_json(m, *v, i, *d, r, &s)).collect::<Vec<_>>() }),
         )?;
     } else {
         print_table(&mut std::io::stdout().lock(), &s, &runs)?;
     }
     Ok(ExitCode::SUCCESS)
 }
+
+/// One run: model, speed (km/h), integrator, duration (s), summary.
+pub type Run = (String, f64, &'static str, f64, ResponseSummary);
 
 /// The summary keys of the JSON contract.
 const SUMMARY_KEYS: [&str; 6] = [
@@ -186,7 +209,14 @@ const SUMMARY_KEYS: [&str; 6] = [
     "tire_force_n",
 ];
 
-fn run_json(model: &str, speed_kmh: f64, integrator: &str, r: &ResponseSummary) -> Value {
+fn run_json(
+    model: &str,
+    speed_kmh: f64,
+    integrator: &str,
+    duration_s: f64,
+    r: &ResponseSummary,
+    s: &WishboneScene,
+) -> Value {
     let pick = |f: &dyn Fn(&str) -> Option<f64>| {
         SUMMARY_KEYS
             .iter()
@@ -203,6 +233,8 @@ fn run_json(model: &str, speed_kmh: f64, integrator: &str, r: &ResponseSummary) 
         "rhs_evaluations": r.stats.rhs_evaluations,
         "steady_state_amplitude": pick(&|k| r.amplitude(k)),
         "peak": pick(&|k| r.peak(k)),
+        "duration_s": duration_s,
+        "ride": super::simulate_ride::ride_json(r, s),
     })
 }
 
@@ -284,18 +316,14 @@ impl Observer for RunSink<'_> {
     }
 }
 
-fn print_table(
-    out: &mut dyn Write,
-    s: &WishboneScene,
-    runs: &[(String, f64, ResponseSummary)],
-) -> std::io::Result<()> {
+fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io::Result<()> {
     writeln!(
         out,
-        "Time response, road: {}; {} s at {} Hz ({})",
+        "Time response, road: {}; {} at {} Hz ({})",
         s.road,
-        s.simulation.duration_s,
+        super::simulate_ride::durations_text(s, runs),
         s.simulation.output_hz,
-        s.simulation.integrator.as_str()
+        super::simulate_ride::integrators_text(s, runs)
     )?;
     writeln!(
         out,
@@ -307,7 +335,7 @@ fn print_table(
             .unwrap_or_else(|| "—".into())
     };
     let plain = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into());
-    for (m, v, r) in runs {
+    for (m, v, _, _, r) in runs {
         // amplitudes for a sinusoidal road, peaks otherwise
         let get = |k: &str| r.amplitude(k).or(r.peak(k));
         writeln!(
@@ -327,5 +355,6 @@ fn print_table(
         out,
         "  (steady-state amplitudes over the last whole periods for a sinusoidal road, peaks otherwise)"
     )?;
+    super::simulate_ride::print_ride(out, s, runs)?;
     Ok(())
 }

@@ -21,6 +21,7 @@ pub mod nonlinear;
 pub mod observer;
 pub mod reference_models;
 pub mod response;
+pub mod ride_metrics;
 pub mod road;
 pub mod simulate;
 pub mod steady_state;

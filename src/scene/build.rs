@@ -72,7 +72,8 @@ pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
     match &scene.kind {
         SceneKind::DoubleWishbone(s) => {
             let spec = wishbone_spec(s);
-            let rigid = rigid_model(&s.quarter_car, Rayleigh::NONE);
+            let mut rigid = rigid_model(&s.quarter_car, Rayleigh::NONE);
+            super::build_suspension::attach(&mut rigid, s).map_err(|e| error("damping", &e))?;
             let mut out = vec![
                 finish(rigid, None, None, Some(s.damping)).map_err(|e| error("quarter_car", &e))?,
             ];
@@ -80,8 +81,10 @@ pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
                 ("fe", LinkForces::default(), "links"),
                 ("fe_loaded", loaded_link_forces(s), "link_loads"),
             ] {
-                let built = wishbone::wishbone_model(name, &spec, forces, Rayleigh::NONE)
+                let mut built = wishbone::wishbone_model(name, &spec, forces, Rayleigh::NONE)
                     .map_err(|e| error("hardpoints", &e))?;
+                super::build_suspension::attach(&mut built.model, s)
+                    .map_err(|e| error("damping", &e))?;
                 let solved = finish(
                     built.model,
                     Some(built.layout),
@@ -138,12 +141,12 @@ fn finish(
 ) -> Result<SolvedModel, ModalError> {
     let modes = modal::solve(&model)?;
     let w = &modes.omega_rad_s;
-    let from_ratio = damping.map(|d| match w.len() {
+    let from_ratio = damping.and_then(|d| d.ratio).map(|ratio| match w.len() {
         1 => Rayleigh {
-            a1_per_s: 2.0 * d.ratio * w[0],
+            a1_per_s: 2.0 * ratio * w[0],
             a2_s: 0.0,
         },
-        _ => rayleigh_equal_ratio(w[0], w[1], d.ratio),
+        _ => rayleigh_equal_ratio(w[0], w[1], ratio),
     });
     model.damping = damping
         .and_then(|d| d.explicit)

@@ -8,12 +8,15 @@
 //! Every key is documented in `scenes/README.md`.
 
 pub mod build;
+pub mod build_suspension;
+pub mod durations;
 pub mod error;
 pub mod load;
 pub mod overrides;
 pub mod raw;
 pub mod raw_frame;
 pub mod validate;
+pub mod validate_damping;
 pub mod validate_frame;
 
 pub use error::SceneError;
@@ -53,11 +56,31 @@ pub enum SceneKind {
 /// How damping is given.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DampingSpec {
-    /// Damping ratio ξ of the first two modes (eq 3.39).
-    pub ratio: f64,
+    /// Damping ratio ξ of the first two modes (eq 3.39): the one the
+    /// coefficients follow from, or with explicit ones the reported
+    /// `reference_ratio`; `None` when there is none to report.
+    pub ratio: Option<f64>,
     /// Explicit Rayleigh coefficients; when given they are used, and the
     /// coefficients from `ratio` are reported beside them.
     pub explicit: Option<Rayleigh>,
+}
+
+/// How a damper between body and wheel is given.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DamperSpec {
+    /// Linear, sized so that the rigid model's body mode has this ratio.
+    BodyRatio(f64),
+    /// A force–velocity law.
+    Law(crate::dynamics::damper::DamperLaw),
+}
+
+/// The tyre's contact with the road.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TireContact {
+    /// The thesis' linear tyre (it pulls the wheel down when unloaded).
+    Linear,
+    /// The tyre lifts off instead of pulling.
+    Unilateral,
 }
 
 /// Where the link axial forces come from.
@@ -75,8 +98,11 @@ pub enum LinkLoadSource {
 /// Time-response settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SimulationSettings {
-    /// Simulated time, s.
+    /// Simulated time, s (5 s when not given).
     pub duration_s: f64,
+    /// Whether `duration_s` was left out: bump and step roads then run
+    /// until the event is over and settled ([`durations`]).
+    pub duration_auto: bool,
     /// Output samples per second, Hz.
     pub output_hz: f64,
     /// Integrator.
@@ -163,8 +189,14 @@ pub struct WishboneScene {
     pub hardpoints: Hardpoints,
     /// Drawing-only geometry.
     pub drawing: DrawingGeometry,
-    /// Damping.
+    /// Rayleigh damping (all zero with `damping.model = "damper"`).
     pub damping: DampingSpec,
+    /// The damper between body and wheel (`damping.model = "damper"`).
+    pub damper: Option<DamperSpec>,
+    /// Bump and rebound stops.
+    pub stops: Option<crate::dynamics::nonlinear::elements::Stops>,
+    /// Whether the tyre can lift off.
+    pub tire_contact: TireContact,
     /// Link axial forces for `fe_loaded`.
     pub link_loads: LinkLoadSource,
     /// Road.

@@ -17,6 +17,7 @@ pub struct RawWishbone {
     pub links: RawLinks,
     pub hardpoints: RawHardpoints,
     pub damping: RawDamping,
+    pub stops: Option<RawStops>,
     pub link_loads: RawLinkLoads,
     pub road: RawRoad,
     #[serde(default)]
@@ -81,6 +82,7 @@ pub struct RawQuarterCar {
     pub tire_rate_n_per_m: f64,
     #[serde(default = "half")]
     pub spring_seat_fraction: f64,
+    pub tire_contact: Option<String>,
 }
 
 fn half() -> f64 {
@@ -134,9 +136,36 @@ pub struct RawHardpoints {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawDamping {
-    pub ratio: f64,
+    pub model: Option<String>,
+    pub ratio: Option<f64>,
     pub a1_per_s: Option<f64>,
     pub a2_s: Option<f64>,
+    pub reference_ratio: Option<f64>,
+    pub coefficient_n_s_per_m: Option<f64>,
+    pub bump: Option<RawDamperBranch>,
+    pub rebound: Option<RawDamperBranch>,
+}
+
+/// One branch of a damper force–velocity table.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDamperBranch {
+    pub velocity_m_s: Vec<f64>,
+    pub force_n: Vec<f64>,
+}
+
+/// `[stops]`: bump and rebound stops on the suspension travel.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawStops {
+    pub bump_travel_m: f64,
+    pub rebound_travel_m: f64,
+    pub bump_rate_n_per_m: f64,
+    #[serde(default)]
+    pub bump_cubic_n_per_m3: f64,
+    pub rebound_rate_n_per_m: f64,
+    #[serde(default)]
+    pub rebound_cubic_n_per_m3: f64,
 }
 
 #[derive(Debug, Deserialize)]
@@ -171,8 +200,7 @@ pub enum RawRoad {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawSimulation {
-    #[serde(default = "duration")]
-    pub duration_s: f64,
+    pub duration_s: Option<f64>,
     #[serde(default = "output_hz")]
     pub output_hz: f64,
     #[serde(default = "integrator")]
@@ -188,7 +216,7 @@ pub struct RawSimulation {
 impl Default for RawSimulation {
     fn default() -> Self {
         RawSimulation {
-            duration_s: duration(),
+            duration_s: None,
             output_hz: output_hz(),
             integrator: integrator(),
             relative_tolerance: rtol(),
@@ -198,14 +226,11 @@ impl Default for RawSimulation {
     }
 }
 
-fn duration() -> f64 {
-    5.0
-}
 fn output_hz() -> f64 {
     200.0
 }
 fn integrator() -> String {
-    "exact".into()
+    "auto".into()
 }
 fn rtol() -> f64 {
     1e-8

@@ -42,7 +42,13 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
     let section = section(&c, "links.section", &raw.links.section)?;
     let elements_per_arm = c.count("links.elements_per_arm", raw.links.elements_per_arm, 1, 64)?;
     let (hardpoints, drawing) = hardpoints(&c, &raw.hardpoints)?;
-    let damping = damping(&c, "damping", &raw.damping)?;
+    let (damping, damper) = super::validate_damping::wishbone(&c, &raw.damping)?;
+    let stops = raw
+        .stops
+        .as_ref()
+        .map(|s| super::validate_damping::stops(&c, s))
+        .transpose()?;
+    let tire_contact = super::validate_damping::tire_contact(&c, q.tire_contact.as_deref())?;
     let link_loads = match raw.link_loads {
         raw::RawLinkLoads::Explicit { upper_n, lower_n } => LinkLoadSource::Explicit(LinkForces {
             upper_n: c.finite("link_loads.upper_n", upper_n)?,
@@ -55,6 +61,11 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
     let road = road(&c, &raw.road)?;
     let simulation = simulation(&c, &raw.simulation)?;
     let view = view(&c, &raw.view)?;
+    super::validate_damping::integrator_fits(
+        &c,
+        simulation.integrator,
+        damper.is_some() || stops.is_some() || tire_contact == TireContact::Unilateral,
+    )?;
     for (model, values) in &raw.reference.natural_frequencies_rad_s {
         for (i, w) in values.iter().enumerate() {
             c.positive(
@@ -78,6 +89,9 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         hardpoints,
         drawing,
         damping,
+        damper,
+        stops,
+        tire_contact,
         link_loads,
         road,
         simulation,
@@ -196,29 +210,9 @@ fn hardpoints(
     Ok((hp, drawing))
 }
 
-/// Damping: a ratio in [0, 1), and optionally both explicit coefficients.
+/// Rayleigh damping of a frame scene ([`super::validate_damping::rayleigh`]).
 pub fn damping(c: &Checker, key: &str, d: &raw::RawDamping) -> Result<DampingSpec, SceneError> {
-    let ratio = c.within(&format!("{key}.ratio"), d.ratio, 0.0, 0.999)?;
-    let explicit = match (d.a1_per_s, d.a2_s) {
-        (None, None) => None,
-        (Some(a1), Some(a2)) => Some(Rayleigh {
-            a1_per_s: c.non_negative(&format!("{key}.a1_per_s"), a1)?,
-            a2_s: c.non_negative(&format!("{key}.a2_s"), a2)?,
-        }),
-        (Some(_), None) => {
-            return Err(c.error(
-                &format!("{key}.a2_s"),
-                "missing: give both a1_per_s and a2_s, or neither",
-            ));
-        }
-        (None, Some(_)) => {
-            return Err(c.error(
-                &format!("{key}.a1_per_s"),
-                "missing: give both a1_per_s and a2_s, or neither",
-            ));
-        }
-    };
-    Ok(DampingSpec { ratio, explicit })
+    super::validate_damping::rayleigh(c, key, d)
 }
 
 fn road(c: &Checker, r: &raw::RawRoad) -> Result<RoadProfile, SceneError> {
@@ -252,6 +246,8 @@ fn road(c: &Checker, r: &raw::RawRoad) -> Result<RoadProfile, SceneError> {
     })
 }
 
+/// Simulated time when `simulation.duration_s` is left out (sine and random roads), s.
+pub const DEFAULT_DURATION_S: f64 = 5.0;
 /// The largest simulated time accepted, s.
 pub const MAX_DURATION_S: f64 = 3600.0;
 /// The largest output rate accepted, Hz.
@@ -280,7 +276,7 @@ fn simulation(c: &Checker, s: &raw::RawSimulation) -> Result<SimulationSettings,
     time_grid(
         c,
         "simulation.duration_s",
-        s.duration_s,
+        s.duration_s.unwrap_or(DEFAULT_DURATION_S),
         "simulation.output_hz",
         s.output_hz,
     )?;
@@ -288,13 +284,14 @@ fn simulation(c: &Checker, s: &raw::RawSimulation) -> Result<SimulationSettings,
         c.error(
             "simulation.integrator",
             format!(
-                "must be `exact`, `rk45` or `newmark`, got `{}`",
+                "must be `exact`, `rk45` or `newmark`, got `{}` (or `auto`, which picks one per model)",
                 s.integrator
             ),
         )
     })?;
     Ok(SimulationSettings {
-        duration_s: s.duration_s,
+        duration_s: s.duration_s.unwrap_or(DEFAULT_DURATION_S),
+        duration_auto: s.duration_s.is_none(),
         output_hz: s.output_hz,
         integrator,
         relative_tolerance: c.within(
