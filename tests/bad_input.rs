@@ -390,6 +390,239 @@ const CASES: &[Case] = &[
         "damping.a2_s",
         "give both a1_per_s and a2_s, or neither",
     ),
+    // --- issue 11: damping model, damper tables, stops, tyre contact ----
+    thesis(
+        "modes",
+        &["--set", "damping={ model = \"skyhook\", ratio = 0.2 }"],
+        "damping.model",
+        "must be `rayleigh` or `damper`, got `skyhook`",
+    ),
+    thesis(
+        "modes",
+        &["--set", "damping.ratio=0.3"],
+        "damping.ratio",
+        "pick one",
+    ),
+    thesis(
+        "modes",
+        &["--set", "damping={ ratio = 0.2, reference_ratio = 0.2 }"],
+        "damping.reference_ratio",
+        "only goes with explicit a1_per_s and a2_s",
+    ),
+    thesis(
+        "modes",
+        &["--set", "damping={ model = \"rayleigh\" }"],
+        "damping",
+        "missing: give `ratio`, or both `a1_per_s` and `a2_s`",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "damping={ ratio = 0.2, coefficient_n_s_per_m = 3000.0 }",
+        ],
+        "damping.coefficient_n_s_per_m",
+        "belongs to `model = ",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "damping={ model = \"damper\", a1_per_s = 1.0, a2_s = 0.001 }",
+        ],
+        "damping.a1_per_s",
+        "belongs to `model = ",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "damping={ model = \"damper\", ratio = 0.3, coefficient_n_s_per_m = 3000.0 }",
+        ],
+        "damping",
+        "a damper takes exactly one of",
+    ),
+    thesis(
+        "modes",
+        &["--set", "damping={ model = \"damper\" }"],
+        "damping",
+        "a damper takes exactly one of",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "damping={ model = \"damper\", coefficient_n_s_per_m = -5.0 }",
+        ],
+        "damping.coefficient_n_s_per_m",
+        "must be ≥ 0, got -5",
+    ),
+    thesis(
+        "modes",
+        &["--set", "damping={ model = \"damper\", ratio = 1.2 }"],
+        "damping.ratio",
+        "must lie in [0, 0.999], got 1.2",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "simulation.integrator=\"auto\"",
+            "--set",
+            "damping={ model = \"damper\", ratio = 0.95 }",
+        ],
+        "damping",
+        "no damper between body and wheel gives the body mode ξ = 0.95",
+    ),
+    thesis(
+        "simulate",
+        &[
+            "--set",
+            "damping={ model = \"damper\", coefficient_n_s_per_m = 3000.0 }",
+        ],
+        "simulation.integrator",
+        "`exact` needs Rayleigh damping",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "damping={ model = \"damper\", bump = { velocity_m_s = [0.1], force_n = [300.0] } }",
+        ],
+        "damping.rebound",
+        "missing: a damper table needs both `bump` and `rebound`",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "damping={ model = \"damper\", bump = { velocity_m_s = [0.1, 0.2], force_n = [300.0] }, rebound = { velocity_m_s = [0.1], force_n = [600.0] } }",
+        ],
+        "damping.bump",
+        "needs as many forces as speeds",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "damping={ model = \"damper\", bump = { velocity_m_s = [0.2, 0.1], force_n = [300.0, 400.0] }, rebound = { velocity_m_s = [0.1], force_n = [600.0] } }",
+        ],
+        "damping.bump.velocity_m_s[1]",
+        "speeds must rise from 0",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "damping={ model = \"damper\", bump = { velocity_m_s = [0.1], force_n = [300.0] }, rebound = { velocity_m_s = [0.1], force_n = [-3.0] } }",
+        ],
+        "damping.rebound.force_n[0]",
+        "must lie in [0, 10000000], got -3",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "damping={ model = \"damper\", bump = { velocity_m_s = [0.1, 0.5], force_n = [0.0, 300.0] }, rebound = { velocity_m_s = [0.1], force_n = [600.0] } }",
+        ],
+        "damping.bump.force_n[0]",
+        "must be > 0",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "damping={ model = \"damper\", bump = { velocity_m_s = [-0.1], force_n = [300.0] }, rebound = { velocity_m_s = [0.1], force_n = [600.0] } }",
+        ],
+        "damping.bump.velocity_m_s[0]",
+        "must lie in [0, 100], got -0.1",
+    ),
+    thesis(
+        "modes",
+        &["--set", "quarter_car.tire_contact=\"sticky\""],
+        "quarter_car.tire_contact",
+        "must be `linear`",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "stops={ bump_travel_m = 0.0, rebound_travel_m = 0.06, bump_rate_n_per_m = 5e4, rebound_rate_n_per_m = 2e5 }",
+        ],
+        "stops.bump_travel_m",
+        "must lie in [0.0001, 1], got 0",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "stops={ bump_travel_m = 0.05, rebound_travel_m = 0.06, bump_rate_n_per_m = 5e4, rebound_rate_n_per_m = 0.0 }",
+        ],
+        "stops.rebound_rate_n_per_m",
+        "must lie in [1, 1000000000], got 0",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "stops={ bump_travel_m = 0.05, rebound_travel_m = 0.06, bump_rate_n_per_m = 5e4, rebound_rate_n_per_m = 2e5, bump_cubic_n_per_m3 = -1.0 }",
+        ],
+        "stops.bump_cubic_n_per_m3",
+        "must lie in [0, 1000000000000000], got -1",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "stops={ bump_travel_m = 0.05, bump_rate_n_per_m = 5e4, rebound_rate_n_per_m = 2e5 }",
+        ],
+        "stops.rebound_travel_m",
+        "missing field `rebound_travel_m`",
+    ),
+    thesis(
+        "modes",
+        &[
+            "--set",
+            "stops={ bump_travel_m = 0.05, rebound_travel_m = 0.06, bump_rate_n_per_m = 5e4, rebound_rate_n_per_m = 2e5, bump_gap_m = 0.1 }",
+        ],
+        "stops.bump_gap_m",
+        "unknown field `bump_gap_m`",
+    ),
+    thesis(
+        "simulate",
+        &[
+            "--set",
+            "stops={ bump_travel_m = 0.05, rebound_travel_m = 0.06, bump_rate_n_per_m = 5e4, rebound_rate_n_per_m = 2e5 }",
+        ],
+        "simulation.integrator",
+        "`exact` needs Rayleigh damping",
+    ),
+    thesis(
+        "simulate",
+        &["--set", "quarter_car.tire_contact=\"unilateral\""],
+        "simulation.integrator",
+        "`exact` needs Rayleigh damping",
+    ),
+    thesis(
+        "simulate",
+        &[
+            "--integrator",
+            "exact",
+            "--set",
+            "simulation.integrator=\"auto\"",
+            "--set",
+            "quarter_car.tire_contact=\"unilateral\"",
+        ],
+        "simulation.integrator",
+        "`exact` needs Rayleigh damping",
+    ),
+    Case {
+        command: "modes",
+        scene: Scene::Good("reference/cantilever.toml"),
+        args: &["--set", "damping={ model = \"damper\", ratio = 0.1 }"],
+        key: "damping.model",
+        problem: "a frame scene takes only `rayleigh` damping",
+    },
     // --- axial loads past buckling --------------------------------------
     thesis(
         "simulate",

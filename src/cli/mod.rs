@@ -6,6 +6,7 @@
 mod analysis_args;
 mod comfort;
 mod frf;
+mod init;
 mod json;
 mod load_sweep;
 mod loads;
@@ -36,7 +37,7 @@ pub struct Cli {
     command: Option<Command>,
 }
 
-const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natural frequencies of the thesis scene\n  wishbone loads --json               # vehicle loads and link forces as JSON\n  wishbone modes scenes/reference/cantilever.toml --set elements.0.divisions=8\n  wishbone frf --json                 # frequency response and damping curve\n  wishbone load-sweep                 # load factors to buckling per load case";
+const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natural frequencies of the thesis scene\n  wishbone loads --json               # vehicle loads and link forces as JSON\n  wishbone modes scenes/reference/cantilever.toml --set elements.0.divisions=8\n  wishbone frf --json                 # frequency response and damping curve\n  wishbone load-sweep                 # load factors to buckling per load case\n  wishbone init my_car.toml           # a commented starter scene to edit\n\nScene keys: scenes/README.md (every key, unit, default and constraint).";
 
 #[derive(Debug, Subcommand)]
 enum Command {
@@ -83,11 +84,22 @@ enum Command {
         after_help = "Example:\n  wishbone comfort --class C --speed-kmh 80\n  wishbone comfort --json --class D --speed-kmh 120 --model fe_loaded"
     )]
     Comfort(comfort::ComfortArgs),
+    /// Write a commented starter scene (units, meaning and typical range of every key).
+    #[command(
+        after_help = "Example:\n  wishbone init my_car.toml\n  wishbone init --template thesis thesis_copy.toml\n\nEvery key is documented in scenes/README.md."
+    )]
+    Init(init::InitArgs),
 }
 
 /// Parses the command line and runs the command.
 pub fn main() -> anyhow::Result<ExitCode> {
     let cli = Cli::parse();
+    let code = dispatch(cli)?;
+    scene_args::print_warnings();
+    Ok(code)
+}
+
+fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         Some(Command::Loads(args)) => loads::run(&args),
         Some(Command::Modes(args)) => modes::run(&args),
@@ -96,6 +108,7 @@ pub fn main() -> anyhow::Result<ExitCode> {
         Some(Command::SpeedMap(args)) => speed_map::run(&args),
         Some(Command::LoadSweep(args)) => load_sweep::run(&args),
         Some(Command::Comfort(args)) => comfort::run(&args),
+        Some(Command::Init(args)) => init::run(&args),
         #[cfg(feature = "viz")]
         Some(Command::Run(args)) => run::run(&args),
         #[cfg(feature = "viz")]

@@ -15,6 +15,7 @@ pub mod load;
 pub mod overrides;
 pub mod raw;
 pub mod raw_frame;
+pub mod sanity;
 pub mod validate;
 pub mod validate_damping;
 pub mod validate_frame;

@@ -1,0 +1,212 @@
+//! Sanity warnings on a valid scene (issue 11): numbers that pass
+//! validation but are probably not what was meant. Each names the key to
+//! check; they go to stderr and `--quiet` silences them. Checked:
+//!
+//! - ride frequency of the rigid model outside 0.5–3 Hz, wheel hop outside
+//!   5–25 Hz (passenger cars: about 1–1.5 Hz and 10–15 Hz);
+//! - a rate that looks like N/mm entered as N/m (spring < 1 kN/m, tyre
+//!   < 10 kN/m, stop < 100 N/m), a Young's modulus below 1 GPa (MPa or
+//!   N/mm² entered as Pa);
+//! - the spring's static sag at the damper beyond the whole travel between
+//!   the stops;
+//! - a load case with a negative wheel load (it cannot be driven);
+//! - arms that cross in the suspension plane.
+
+use super::build_suspension::damper_motion_ratio;
+use super::{Scene, SceneKind, WishboneScene};
+use crate::model::Rayleigh;
+use crate::rigid::rigid_model;
+use crate::vehicle::report::loads_at;
+use nalgebra::SymmetricEigen;
+
+/// 4 significant figures, the way messages print numbers.
+pub fn sig4(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let digits = (3 - v.abs().log10().floor() as i32).max(0) as usize;
+    format!("{v:.digits$}")
+}
+
+/// The warnings of `scene`, each one line naming the key.
+pub fn warnings(scene: &Scene) -> Vec<String> {
+    match &scene.kind {
+        SceneKind::DoubleWishbone(s) => wishbone(s),
+        SceneKind::Frame(_) => Vec::new(),
+    }
+}
+
+/// The rigid model's two frequencies, Hz (undamped).
+pub fn rigid_frequencies_hz(s: &WishboneScene) -> [f64; 2] {
+    let m = rigid_model(&s.quarter_car, Rayleigh::NONE);
+    let (mb, mw) = (m.mass[(0, 0)], m.mass[(1, 1)]);
+    // symmetric form M^-1/2 K M^-1/2
+    let mut a = m.elastic_stiffness.clone();
+    a[(0, 0)] /= mb;
+    a[(1, 1)] /= mw;
+    a[(0, 1)] /= (mb * mw).sqrt();
+    a[(1, 0)] /= (mb * mw).sqrt();
+    let mut w: Vec<f64> = SymmetricEigen::new(a)
+        .eigenvalues
+        .iter()
+        .map(|l| l.max(0.0).sqrt() / std::f64::consts::TAU)
+        .collect();
+    w.sort_by(f64::total_cmp);
+    [w[0], w[1]]
+}
+
+fn wishbone(s: &WishboneScene) -> Vec<String> {
+    let mut out = Vec::new();
+    let q = &s.quarter_car;
+    let [ride, hop] = rigid_frequencies_hz(s);
+    if !(0.5..=3.0).contains(&ride) {
+        out.push(format!(
+            "quarter_car.spring_rate_n_per_m, quarter_car.body_mass_kg: the ride frequency is {} Hz, outside the usual 0.5–3 Hz",
+            sig4(ride)
+        ));
+    }
+    if !(5.0..=25.0).contains(&hop) {
+        out.push(format!(
+            "quarter_car.tire_rate_n_per_m, quarter_car.wheel_mass_kg: the wheel hop frequency is {} Hz, outside the usual 5–25 Hz",
+            sig4(hop)
+        ));
+    }
+    for (key, v, below) in [
+        (
+            "quarter_car.spring_rate_n_per_m",
+            q.spring_rate_n_per_m,
+            1e3,
+        ),
+        ("quarter_car.tire_rate_n_per_m", q.tire_rate_n_per_m, 1e4),
+    ] {
+        if v < below {
+            out.push(format!(
+                "{key}: {} N/m looks like N/mm entered as N/m (did you mean {} N/m?)",
+                sig4(v),
+                sig4(v * 1e3)
+            ));
+        }
+    }
+    if let Some(st) = s.stops {
+        for (key, v) in [
+            ("stops.bump_rate_n_per_m", st.bump.rate_n_per_m),
+            ("stops.rebound_rate_n_per_m", st.rebound.rate_n_per_m),
+        ] {
+            if v < 100.0 {
+                out.push(format!(
+                    "{key}: {} N/m looks like N/mm entered as N/m (did you mean {} N/m?)",
+                    sig4(v),
+                    sig4(v * 1e3)
+                ));
+            }
+        }
+        let mr = damper_motion_ratio(s);
+        let sag = q.body_mass_kg * s.vehicle.gravity_m_s2 / (mr * q.spring_rate_n_per_m);
+        let travel = st.bump.travel_m + st.rebound.travel_m;
+        if sag > travel {
+            out.push(format!(
+                "quarter_car.spring_rate_n_per_m, stops.rebound_travel_m: the spring's static sag of {} mm is more than the whole travel of {} mm between the stops",
+                sig4(sag * 1e3),
+                sig4(travel * 1e3)
+            ));
+        }
+    }
+    if s.section.youngs_modulus_pa < 1e9 {
+        out.push(format!(
+            "links.section.youngs_modulus_pa: {} Pa looks like MPa (N/mm²) entered as Pa (steel is 2.1e11 Pa)",
+            sig4(s.section.youngs_modulus_pa)
+        ));
+    }
+    for &v in &s.speeds_kmh {
+        let l = loads_at(&s.vehicle, &s.joints, v);
+        let cases = [
+            ("braking, front axle", l.braking_level.front_n),
+            ("braking, rear axle", l.braking_level.rear_n),
+            ("cornering, inner wheels", l.cornering.inner_n),
+            ("downhill, front axle", l.downhill.front_n),
+            ("downhill, rear axle", l.downhill.rear_n),
+            (
+                "downhill braking, front axle",
+                l.downhill_braking.axles.front_n,
+            ),
+            (
+                "downhill braking, rear axle",
+                l.downhill_braking.axles.rear_n,
+            ),
+        ];
+        for (case, load) in cases {
+            if load < 0.0 {
+                out.push(format!(
+                    "vehicle.speeds_kmh, vehicle.curve_radius_m: at {v} km/h the {case} load is {} kN, negative: the car cannot be driven like this (it would tip or slide first)",
+                    sig4(load / 1e3)
+                ));
+            }
+        }
+    }
+    let h = &s.hardpoints;
+    if segments_cross(
+        h.upper_inner_m,
+        h.upper_outer_m,
+        h.lower_inner_m,
+        h.lower_outer_m,
+    ) {
+        out.push(
+            "hardpoints.upper_inner_m, hardpoints.lower_inner_m: the upper and lower arms cross"
+                .into(),
+        );
+    }
+    out
+}
+
+/// Whether segments ab and cd intersect (proper crossing or touching).
+pub fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
+    let orient = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
+        (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+    };
+    let (d1, d2) = (orient(c, d, a), orient(c, d, b));
+    let (d3, d4) = (orient(a, b, c), orient(a, b, d));
+    d1 * d2 < 0.0 && d3 * d4 < 0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn four_significant_figures() {
+        assert_eq!(sig4(12.009), "12.01");
+        assert_eq!(sig4(-8.6234), "-8.623");
+        assert_eq!(sig4(0.02234), "0.02234");
+        assert_eq!(sig4(2053.133), "2053");
+    }
+
+    #[test]
+    fn crossing_arms() {
+        assert!(segments_cross(
+            [0.0, 0.0],
+            [1.0, 1.0],
+            [0.0, 1.0],
+            [1.0, 0.0]
+        ));
+        assert!(!segments_cross(
+            [0.0, 0.0],
+            [1.0, 0.0],
+            [0.0, 1.0],
+            [1.0, 1.0]
+        ));
+    }
+
+    #[test]
+    fn the_thesis_car_gives_the_curve_warning_only() {
+        let scene = crate::scene::load_embedded_thesis(&[]).unwrap();
+        let w = warnings(&scene);
+        // ride 1.45 Hz, hop 12.8 Hz: no frequency warning; the cornering
+        // case at 120 km/h on R = 100 m unloads the inner wheels
+        assert!(w.iter().all(|l| !l.contains("frequency")), "{w:?}");
+        assert!(
+            w.iter()
+                .any(|l| l.contains("at 120 km/h the cornering, inner wheels load")),
+            "{w:?}"
+        );
+    }
+}
