@@ -26,12 +26,16 @@ fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
         .unwrap_or(default)
 }
 
-/// The valid scenes at the head of [`seeds`]: thesis.toml and the three reference frames.
-const GOOD_SEEDS: usize = 4;
+/// The valid scenes at the head of [`seeds`]: thesis.toml, the passenger-car
+/// starter (damper, stops, unilateral tyre) and the three reference frames.
+const GOOD_SEEDS: usize = 5;
 
 /// The texts mutations start from.
 fn seeds() -> Vec<(String, String)> {
-    let mut paths = vec![repo_root().join("scenes/thesis.toml")];
+    let mut paths = vec![
+        repo_root().join("scenes/thesis.toml"),
+        repo_root().join("scenes/starter/passenger_car.toml"),
+    ];
     for dir in ["scenes/reference", "tests/bad_scenes"] {
         let mut more: Vec<_> = std::fs::read_dir(repo_root().join(dir))
             .unwrap()
@@ -173,6 +177,12 @@ fn mutate(rng: &mut ChaCha8Rng, text: &str) -> String {
                 "[links]",
                 "divisions = 0",
                 "fix = []",
+                "[stops]",
+                "model = \"damper\"",
+                "tire_contact = \"unilateral\"",
+                "bump = { velocity_m_s = [0.1, 0.05], force_n = [1.0, 2.0] }",
+                "rebound = { velocity_m_s = [0.1], force_n = [0.0] }",
+                "coefficient_n_s_per_m = 1e300",
             ];
             let l = snippets[rng.random_range(0..snippets.len())].to_string();
             lines.insert(rng.random_range(0..=lines.len()), l);
@@ -243,11 +253,35 @@ fn random_override(rng: &mut ChaCha8Rng, text: &str) -> String {
     }
 }
 
+/// A short run of the rigid model of a scene with a damper, stops or a
+/// unilateral tyre: the nonlinear path must return (Ok or an error), not panic.
+fn short_nonlinear_run(
+    scene: &wishbone::scene::Scene,
+    models: &[wishbone::scene::build::SolvedModel],
+) {
+    use wishbone::dynamics::{Discard, SimulationSpec, simulate};
+    let wishbone::scene::SceneKind::DoubleWishbone(s) = &scene.kind else {
+        return;
+    };
+    let Some(m) = models.first().filter(|m| m.model.is_nonlinear()) else {
+        return;
+    };
+    let spec = SimulationSpec {
+        duration_s: 0.05,
+        output_hz: 1000.0,
+        integrator: wishbone::dynamics::IntegratorKind::Auto,
+        max_steps: 20_000,
+        ..SimulationSpec::default()
+    };
+    let road = wishbone::dynamics::RoadInput::from_kmh(s.road.clone(), s.speeds_kmh[0]);
+    let _ = simulate(&m.model, &road, &spec, &mut Discard);
+}
+
 fn run_case(text: &str, overrides: &[String]) -> Result<Outcome, String> {
     let result = catch_unwind(AssertUnwindSafe(|| {
         match parse("fuzz.toml", text, overrides) {
             Err(e) => Err(e),
-            Ok(scene) => solve_scene(&scene).map(|_| ()),
+            Ok(scene) => solve_scene(&scene).map(|models| short_nonlinear_run(&scene, &models)),
         }
     }));
     match result {

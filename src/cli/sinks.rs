@@ -226,6 +226,38 @@ pub struct Sinks {
     viewer_lost: Arc<AtomicBool>,
 }
 
+/// A file sink writing the pending file's temporary path.
+fn file_sink(f: &PendingFile) -> anyhow::Result<Box<dyn LogSink>> {
+    let sink = FileSink::new(f.temp.to_path_buf())
+        .map_err(|e| anyhow::anyhow!("cannot save {}: {e}", f.path.display()))?;
+    Ok(Box::new(sink))
+}
+
+/// Spawns a viewer and connects to it.
+fn spawn_viewer(timeout: Duration) -> anyhow::Result<(String, GrpcSink)> {
+    let info =
+        rerun::spawn(&rerun::SpawnOptions::default()).context("cannot spawn the Rerun viewer")?;
+    let url = format!("rerun+http://127.0.0.1:{}/proxy", info.port);
+    let grpc = reach(&url, timeout)?;
+    Ok((url, grpc))
+}
+
+/// Whether a window can open: on Linux and the BSDs a `DISPLAY` or
+/// `WAYLAND_DISPLAY`; elsewhere assumed.
+fn has_display() -> bool {
+    if cfg!(any(
+        target_os = "linux",
+        target_os = "freebsd",
+        target_os = "openbsd"
+    )) {
+        ["DISPLAY", "WAYLAND_DISPLAY"]
+            .iter()
+            .any(|v| std::env::var_os(v).is_some_and(|x| !x.is_empty()))
+    } else {
+        true
+    }
+}
+
 fn viewer_on_path() -> bool {
     let exe = if cfg!(windows) { "rerun.exe" } else { "rerun" };
     std::env::var_os("PATH")
@@ -286,25 +318,31 @@ impl SinkArgs {
         let timeout = Duration::from_secs_f64(self.connect_timeout_s.min(3600.0));
         let none_given =
             !self.spawn && self.save.is_none() && !self.stdout && self.connect.is_none();
-        let spawn = self.spawn || (none_given && viewer_on_path());
+        let on_path = none_given && viewer_on_path();
+        let implicit_spawn = on_path && has_display();
+        let spawn = self.spawn || implicit_spawn;
         let save = match (&self.save, none_given && !spawn) {
             (Some(p), _) => Some(p.clone()),
             (None, true) => {
-                eprintln!(
-                    "no `rerun` viewer on PATH: saving {FALLBACK_RRD}; view it with `pip install rerun-sdk==0.36.3` and `rerun {FALLBACK_RRD}`"
-                );
+                if on_path {
+                    eprintln!(
+                        "no display for the Rerun viewer: saving {FALLBACK_RRD}; view it where there is one with `rerun {FALLBACK_RRD}`"
+                    );
+                } else {
+                    eprintln!(
+                        "no `rerun` viewer on PATH: saving {FALLBACK_RRD}; view it with `pip install rerun-sdk==0.36.3` and `rerun {FALLBACK_RRD}`"
+                    );
+                }
                 Some(PathBuf::from(FALLBACK_RRD))
             }
             (None, false) => None,
         };
         // Files first: they fail at once, a viewer may take seconds.
-        let save = save.as_deref().map(PendingFile::create).transpose()?;
+        let mut save = save.as_deref().map(PendingFile::create).transpose()?;
         let viewer_lost = Arc::new(AtomicBool::new(false));
         let mut sinks: Vec<Box<dyn LogSink>> = Vec::new();
         if let Some(f) = &save {
-            let sink = FileSink::new(f.temp.to_path_buf())
-                .map_err(|e| anyhow::anyhow!("cannot save {}: {e}", f.path.display()))?;
-            sinks.push(Box::new(sink));
+            sinks.push(file_sink(f)?);
         }
         if self.stdout {
             use std::io::IsTerminal;
@@ -316,18 +354,40 @@ impl SinkArgs {
                 FileSink::stdout().context("cannot log to standard output")?,
             ));
         }
-        let live = if spawn {
-            let info = rerun::spawn(&rerun::SpawnOptions::default())
-                .context("cannot spawn the Rerun viewer")?;
-            Some(format!("rerun+http://127.0.0.1:{}/proxy", info.port))
+        anyhow::ensure!(
+            !self.spawn || has_display(),
+            "--spawn: there is no display for the Rerun viewer (DISPLAY and WAYLAND_DISPLAY are unset); use --save FILE, or --connect to a viewer elsewhere"
+        );
+        let mut live = None;
+        let started = if spawn {
+            spawn_viewer(timeout).map(|(url, grpc)| (Some(url), Some(grpc)))
+        } else if let Some(url) = &self.connect {
+            reach(url, timeout).map(|grpc| (Some(url.clone()), Some(grpc)))
         } else {
-            self.connect.clone()
+            Ok((None, None))
         };
-        if let Some(url) = &live {
-            sinks.push(Box::new(LiveSink {
-                grpc: reach(url, timeout)?,
-                lost: viewer_lost.clone(),
-            }));
+        match started {
+            Ok((url, grpc)) => {
+                live = url;
+                if let Some(grpc) = grpc {
+                    sinks.push(Box::new(LiveSink {
+                        grpc,
+                        lost: viewer_lost.clone(),
+                    }));
+                }
+            }
+            // Only the viewer we chose to start may give way to a file;
+            // an explicit --spawn or --connect fails as asked.
+            Err(e) if implicit_spawn => {
+                eprintln!(
+                    "the Rerun viewer could not start ({}): saving {FALLBACK_RRD} instead",
+                    e.root_cause()
+                );
+                let f = PendingFile::create(Path::new(FALLBACK_RRD))?;
+                sinks.push(file_sink(&f)?);
+                save = Some(f);
+            }
+            Err(e) => return Err(e),
         }
         Ok(Sinks {
             sinks,

@@ -34,7 +34,7 @@ mod tests;
 
 pub use channels::{ChannelSample, Channels, channel_names};
 pub use iso8608::{Iso8608Class, Iso8608Road};
-pub use observer::{Observer, Sample};
+pub use observer::{Discard, Observer, Sample};
 pub use road::{RoadInput, RoadProfile};
 pub use simulate::{IntegratorKind, RunStats, SimulationError, SimulationSpec, simulate};
 pub use steady_state::SteadyStateObserver;

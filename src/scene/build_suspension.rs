@@ -44,7 +44,13 @@ pub fn body_mode_ratio(qc: &QuarterCar, mr: f64, c: f64) -> (f64, nalgebra::Comp
     a.view_mut((2, 2), (2, 2)).copy_from(&(-&minv * cm));
     // the body mode: the slowest oscillating pair (an overdamped relative
     // motion gives real eigenvalues, which are not it)
-    let eig = a.complex_eigenvalues();
+    if a.iter().any(|x| !x.is_finite()) {
+        return (f64::NAN, nalgebra::Complex::new(f64::NAN, f64::NAN));
+    }
+    let Some(schur) = a.try_schur(1e-14, 10_000) else {
+        return (f64::NAN, nalgebra::Complex::new(f64::NAN, f64::NAN));
+    };
+    let eig = schur.complex_eigenvalues();
     let oscillating = eig
         .iter()
         .copied()

@@ -17,7 +17,6 @@ use super::{Scene, SceneKind, WishboneScene};
 use crate::model::Rayleigh;
 use crate::rigid::rigid_model;
 use crate::vehicle::report::loads_at;
-use nalgebra::SymmetricEigen;
 
 /// 4 significant figures, the way messages print numbers.
 pub fn sig4(v: f64) -> String {
@@ -46,13 +45,12 @@ pub fn rigid_frequencies_hz(s: &WishboneScene) -> [f64; 2] {
     a[(1, 1)] /= mw;
     a[(0, 1)] /= (mb * mw).sqrt();
     a[(1, 0)] /= (mb * mw).sqrt();
-    let mut w: Vec<f64> = SymmetricEigen::new(a)
-        .eigenvalues
-        .iter()
-        .map(|l| l.max(0.0).sqrt() / std::f64::consts::TAU)
-        .collect();
-    w.sort_by(f64::total_cmp);
-    [w[0], w[1]]
+    // eigenvalues of the symmetric 2×2, in closed form
+    let (p, q, r) = (a[(0, 0)], a[(1, 1)], a[(0, 1)]);
+    let mid = 0.5 * (p + q);
+    let rad = (0.25 * (p - q).powi(2) + r * r).sqrt();
+    let hz = |l: f64| l.max(0.0).sqrt() / std::f64::consts::TAU;
+    [hz(mid - rad), hz(mid + rad)]
 }
 
 fn wishbone(s: &WishboneScene) -> Vec<String> {

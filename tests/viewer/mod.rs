@@ -9,6 +9,7 @@ mod analyses;
 mod cli;
 mod interruptions;
 mod memory;
+mod no_display;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

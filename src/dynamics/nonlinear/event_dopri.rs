@@ -17,7 +17,9 @@ use crate::dynamics::simulate::{RunStats, SimulationError, SimulationSpec};
 use nalgebra::DVector;
 
 /// The most switching events one run may have.
-pub const MAX_EVENTS: usize = 100_000;
+pub const MAX_EVENTS: usize = 10_000;
+/// The most switching events within one output interval.
+pub const MAX_EVENTS_PER_STEP: usize = 100;
 
 /// Runs `plant` over `road` for `steps` output intervals.
 pub fn run(
@@ -53,6 +55,7 @@ pub fn run(
     let (mut q, mut qd, mut qdd) = (DVector::zeros(n), DVector::zeros(n), DVector::zeros(n));
     for k in 0..=steps {
         let t_k = k as f64 * h;
+        let events_before = events.len();
         while t < t_k {
             let (t0, y0, dp0) = (t, y.clone(), dp.clone());
             let mut rhs = |tt: f64, yy: &DVector<f64>, dy: &mut DVector<f64>| {
@@ -104,11 +107,12 @@ pub fn run(
                 element: ELEMENT_NAMES[i],
                 engaged: mode[i],
             });
-            if events.len() > MAX_EVENTS {
+            if events.len() > MAX_EVENTS || events.len() - events_before > MAX_EVENTS_PER_STEP {
                 return Err(SimulationError::InvalidModel {
                     model: plant.model_name.clone(),
                     reason: format!(
-                        "more than {MAX_EVENTS} contact and stop switchings by t = {t_e} s (chattering)"
+                        "the tyre or a stop switches on and off without end near t = {t_e} s ({} switchings; chattering): check the stop rates and the tyre load",
+                        events.len()
                     ),
                 });
             }
@@ -186,7 +190,7 @@ fn illinois(
         }
     }
     let mut side = 0;
-    for it in 0..200 {
+    for it in 0..120 {
         if hi - lo <= tol {
             break;
         }
