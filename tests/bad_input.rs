@@ -626,13 +626,13 @@ const CASES: &[Case] = &[
     // --- axial loads past buckling --------------------------------------
     thesis(
         "simulate",
-        &["--set", "link_loads.lower_n=-1e9"],
+        &["--set", "link_loads.lower_n=-1e9", "--model", "fe_loaded"],
         "link_loads",
         "the axial loads exceed buckling",
     ),
     thesis(
         "modes",
-        &["--set", "link_loads.upper_n=1e308"],
+        &["--set", "link_loads.upper_n=1e308", "--model", "fe_loaded"],
         "link_loads",
         "the stiffness matrix has entries that are not finite numbers",
     ),

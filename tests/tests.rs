@@ -7,6 +7,7 @@ mod closed_form;
 mod determinism;
 mod fuzz;
 mod invariants;
+mod isolation;
 mod loads;
 mod numerical_guards;
 mod readme;

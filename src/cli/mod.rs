@@ -12,6 +12,7 @@ mod load_sweep;
 mod loads;
 mod modes;
 mod output;
+mod partial;
 #[cfg(feature = "viz")]
 mod run;
 mod scene_args;

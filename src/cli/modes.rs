@@ -2,7 +2,7 @@
 //! every model of a scene (thesis §3.5.1, §§4.2.1, 4.3.1, 4.4.1).
 
 use super::{SceneArgs, json, output};
-use crate::scene::build::{SolvedModel, solve_scene};
+use crate::scene::build::SolvedModel;
 use crate::scene::{Scene, SceneKind};
 use clap::Args;
 use serde_json::json;
@@ -20,6 +20,9 @@ pub struct ModesArgs {
     /// Show every mode in the table, not only the first six.
     #[arg(long)]
     all: bool,
+    /// Model to show (repeatable): rigid, fe, fe_loaded. Default: all.
+    #[arg(long = "model", value_name = "NAME")]
+    models: Vec<String>,
 }
 
 /// The published frequencies a scene gives for `model`.
@@ -33,7 +36,10 @@ pub fn reference<'a>(scene: &'a Scene, model: &str) -> Option<&'a Vec<f64>> {
 /// Runs the command.
 pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
     let scene = args.scene.load()?;
-    let models = solve_scene(&scene)?;
+    if matches!(scene.kind, SceneKind::DoubleWishbone(_)) {
+        super::simulate::select_models(&scene.file, Vec::new(), &args.models)?;
+    }
+    let (models, failed) = super::partial::solve(&scene, &args.models)?;
     if args.json {
         let list: Vec<_> = models
             .iter()
@@ -47,7 +53,7 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
             print_model(out, m, reference(&scene, &m.model.name), args.all)?;
         }
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(super::partial::finish(&failed))
 }
 
 fn print_model(

@@ -17,7 +17,7 @@ use crate::analysis::suite::scene_analyses;
 use crate::dynamics::observer::Fanout;
 use crate::dynamics::{Observer, Sample, simulate};
 use crate::scene::WishboneScene;
-use crate::scene::build::{SolvedModel, road_input, solve_scene};
+use crate::scene::build::{SolvedModel, road_input};
 use crate::vehicle::report::{LoadReport, load_report};
 use crate::viz::{self, RerunObserver};
 use clap::Args;
@@ -123,7 +123,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     let s = wishbone_scene(&scene, "run")?;
     // Before any simulation work: a bad --save path or an absent viewer fails here.
     let mut sinks = args.sinks.open()?;
-    let models = solve_scene(&scene)?;
+    let (models, failed) = super::partial::solve(&scene, &[])?;
     let loads = load_report(&s.vehicle, &s.joints, &s.speeds_kmh);
     let names: Vec<&str> = models.iter().map(|m| m.model.name.as_str()).collect();
     let rec = sinks.stream("wishbone", viz::blueprint(&s.speeds_kmh, &names))?;
@@ -151,7 +151,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
                 models.len(),
                 s.speeds_kmh.len()
             );
-            ExitCode::SUCCESS
+            super::partial::finish(&failed)
         }
         Some(StopReason::Interrupted) => {
             eprintln!("interrupted: stopped after {logged}");

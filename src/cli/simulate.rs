@@ -8,7 +8,7 @@ use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES};
 use crate::dynamics::observer::{Observer, Sample};
 use crate::dynamics::response::{ResponseSummary, run_response};
 use crate::dynamics::simulate::SimulationSpec;
-use crate::scene::build::{SolvedModel, WISHBONE_MODELS, road_input, solve_scene};
+use crate::scene::build::{SolvedModel, WISHBONE_MODELS, road_input};
 use crate::scene::build_suspension::static_wheel_load_n;
 use crate::scene::{SimulationSettings, WishboneScene};
 use anyhow::Context;
@@ -124,7 +124,8 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     scene_args.set = overrides(args);
     let scene = scene_args.load()?;
     let s = super::loads::wishbone_scene(&scene, "simulate")?;
-    let models = select_models(&scene.file, solve_scene(&scene)?, &args.models)?;
+    select_models(&scene.file, Vec::new(), &args.models)?;
+    let (models, failed) = super::partial::solve(&scene, &args.models)?;
     let mut csv = args.csv.as_deref().map(AtomicFile::create).transpose()?;
     if let Some(file) = csv.as_mut() {
         write_csv_header(file.writer())?;
@@ -193,7 +194,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     } else {
         print_table(&mut std::io::stdout().lock(), &s, &runs)?;
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(super::partial::finish(&failed))
 }
 
 /// One run: model, speed (km/h), integrator, duration (s), summary.

@@ -62,8 +62,27 @@ pub fn loaded_link_forces(s: &WishboneScene) -> LinkForces {
     }
 }
 
-/// Builds and solves every model of `scene`.
+/// Builds and solves every model of `scene`; the first model that fails is the error.
 pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
+    solve_each(scene)?
+        .into_iter()
+        .map(|m| m.map_err(|f| f.error))
+        .collect()
+}
+
+/// A model of a scene that could not be built or solved.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelFailure {
+    /// The model's name.
+    pub model: String,
+    /// Why, naming the key to change.
+    pub error: SceneError,
+}
+
+/// Builds and solves each model of `scene` on its own: one model's failure
+/// (a buckled `fe_loaded`, say) leaves the others solved. An error common to
+/// all (a frame scene that fails) is the outer error.
+pub fn solve_each(scene: &Scene) -> Result<Vec<Result<SolvedModel, ModelFailure>>, SceneError> {
     let error = |key: &str, e: &dyn std::fmt::Display| SceneError {
         file: scene.file.clone(),
         key: key.into(),
@@ -72,36 +91,46 @@ pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
     match &scene.kind {
         SceneKind::DoubleWishbone(s) => {
             let spec = wishbone_spec(s);
-            let mut rigid = rigid_model(&s.quarter_car, Rayleigh::NONE);
-            super::build_suspension::attach(&mut rigid, s).map_err(|e| error("damping", &e))?;
-            let mut out = vec![
-                finish(rigid, None, None, Some(s.damping)).map_err(|e| error("quarter_car", &e))?,
-            ];
+            let fail = |model: &str, error: SceneError| ModelFailure {
+                model: model.into(),
+                error,
+            };
+            let rigid = (|| {
+                let mut rigid = rigid_model(&s.quarter_car, Rayleigh::NONE);
+                super::build_suspension::attach(&mut rigid, s).map_err(|e| error("damping", &e))?;
+                finish(rigid, None, None, Some(s.damping)).map_err(|e| error("quarter_car", &e))
+            })()
+            .map_err(|e| fail("rigid", e));
+            let mut out = vec![rigid];
             for (name, forces, key) in [
                 ("fe", LinkForces::default(), "links"),
                 ("fe_loaded", loaded_link_forces(s), "link_loads"),
             ] {
-                let mut built = wishbone::wishbone_model(name, &spec, forces, Rayleigh::NONE)
-                    .map_err(|e| error("hardpoints", &e))?;
-                super::build_suspension::attach(&mut built.model, s)
-                    .map_err(|e| error("damping", &e))?;
-                let solved = finish(
-                    built.model,
-                    Some(built.layout),
-                    Some(forces),
-                    Some(s.damping),
-                )
-                .map_err(|e| match e {
-                    ModalError::Buckled { .. } => error(
-                        key,
-                        &format!(
-                            "{e} (model `{name}`, upper {} N, lower {} N)",
-                            newtons(forces.upper_n),
-                            newtons(forces.lower_n)
+                let solved = (|| {
+                    let mut built = wishbone::wishbone_model(name, &spec, forces, Rayleigh::NONE)
+                        .map_err(|e| error("hardpoints", &e))?;
+                    super::build_suspension::attach(&mut built.model, s)
+                        .map_err(|e| error("damping", &e))?;
+                    finish(
+                        built.model,
+                        Some(built.layout),
+                        Some(forces),
+                        Some(s.damping),
+                    )
+                    .map_err(|e| match e {
+                        ModalError::Buckled { .. } => error(
+                            key,
+                            &format!(
+                                "{} ({e}; model `{name}`, upper {} N, lower {} N)",
+                                super::plain_words::buckling_advice(name, s, forces),
+                                newtons(forces.upper_n),
+                                newtons(forces.lower_n)
+                            ),
                         ),
-                    ),
-                    _ => error(key, &format!("{e} (model `{name}`)")),
-                })?;
+                        _ => error(key, &format!("{e} (model `{name}`)")),
+                    })
+                })()
+                .map_err(|e| fail(name, e));
                 out.push(solved);
             }
             Ok(out)
@@ -118,7 +147,7 @@ pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
                 };
                 error(key, &e)
             })?;
-            Ok(vec![solved])
+            Ok(vec![Ok(solved)])
         }
     }
 }

@@ -13,6 +13,7 @@ pub mod durations;
 pub mod error;
 pub mod load;
 pub mod overrides;
+pub mod plain_words;
 pub mod raw;
 pub mod raw_frame;
 pub mod sanity;

@@ -23,8 +23,14 @@ pub fn sig4(v: f64) -> String {
     if v == 0.0 || !v.is_finite() {
         return format!("{v}");
     }
-    let digits = (3 - v.abs().log10().floor() as i32).max(0) as usize;
-    format!("{v:.digits$}")
+    let digits = 3 - v.abs().log10().floor() as i32;
+    if digits >= 0 {
+        let d = digits as usize;
+        format!("{v:.d$}")
+    } else {
+        let unit = 10f64.powi(-digits);
+        format!("{:.0}", (v / unit).round() * unit)
+    }
 }
 
 /// The warnings of `scene`, each one line naming the key.
@@ -176,6 +182,7 @@ mod tests {
         assert_eq!(sig4(-8.6234), "-8.623");
         assert_eq!(sig4(0.02234), "0.02234");
         assert_eq!(sig4(2053.133), "2053");
+        assert_eq!(sig4(12009.0), "12010");
     }
 
     #[test]

@@ -29,10 +29,10 @@ fn without_a_display_run_saves_wishbone_rrd_and_says_so() {
     assert!(out.status.success(), "{stderr}");
     let notes: Vec<&str> = stderr
         .lines()
-        .filter(|l| l.contains("wishbone.rrd"))
+        .filter(|l| l.contains("no display"))
         .collect();
     assert_eq!(notes.len(), 1, "{stderr}");
-    assert!(notes[0].contains("no display"), "{stderr}");
+    assert!(notes[0].contains("saving wishbone.rrd"), "{stderr}");
     let rrd = dir.path().join("wishbone.rrd");
     assert!(rrd.metadata().unwrap().len() > 1000, "{stderr}");
 }

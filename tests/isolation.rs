@@ -1,0 +1,144 @@
+//! Issue 11 through the real binary: a model that fails is reported in plain
+//! words while the others print (exit 4); the passenger-car starter scene
+//! from `wishbone init` gives a 1.2 Hz ride and an 11–12 Hz wheel hop; a
+//! bump road runs until settled and reports lift-off; sanity warnings name
+//! their key and `--quiet` silences them.
+
+use crate::util::{run, run_in};
+
+#[test]
+fn a_buckled_fe_loaded_is_reported_while_the_others_print() {
+    let (out, _dir) = run(&[
+        "simulate",
+        "--json",
+        "--quiet",
+        "--set",
+        "link_loads.lower_n=-12.009e6",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(4), "{stderr}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let models: Vec<&str> = v["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["model"].as_str().unwrap())
+        .collect();
+    assert_eq!(models, ["rigid", "rigid", "fe", "fe"]);
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "{stderr}");
+    assert!(
+        lines[0].contains("link_loads: fe_loaded: the lower link's compression of 12010 kN is past buckling for this car; lower `link_loads.lower_n` or set `link_loads.source = \"vehicle\"`"),
+        "{stderr}"
+    );
+    // modes too: rigid and fe print
+    let (out, _dir) = run(&["modes", "--quiet", "--set", "link_loads.lower_n=-12.009e6"]);
+    assert_eq!(out.status.code(), Some(4));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("model `rigid`") && stdout.contains("model `fe`"));
+    assert!(!stdout.contains("model `fe_loaded`"));
+}
+
+#[test]
+fn init_writes_a_passenger_car_with_a_1_2_hz_ride_and_an_11_hz_wheel_hop() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = run_in(dir.path(), &["init", "car.toml"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // a second init does not overwrite it
+    let again = run_in(dir.path(), &["init", "car.toml"]);
+    assert_eq!(again.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&again.stderr).contains("exists already"));
+    let out = run_in(dir.path(), &["modes", "car.toml", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rigid = &v["models"][0];
+    assert_eq!(rigid["name"], "rigid");
+    let f = rigid["natural_frequencies_hz"].as_array().unwrap();
+    let (ride, hop) = (f[0].as_f64().unwrap(), f[1].as_f64().unwrap());
+    assert!((ride - 1.2).abs() < 0.05, "ride {ride} Hz");
+    assert!((10.0..=12.0).contains(&hop), "wheel hop {hop} Hz");
+    // the damper sized for ξ = 0.3 of the body mode: the diagonal estimate is close
+    let xi = rigid["damping_ratios"][0].as_f64().unwrap();
+    assert!((xi - 0.3).abs() < 0.02, "{xi}");
+    // no published values beside a car they were not published for
+    assert!(rigid.get("reference_rad_s").is_none());
+    // and its starter text is commented: every key line says something
+    let text = std::fs::read_to_string(dir.path().join("car.toml")).unwrap();
+    for line in text
+        .lines()
+        .filter(|l| l.contains(" = ") && !l.starts_with('#'))
+    {
+        assert!(
+            line.contains('#') || line.starts_with("template") || line.starts_with("title"),
+            "uncommented: {line}"
+        );
+    }
+}
+
+#[test]
+fn a_bump_runs_until_settled_and_reports_lift_off() {
+    let dir = tempfile::tempdir().unwrap();
+    assert!(run_in(dir.path(), &["init", "car.toml"]).status.success());
+    let out = run_in(
+        dir.path(),
+        &[
+            "simulate",
+            "car.toml",
+            "--json",
+            "--model",
+            "rigid",
+            "--set",
+            "road.height_m=0.1",
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for r in v["runs"].as_array().unwrap() {
+        let speed = r["speed_kmh"].as_f64().unwrap();
+        let d = r["duration_s"].as_f64().unwrap();
+        // the bump ends at 2.5 m; the body mode settles in 5/(ξω) ≈ 2.2 s
+        let end = 2.5 / (speed / 3.6);
+        assert!(d > end + 1.0 && d < end + 4.0, "{speed} km/h: {d} s");
+        assert_eq!(r["integrator"], "rk45");
+        let ride = &r["ride"];
+        let lift = ride["lift_off_s"]
+            .as_f64()
+            .expect("a 100 mm bump lifts the wheel");
+        assert!(lift > 2.0 / (speed / 3.6) && lift < end + 0.5, "{lift}");
+        assert!(ride["airborne_s"].as_f64().unwrap() > 0.0);
+        // the tyre never pulls: its dynamic force stays above −F₀
+        let f0 = ride["static_wheel_load_n"].as_f64().unwrap();
+        assert!((f0 - 420.0 * 9.81).abs() < 1e-9, "{f0}");
+        let peak = r["peak"]["tire_force_n"].as_f64().unwrap();
+        assert!(peak > 0.0);
+    }
+}
+
+#[test]
+fn sanity_warnings_name_the_key_and_quiet_silences_them() {
+    let (out, _dir) = run(&["loads", "--set", "quarter_car.spring_rate_n_per_m=340"]);
+    assert!(out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("warning: <embedded scenes/thesis.toml>: quarter_car.spring_rate_n_per_m: 340.0 N/m looks like N/mm entered as N/m"), "{stderr}");
+    assert!(stderr.contains("the ride frequency is"), "{stderr}");
+    assert!(stderr.contains("vehicle.speeds_kmh, vehicle.curve_radius_m: at 120 km/h the cornering, inner wheels load is -8.579 kN"), "{stderr}");
+    let (out, _dir) = run(&[
+        "loads",
+        "--quiet",
+        "--set",
+        "quarter_car.spring_rate_n_per_m=340",
+    ]);
+    assert!(out.stderr.is_empty());
+}
