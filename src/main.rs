@@ -1,6 +1,6 @@
 //! The `wishbone` command line: parse, run, print any error with its whole
 //! chain, and exit 2 on error (0 on success, 130 when interrupted, 3 when
-//! `run` lost its viewer). A closed stdout (`wishbone modes | head`) ends the
+//! `run` lost its viewer, 4 when some models failed and the others printed). A closed stdout (`wishbone modes | head`) ends the
 //! program quietly.
 
 use std::process::ExitCode;

@@ -23,13 +23,11 @@ const RAYLEIGH_KEYS: &str = "`ratio`, or both `a1_per_s` and `a2_s`";
 /// Rayleigh damping: a ratio in [0, 1) or both explicit coefficients.
 pub fn rayleigh(c: &Checker, key: &str, d: &RawDamping) -> Result<DampingSpec, SceneError> {
     let k = |name: &str| format!("{key}.{name}");
-    if let Some(model) = d.model.as_deref() {
-        if model != "rayleigh" {
-            return Err(c.error(
-                &k("model"),
-                format!("a frame scene takes only `rayleigh` damping (it has no body and wheel for a damper), got `{model}`"),
-            ));
-        }
+    if let Some(model) = d.model.as_deref().filter(|m| *m != "rayleigh") {
+        return Err(c.error(
+            &k("model"),
+            format!("a frame scene takes only `rayleigh` damping (it has no body and wheel for a damper), got `{model}`"),
+        ));
     }
     for (name, given) in [
         ("coefficient_n_s_per_m", d.coefficient_n_s_per_m.is_some()),

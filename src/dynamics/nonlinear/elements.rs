@@ -171,11 +171,9 @@ impl SuspensionElements {
                 b += s.rebound.rate_n_per_m * e + s.rebound.cubic_n_per_m3 * e.powi(3);
             }
         }
-        if let Some(law) = &self.damper {
-            if law.is_nonlinear() {
-                let v = self.line.dot(qd);
-                b -= law.force_and_slope(v).0 - law.linear_coefficient() * v;
-            }
+        if let Some(law) = self.damper.as_ref().filter(|l| l.is_nonlinear()) {
+            let v = self.line.dot(qd);
+            b -= law.force_and_slope(v).0 - law.linear_coefficient() * v;
         }
         (a, b)
     }
@@ -207,11 +205,9 @@ impl SuspensionElements {
             }
             gq -= &ll * slope;
         }
-        if let Some(law) = &self.damper {
-            if law.is_nonlinear() {
-                let v = self.line.dot(qd);
-                gv -= &ll * (law.force_and_slope(v).1 - law.linear_coefficient());
-            }
+        if let Some(law) = self.damper.as_ref().filter(|l| l.is_nonlinear()) {
+            let v = self.line.dot(qd);
+            gv -= &ll * (law.force_and_slope(v).1 - law.linear_coefficient());
         }
         (gq, gv)
     }

@@ -28,11 +28,7 @@ pub fn run(
     spec: &SimulationSpec,
     steps: u64,
     observer: &mut dyn Observer,
-    emit: &mut dyn FnMut(
-        &Sample,
-        &mut dyn Observer,
-        &mut RunStats,
-    ) -> Result<bool, SimulationError>,
+    emit: &mut super::Emit,
     stats: &mut RunStats,
 ) -> Result<NonlinearReport, SimulationError> {
     let n = plant.n;
@@ -184,10 +180,11 @@ fn illinois(
     let tol = 1e-12 * b.abs().max(1.0);
     let (mut lo, mut hi) = (a, b);
     let (mut g_lo, mut g_hi) = (g(lo)?.min(0.0), g(hi)?);
-    if let Some(c) = cap {
-        if c < hi && g(c)? <= 0.0 {
-            return Ok(c + tol); // later than the one already found
-        }
+    // a root later than one already found need not be located exactly
+    if let Some(c) = cap.filter(|c| *c < hi)
+        && g(c)? <= 0.0
+    {
+        return Ok(c + tol);
     }
     let mut side = 0;
     for it in 0..120 {

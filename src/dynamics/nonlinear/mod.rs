@@ -24,6 +24,14 @@ use crate::model::Model;
 use elements::{Mode, SuspensionElements};
 use nalgebra::DVector;
 
+/// Hands a sample to the observer (after the finite check); `true` to stop.
+pub type Emit<'a> = dyn FnMut(
+        &super::observer::Sample,
+        &mut dyn super::observer::Observer,
+        &mut super::simulate::RunStats,
+    ) -> Result<bool, SimulationError>
+    + 'a;
+
 /// One switching instant.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SwitchEvent {

@@ -28,11 +28,7 @@ pub fn run(
     spec: &SimulationSpec,
     steps: u64,
     observer: &mut dyn Observer,
-    emit: &mut dyn FnMut(
-        &Sample,
-        &mut dyn Observer,
-        &mut RunStats,
-    ) -> Result<bool, SimulationError>,
+    emit: &mut super::Emit,
     stats: &mut RunStats,
 ) -> Result<NonlinearReport, SimulationError> {
     let (n, el, sys) = (plant.n, plant.elements, plant.sys);
