@@ -16,6 +16,7 @@ pub mod overrides;
 pub mod plain_words;
 pub mod raw;
 pub mod raw_frame;
+pub mod reference_digest;
 pub mod sanity;
 pub mod validate;
 pub mod validate_damping;
@@ -218,6 +219,10 @@ pub struct Reference {
     pub source: Option<String>,
     /// Model name → natural frequencies, rad/s.
     pub natural_frequencies_rad_s: BTreeMap<String, Vec<f64>>,
+    /// The digest of the car they were published for ([`reference_digest`]).
+    pub inputs_digest: Option<String>,
+    /// Why they are not shown, when the car differs.
+    pub withheld: Option<String>,
 }
 
 /// The `frame` template, validated.

@@ -298,4 +298,5 @@ pub struct RawReference {
     pub source: Option<String>,
     #[serde(default)]
     pub natural_frequencies_rad_s: std::collections::BTreeMap<String, Vec<f64>>,
+    pub inputs_digest: Option<String>,
 }

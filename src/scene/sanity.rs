@@ -60,7 +60,7 @@ pub fn rigid_frequencies_hz(s: &WishboneScene) -> [f64; 2] {
 }
 
 fn wishbone(s: &WishboneScene) -> Vec<String> {
-    let mut out = Vec::new();
+    let mut out: Vec<String> = s.reference.withheld.iter().cloned().collect();
     let q = &s.quarter_car;
     let [ride, hop] = rigid_frequencies_hz(s);
     if !(0.5..=3.0).contains(&ride) {

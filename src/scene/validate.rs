@@ -77,8 +77,10 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
     let reference = Reference {
         source: raw.reference.source,
         natural_frequencies_rad_s: raw.reference.natural_frequencies_rad_s,
+        inputs_digest: raw.reference.inputs_digest,
+        withheld: None,
     };
-    let scene = WishboneScene {
+    let mut scene = WishboneScene {
         vehicle,
         speeds_kmh,
         joints,
@@ -98,6 +100,7 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         view,
         reference,
     };
+    super::reference_digest::check(&mut scene);
     Ok(Scene {
         file: file.into(),
         title: raw.title.unwrap_or_else(|| "double wishbone".into()),
