@@ -8,6 +8,10 @@
 //! scene (frequency response, Rayleigh curve, speed map, load sweeps of every
 //! load case, ride comfort), which should take milliseconds.
 //!
+//! The third part (issue 11) times the nonlinear path on the passenger-car
+//! starter scene (damper, stops, unilateral tyre) over a 100 mm bump with
+//! lift-off: event-locating rk45 on the rigid model, Newmark–Newton on `fe`.
+//!
 //! Run with `cargo bench --no-default-features --bench bench`.
 
 use std::hint::black_box;
@@ -204,5 +208,31 @@ fn main() {
             "  {}",
             per_step_us(m, &road, IntegratorKind::Rk45, 0.02, 1000.0)
         );
+    }
+    nonlinear();
+}
+
+/// The nonlinear path on the starter scene over a 100 mm bump at 40 km/h.
+fn nonlinear() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/starter/passenger_car.toml");
+    let scene = wishbone::scene::load(&path, &["road.height_m=0.1".into()]).unwrap();
+    let wishbone::scene::SceneKind::DoubleWishbone(s) = &scene.kind else {
+        unreachable!()
+    };
+    let road = RoadInput::from_kmh(s.road.clone(), 40.0);
+    println!(
+        "nonlinear path (starter scene, 100 mm bump at 40 km/h, lift-off and stops, 1 kHz output):"
+    );
+    for m in wishbone::scene::build::solve_scene(&scene).unwrap() {
+        if m.model.name == "fe_loaded" {
+            continue;
+        }
+        let kind = if m.model.name == "rigid" {
+            IntegratorKind::Rk45
+        } else {
+            IntegratorKind::Newmark
+        };
+        println!("  {}", per_step_us(&m.model, &road, kind, 3.0, 1000.0));
     }
 }
