@@ -8,6 +8,7 @@ mod determinism;
 mod fuzz;
 mod invariants;
 mod kinematics;
+mod isolation;
 mod loads;
 mod numerical_guards;
 mod presentation_files;

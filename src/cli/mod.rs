@@ -8,6 +8,7 @@ mod animate;
 mod comfort;
 mod figures;
 mod frf;
+mod init;
 mod json;
 mod kinematics;
 mod load_sweep;
@@ -15,10 +16,12 @@ mod loads;
 mod merge;
 mod modes;
 mod output;
+mod partial;
 #[cfg(feature = "viz")]
 mod run;
 mod scene_args;
 mod simulate;
+mod simulate_ride;
 #[cfg(feature = "viz")]
 mod sinks;
 mod speed_map;
@@ -41,7 +44,7 @@ pub struct Cli {
     command: Option<Command>,
 }
 
-const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natural frequencies of the thesis scene\n  wishbone loads --json               # vehicle loads and link forces as JSON\n  wishbone modes scenes/reference/cantilever.toml --set elements.0.divisions=8\n  wishbone frf --json                 # frequency response and damping curve\n  wishbone load-sweep                 # load factors to buckling per load case";
+const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natural frequencies of the thesis scene\n  wishbone loads --json               # vehicle loads and link forces as JSON\n  wishbone modes scenes/reference/cantilever.toml --set elements.0.divisions=8\n  wishbone frf --json                 # frequency response and damping curve\n  wishbone load-sweep                 # load factors to buckling per load case\n  wishbone init my_car.toml           # a commented starter scene to edit\n\nScene keys: scenes/README.md (every key, unit, default and constraint).";
 
 #[derive(Debug, Subcommand)]
 enum Command {
@@ -111,12 +114,17 @@ enum Command {
         after_help = "Example:\n  wishbone animate --mode fe:1 --out fe1.gif\n  wishbone animate --response rigid:80 --out rigid80.mp4 --view iso"
     )]
     Animate(animate::AnimateArgs),
+    /// Write a commented starter scene (units, meaning and typical range of every key).
+    #[command(
+        after_help = "Example:\n  wishbone init my_car.toml\n  wishbone init --template thesis thesis_copy.toml\n\nEvery key is documented in scenes/README.md."
+    )]
+    Init(init::InitArgs),
 }
 
 /// Parses the command line and runs the command.
 pub fn main() -> anyhow::Result<ExitCode> {
     let cli = Cli::parse();
-    dispatch(cli).map_err(|mut e| {
+    let code = dispatch(cli).map_err(|mut e| {
         // a scene problem found after loading (e.g. by the modal solve) is
         // attributed to the `--set` that changed its key, like one found
         // while loading
@@ -124,7 +132,9 @@ pub fn main() -> anyhow::Result<ExitCode> {
             scene_args::attribute(se, &scene_args::command_line_sets(), &[]);
         }
         e
-    })
+    })?;
+    scene_args::print_warnings();
+    Ok(code)
 }
 
 fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
@@ -141,6 +151,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(Command::Kinematics(args)) => kinematics::run(&args),
         Some(Command::Figures(args)) => figures::run(&args),
         Some(Command::Animate(args)) => animate::run(&args),
+        Some(Command::Init(args)) => init::run(&args),
         #[cfg(feature = "viz")]
         Some(Command::Run(args)) => run::run(&args),
         #[cfg(feature = "viz")]

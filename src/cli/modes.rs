@@ -2,7 +2,7 @@
 //! every model of a scene (thesis §3.5.1, §§4.2.1, 4.3.1, 4.4.1).
 
 use super::{SceneArgs, json, output};
-use crate::scene::build::{SolvedModel, solve_scene};
+use crate::scene::build::SolvedModel;
 use crate::scene::{Scene, SceneKind};
 use clap::Args;
 use serde_json::json;
@@ -20,6 +20,9 @@ pub struct ModesArgs {
     /// Show every mode in the table, not only the first six.
     #[arg(long)]
     all: bool,
+    /// Model to show (repeatable): rigid, fe, fe_loaded. Default: all.
+    #[arg(long = "model", value_name = "NAME")]
+    models: Vec<String>,
 }
 
 /// The published frequencies a scene gives for `model`.
@@ -33,7 +36,10 @@ pub fn reference<'a>(scene: &'a Scene, model: &str) -> Option<&'a Vec<f64>> {
 /// Runs the command.
 pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
     let scene = args.scene.load()?;
-    let models = solve_scene(&scene)?;
+    if matches!(scene.kind, SceneKind::DoubleWishbone(_)) {
+        super::simulate::select_models(&scene.file, Vec::new(), &args.models)?;
+    }
+    let (models, failed) = super::partial::solve(&scene, &args.models)?;
     if args.json {
         let list: Vec<_> = models
             .iter()
@@ -54,7 +60,7 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
             print_model(out, m, reference(&scene, &m.model.name), args.all)?;
         }
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(super::partial::finish(&failed))
 }
 
 fn print_model(
@@ -73,6 +79,18 @@ fn print_model(
         d.a1_per_s,
         d.a2_s
     )?;
+    if let Some(c) = m
+        .model
+        .suspension
+        .as_ref()
+        .map(|s| s.linear_damper_n_s_per_m())
+        .filter(|c| *c > 0.0)
+    {
+        writeln!(
+            out,
+            "  damper between body and wheel: {c:.1} N·s/m on the suspension line (ξ below: diagonal modal estimate)"
+        )?;
+    }
     if let Some(r) = m.rayleigh_from_ratio {
         writeln!(
             out,
@@ -96,7 +114,7 @@ fn print_model(
             .and_then(|r| r.get(i))
             .map(|p| format!("{p:.3}"))
             .unwrap_or_default();
-        let xi = d.ratio_at(w);
+        let xi = m.model.damping_ratio(w, &m.modes.shape(i));
         // ξ ≥ 1: the mode decays without oscillating at its f.
         let note = if xi >= 1.0 { "  overdamped" } else { "" };
         writeln!(

@@ -17,7 +17,7 @@ use crate::analysis::suite::scene_analyses;
 use crate::dynamics::observer::Fanout;
 use crate::dynamics::{Observer, Sample, simulate};
 use crate::scene::WishboneScene;
-use crate::scene::build::{SolvedModel, road_input, solve_scene};
+use crate::scene::build::{SolvedModel, road_input};
 use crate::vehicle::report::{LoadReport, load_report};
 use crate::viz::{self, RerunObserver};
 use clap::Args;
@@ -78,6 +78,10 @@ fn simulate_all(
             if stop.reason().is_some() {
                 return Ok(frames);
             }
+            let spec = crate::dynamics::SimulationSpec {
+                duration_s: crate::scene::durations::run_duration_s(s, models, v),
+                ..spec.clone()
+            };
             let mut logger = RerunObserver::new(rec, s, m, i, v, &road, args.realtime);
             let mut pacer = Pacer {
                 start: Instant::now(),
@@ -120,7 +124,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     let s = wishbone_scene(&scene, "run")?;
     // Before any simulation work: a bad --save path or an absent viewer fails here.
     let mut sinks = args.sinks.open()?;
-    let models = solve_scene(&scene)?;
+    let (models, failed) = super::partial::solve(&scene, &[])?;
     let loads = load_report(&s.vehicle, &s.joints, &s.speeds_kmh);
     let rec = sinks.stream(
         "wishbone",
@@ -150,7 +154,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
                 models.len(),
                 s.speeds_kmh.len()
             );
-            ExitCode::SUCCESS
+            super::partial::finish(&failed)
         }
         Some(StopReason::Interrupted) => {
             eprintln!("interrupted: stopped after {logged}");

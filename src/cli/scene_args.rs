@@ -16,6 +16,9 @@ pub struct SceneArgs {
     /// Overrides that a command's own flags stand for (applied after `set`).
     #[arg(skip)]
     pub flags: Vec<String>,
+    /// Do not print sanity warnings (ride frequency, unit slips, …) on stderr.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 impl SceneArgs {
@@ -23,11 +26,18 @@ impl SceneArgs {
     /// changed is attributed to that `--set` (`FILE: --set k=v: KEY: …`).
     pub fn load(&self) -> Result<Scene, SceneError> {
         let all: Vec<String> = self.set.iter().chain(&self.flags).cloned().collect();
-        match &self.scene {
+        let scene = match &self.scene {
             Some(path) => scene::load(path, &all),
             None => scene::load_embedded_thesis(&all),
         }
-        .map_err(|e| self.attribute(e))
+        .map_err(|e| self.attribute(e))?;
+        if !self.quiet {
+            let mut pending = WARNINGS.lock().unwrap_or_else(|e| e.into_inner());
+            for w in scene::sanity::warnings(&scene) {
+                pending.push(format!("warning: {}: {w}", scene.file));
+            }
+        }
+        Ok(scene)
     }
 
     fn attribute(&self, mut e: SceneError) -> SceneError {
@@ -57,6 +67,18 @@ pub fn attribute(e: &mut SceneError, set: &[String], flags: &[String]) {
         if path == "road.profile" {
             e.problem.push_str(ROAD_PROFILE_HINT);
         }
+    }
+}
+
+/// Sanity warnings of the loaded scene, printed once the command has
+/// succeeded (an error stays the one line it is).
+static WARNINGS: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
+
+/// Prints the pending sanity warnings on stderr.
+pub fn print_warnings() {
+    let mut pending = WARNINGS.lock().unwrap_or_else(|e| e.into_inner());
+    for w in pending.drain(..) {
+        eprintln!("{w}");
     }
 }
 

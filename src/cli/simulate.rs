@@ -9,7 +9,8 @@ use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES};
 use crate::dynamics::observer::{Fanout, Observer, Sample};
 use crate::dynamics::response::{ResponseSummary, run_response};
 use crate::dynamics::simulate::SimulationSpec;
-use crate::scene::build::{SolvedModel, WISHBONE_MODELS, road_input, solve_scene};
+use crate::scene::build::{SolvedModel, WISHBONE_MODELS, road_input};
+use crate::scene::build_suspension::static_wheel_load_n;
 use crate::scene::{SimulationSettings, WishboneScene};
 use anyhow::Context;
 use clap::Args;
@@ -124,14 +125,20 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     scene_args.flags = overrides(args);
     let scene = scene_args.load()?;
     let s = super::loads::wishbone_scene(&scene, "simulate")?;
-    let models = select_models(&scene.file, solve_scene(&scene)?, &args.models)?;
+    select_models(&scene.file, Vec::new(), &args.models)?;
+    let (models, failed) = super::partial::solve(&scene, &args.models)?;
     let mut csv = args.csv.as_deref().map(AtomicFile::create).transpose()?;
     if let Some(file) = csv.as_mut() {
         write_csv_header(file.writer())?;
     }
     let spec = spec(&s.simulation);
-    let total = (models.len() * s.speeds_kmh.len()) as u64
-        * ((spec.duration_s * spec.output_hz) as u64 + 1);
+    let duration = |speed| crate::scene::durations::run_duration_s(&s, &models, speed);
+    let total: u64 = s
+        .speeds_kmh
+        .iter()
+        .map(|&v| (duration(v) * spec.output_hz) as u64 + 1)
+        .sum::<u64>()
+        * models.len() as u64;
     let progress = Progress::new(total);
     progress.bar.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps {msg}")
@@ -151,10 +158,22 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
                 progress: &progress,
                 error: None,
             };
-            let mut check = steady::settling_check(&m.model, &road, spec.duration_s);
+            let run_spec = SimulationSpec {
+                duration_s: duration(speed),
+                ..spec.clone()
+            };
+            let static_load =
+                static_wheel_load_n(&m.model, s.vehicle.gravity_m_s2).unwrap_or(f64::NAN);
+            let mut check = steady::settling_check(&m.model, &road, run_spec.duration_s);
             let mut observers: Vec<&mut dyn Observer> = vec![&mut sink];
             observers.extend(check.as_mut().map(|c| c as &mut dyn Observer));
-            let summary = run_response(&m.model, &road, &spec, &mut Fanout(observers))
+            let summary = run_response(
+                &m.model,
+                &road,
+                &run_spec,
+                static_load,
+                &mut Fanout(observers),
+            )
                 .with_context(|| {
                     format!(
                         "{}: simulation: simulating `{}` at {speed} km/h",
@@ -166,7 +185,15 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
             }
             let steady =
                 steady::steady_state(&m.model, &s.road, summary.excitation_rad_s, check.as_ref());
-            runs.push((m.model.name.clone(), speed, summary, steady));
+            let integrator = spec.integrator.resolve(&m.model).as_str();
+            runs.push((
+                m.model.name.clone(),
+                speed,
+                integrator,
+                run_spec.duration_s,
+                summary,
+                steady,
+            ));
         }
     }
     progress.bar.finish_and_clear();
@@ -175,22 +202,32 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     }
     if args.json {
         print_json(
-            &json!({ "runs": runs.iter().map(|(m, v, r, st)| run_json(m, *v, spec.integrator.as_str(), r, st.as_ref())).collect::<Vec<_>>() }),
+            &json!({ "runs": runs.iter().map(|(m, v, i, d, r, st)| run_json(m, *v, i, *d, r, &s, st.as_ref())).collect::<Vec<_>>() }),
         )?;
     } else {
         print_table(&mut std::io::stdout().lock(), &s, &runs)?;
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(super::partial::finish(&failed))
 }
 
-/// One run: model, speed, the time-domain summary, the exact steady state.
-type Run = (String, f64, ResponseSummary, Option<SteadyState>);
+/// One run: model, speed (km/h), integrator, duration (s), the time-domain
+/// summary, the exact steady state.
+pub type Run = (
+    String,
+    f64,
+    &'static str,
+    f64,
+    ResponseSummary,
+    Option<SteadyState>,
+);
 
 fn run_json(
     model: &str,
     speed_kmh: f64,
     integrator: &str,
+    duration_s: f64,
     r: &ResponseSummary,
+    s: &WishboneScene,
     steady: Option<&SteadyState>,
 ) -> Value {
     let pick = |f: &dyn Fn(&str) -> Option<f64>| {
@@ -210,6 +247,8 @@ fn run_json(
         "steady_state_amplitude": pick(&|k| r.amplitude(k)),
         "peak": pick(&|k| r.peak(k)),
         "steady_state": steady.map(SteadyState::to_json),
+        "duration_s": duration_s,
+        "ride": super::simulate_ride::ride_json(r, s),
     })
 }
 
@@ -294,11 +333,11 @@ impl Observer for RunSink<'_> {
 fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io::Result<()> {
     writeln!(
         out,
-        "Time response, road: {}; {} s at {} Hz ({})",
+        "Time response, road: {}; {} at {} Hz ({})",
         s.road,
-        s.simulation.duration_s,
+        super::simulate_ride::durations_text(s, runs),
         s.simulation.output_hz,
-        s.simulation.integrator.as_str()
+        super::simulate_ride::integrators_text(s, runs)
     )?;
     writeln!(
         out,
@@ -310,7 +349,7 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io:
             .unwrap_or_else(|| "—".into())
     };
     let plain = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into());
-    for (m, v, r, st) in runs {
+    for (m, v, _, _, r, st) in runs {
         // amplitudes for a sinusoidal road, peaks otherwise
         let get = |k: &str| r.amplitude(k).or(r.peak(k));
         let settled = match st.as_ref().and_then(SteadyState::largest_change) {
@@ -337,7 +376,7 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io:
         "  (time domain: steady-state amplitudes fitted over the last whole periods of the run's second half for a sinusoidal road, peaks otherwise; settled: the last two periods' amplitudes agree to {:.0e}, in brackets their largest relative difference)",
         crate::dynamics::steady_state::SETTLED_RELATIVE
     )?;
-    if runs.iter().any(|r| r.3.is_some()) {
+    if runs.iter().any(|r| r.5.is_some()) {
         writeln!(
             out,
             "Exact steady state |H(ω_e)|·Y from the frequency response (the fit tends to it as the start-up transient dies out, within the integrator's error):"
@@ -347,7 +386,7 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io:
             "  {:<10} {:>7}   {:>11} {:>11} {:>11} {:>11}",
             "model", "km/h", "body mm", "wheel mm", "body m/s²", "tire N"
         )?;
-        for (m, v, _, st) in runs {
+        for (m, v, _, _, _, st) in runs {
             if let Some(st) = st {
                 writeln!(
                     out,
@@ -362,5 +401,6 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io:
             }
         }
     }
+    super::simulate_ride::print_ride(out, s, runs)?;
     Ok(())
 }

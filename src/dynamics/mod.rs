@@ -6,17 +6,22 @@
 //! - [`exact`] (default, with [`expm`]), [`dopri`], [`newmark`]: integrators.
 //! - [`observer`], [`channels`], [`steady_state`]: the streaming results.
 //! - [`simulate`](mod@simulate): the run loop.
+//! - [`damper`], [`nonlinear`]: the damper law, tyre lift-off, stops, and
+//!   the event-locating and Newton integrators for them (issue 11).
 //! - [`reference_models`]: hand-built systems for tests and benchmarks.
 
 pub mod channels;
+pub mod damper;
 pub mod dopri;
 pub mod exact;
 pub mod expm;
 pub mod iso8608;
 pub mod newmark;
+pub mod nonlinear;
 pub mod observer;
 pub mod reference_models;
 pub mod response;
+pub mod ride_metrics;
 pub mod road;
 pub mod simulate;
 pub mod steady_state;
@@ -29,7 +34,7 @@ mod tests;
 
 pub use channels::{ChannelSample, Channels, channel_names};
 pub use iso8608::{Iso8608Class, Iso8608Road};
-pub use observer::{Observer, Sample};
+pub use observer::{Discard, Observer, Sample};
 pub use road::{RoadInput, RoadProfile};
 pub use simulate::{IntegratorKind, RunStats, SimulationError, SimulationSpec, simulate};
 pub use steady_state::SteadyStateObserver;

@@ -41,6 +41,7 @@ pub fn thesis_rigid_2dof() -> Model {
         geometric_stiffness: DMatrix::zeros(2, 2),
         road_input_n_per_m: DVector::from_vec(vec![0.0, kt]),
         damping,
+        suspension: None,
         outputs: Some(QuarterCarOutputs {
             body_dof: 0,
             wheel_dof: 1,
@@ -49,6 +50,7 @@ pub fn thesis_rigid_2dof() -> Model {
                 weights: DVector::from_vec(vec![-0.5, 0.5]),
             },
             tire_stiffness_n_per_m: kt,
+            tire_static_load_n: None,
             link_axial_force_n: vec![],
         }),
     }
@@ -110,6 +112,7 @@ pub fn stiff_chain(stub_count: usize) -> Model {
         elastic_stiffness: k,
         road_input_n_per_m: r,
         damping: base.damping,
+        suspension: None,
         outputs: Some(outputs),
     }
 }

@@ -18,6 +18,7 @@ pub struct RawWishbone {
     pub links: RawLinks,
     pub hardpoints: RawHardpoints,
     pub damping: RawDamping,
+    pub stops: Option<RawStops>,
     pub link_loads: RawLinkLoads,
     pub road: RawRoad,
     #[serde(default)]
@@ -79,6 +80,7 @@ pub struct RawQuarterCar {
     pub spring_rate_n_per_m: Option<f64>,
     pub wheel_rate_n_per_m: Option<f64>,
     pub tire_rate_n_per_m: f64,
+    pub tire_contact: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -142,9 +144,36 @@ fn lower() -> String {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawDamping {
-    pub ratio: f64,
+    pub model: Option<String>,
+    pub ratio: Option<f64>,
     pub a1_per_s: Option<f64>,
     pub a2_s: Option<f64>,
+    pub reference_ratio: Option<f64>,
+    pub coefficient_n_s_per_m: Option<f64>,
+    pub bump: Option<RawDamperBranch>,
+    pub rebound: Option<RawDamperBranch>,
+}
+
+/// One branch of a damper force–velocity table.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDamperBranch {
+    pub velocity_m_s: Vec<f64>,
+    pub force_n: Vec<f64>,
+}
+
+/// `[stops]`: bump and rebound stops on the suspension travel.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawStops {
+    pub bump_travel_m: f64,
+    pub rebound_travel_m: f64,
+    pub bump_rate_n_per_m: f64,
+    #[serde(default)]
+    pub bump_cubic_n_per_m3: f64,
+    pub rebound_rate_n_per_m: f64,
+    #[serde(default)]
+    pub rebound_cubic_n_per_m3: f64,
 }
 
 #[derive(Debug, Deserialize)]
@@ -179,8 +208,7 @@ pub enum RawRoad {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawSimulation {
-    #[serde(default = "duration")]
-    pub duration_s: f64,
+    pub duration_s: Option<f64>,
     #[serde(default = "output_hz")]
     pub output_hz: f64,
     #[serde(default = "integrator")]
@@ -196,7 +224,7 @@ pub struct RawSimulation {
 impl Default for RawSimulation {
     fn default() -> Self {
         RawSimulation {
-            duration_s: duration(),
+            duration_s: None,
             output_hz: output_hz(),
             integrator: integrator(),
             relative_tolerance: rtol(),
@@ -206,14 +234,11 @@ impl Default for RawSimulation {
     }
 }
 
-fn duration() -> f64 {
-    5.0
-}
 fn output_hz() -> f64 {
     200.0
 }
 fn integrator() -> String {
-    "exact".into()
+    "auto".into()
 }
 fn rtol() -> f64 {
     1e-8
@@ -287,4 +312,5 @@ pub struct RawReference {
     pub source: Option<String>,
     #[serde(default)]
     pub natural_frequencies_rad_s: std::collections::BTreeMap<String, Vec<f64>>,
+    pub inputs_digest: Option<String>,
 }

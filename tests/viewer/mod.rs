@@ -11,6 +11,7 @@ mod interruptions;
 mod kinematics;
 mod memory;
 mod presentation;
+mod no_display;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
