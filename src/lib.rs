@@ -15,7 +15,8 @@
 //!
 //! ## The dependency rule
 //! The physics core (`scene`, `vehicle`, `fe`, `rigid`, `modal`, `damping`,
-//! `dynamics`, `analysis`) uses no viewer types. Only `viz`, built with the
+//! `dynamics`, `analysis`) and the viewer-free presentation layer (`drawing`,
+//! `figures`, `animate`: plotters, tiny-skia, gif) use no viewer types. Only `viz`, built with the
 //! `viz` feature, names `rerun` or `glam`; `cargo test --no-default-features
 //! --lib` builds and tests the core alone.
 #![warn(missing_docs)]

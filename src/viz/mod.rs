@@ -6,11 +6,12 @@
 //! - [`geometry`], [`pose`]: pure drawing geometry (helix, A-arms, bent
 //!   links, wheel, body, road) and the drawn state of a model.
 //! - [`scene3d`]: the 3-D suspension — static shapes moved by transforms.
-//! - [`modes`]: mode-shape animations, one timeline per mode.
+//! - [`modes`]: the displayed modes' animations, all on `sim_time`.
 //! - [`series`]: time-series plots on `sim_time`.
 //! - [`table`]: the markdown frequency/loads/scene summary.
 //! - [`analyses`]: frequency response, speed map, load sweep, damping curve,
-//!   ride comfort and the buckling mode, each on its own abscissa timeline.
+//!   ride comfort and the buckling mode, each on a sequence timeline in a
+//!   named integer unit, and the static figures as images.
 //! - [`blueprint`]: the default layout, logged by hand through
 //!   [`blueprint_tree`] so views carry cameras and legend settings.
 //! - [`recording`]: the entry — setup logging and the simulation observer.

@@ -58,10 +58,10 @@ fn check_recording(rerun: &std::path::Path, dir: &std::path::Path, rrd: &str) {
     );
     for t in [
         "sim_time:",
-        "frequency_hz:",
+        "frequency_mhz:",
         "speed_kmh:",
-        "load_factor:",
-        "buckling_load_percent:",
+        "load_factor_permille:",
+        "load_percent:",
         "buckling_fe_loaded:",
     ] {
         assert!(stats.contains(t), "{rrd} lacks timeline {t}");
@@ -178,13 +178,15 @@ fn a_screenshot_of_the_default_layout_shows_geometry() {
         .unwrap();
     let png = std::fs::read(dir.path().join("shot.png")).expect("a screenshot was written");
     assert_eq!(&png[1..4], b"PNG");
-    // The 3-D view (left ~60 % of the window, below the tab bars) shows
-    // geometry: many colours, none covering most of it.
-    let (colours, commonest) = colour_stats(&png, 0.02..0.60, 0.12..0.95);
+    // The 3-D views (front above iso, left ~60 % of the window, below the
+    // tab bars) show geometry: many colours, the arms' orange and the
+    // springs' green (region by region: tests/viewer/presentation.rs).
+    let (colours, _) = colour_stats(&png, 0.02..0.60, 0.12..0.95);
     assert!(colours > 500, "the 3-D view has only {colours} colours");
+    let arms = super::count_pixels(&png, 0.02..0.60, 0.12..0.95, super::arm_orange);
+    let springs = super::count_pixels(&png, 0.02..0.60, 0.12..0.95, super::spring_green);
     assert!(
-        commonest < 0.3,
-        "one colour covers {:.0} % of the 3-D view",
-        commonest * 100.0
+        arms > 1000 && springs > 500,
+        "the 3-D views show no suspension ({arms} arm, {springs} spring pixels)"
     );
 }
