@@ -62,7 +62,9 @@
 //!
 //! ## The dependency rule
 //! The physics core (`model`, `vehicle`, `coil_spring`, `rigid`, `fe`,
-//! `modal`, `damping`, `dynamics`, `scene`, `analysis`) uses no viewer types.
+//! `modal`, `damping`, `dynamics`, `kinematics`, `scene`, `analysis`,
+//! `sweep`) and the viewer-free presentation layer (`drawing`, `figures`,
+//! `animate`: plotters, tiny-skia, gif) use no viewer types.
 //! Only `viz` and the viewer parts of `cli` (`cli/run.rs`, the `run`
 //! command, and `cli/sinks.rs`, where its recording goes), all built with the
 //! `viz` feature, name the `rerun` crate; `cargo test --no-default-features

@@ -180,6 +180,8 @@ mod tests {
             spring_rate_n_per_m: 90e3,
             tire_rate_n_per_m: 250e3,
             spring_seat_fraction: 0.7,
+            spring_on_upper_arm: false,
+            spring_motion_ratio: 0.7,
         }
     }
 
