@@ -174,12 +174,12 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
                 static_load,
                 &mut Fanout(observers),
             )
-                .with_context(|| {
-                    format!(
-                        "{}: simulation: simulating `{}` at {speed} km/h",
-                        scene.file, m.model.name
-                    )
-                })?;
+            .with_context(|| {
+                format!(
+                    "{}: simulation: simulating `{}` at {speed} km/h",
+                    scene.file, m.model.name
+                )
+            })?;
             if let Some(e) = sink.error {
                 return Err(e).context("writing the CSV file");
             }

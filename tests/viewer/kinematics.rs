@@ -6,8 +6,8 @@ use super::{rerun_cli, rerun_out, rows_of};
 use std::path::Path;
 use std::process::Command;
 use wishbone::scene::{SceneKind, load};
-use wishbone::viz::kinematics::{CORNER, CURVE_NAMES, CURVES, TRAVEL_MM, TRAVEL_RANGE_MM, tab};
 use wishbone::viz::blueprint_tree::{Layout, send_layout};
+use wishbone::viz::kinematics::{CORNER, CURVE_NAMES, CURVES, TRAVEL_MM, TRAVEL_RANGE_MM, tab};
 use wishbone::viz::log_kinematics;
 
 /// Saves the kinematics of `scene` under a layout of the Kinematics tab

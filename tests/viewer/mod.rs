@@ -10,8 +10,8 @@ mod cli;
 mod interruptions;
 mod kinematics;
 mod memory;
-mod presentation;
 mod no_display;
+mod presentation;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
