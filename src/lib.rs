@@ -26,9 +26,14 @@
 //! | physics | [`fe`] | plane-frame finite elements and the FE double wishbone (Sections 3.2, 3.3.3) |
 //! | physics | [`modal`] | natural frequencies and mode shapes (Section 3.5.1) |
 //! | physics | [`damping`] | Rayleigh coefficients from damping ratios (Section 3.3.4) |
-//! | physics | [`dynamics`] | roads and time integration of the response (Section 3.5.2) |
+//! | physics | [`dynamics`] | roads, the damper, tyre contact and stops, linear and nonlinear time integration of the response (Section 3.5.2) |
+//! | physics | [`kinematics`] | the 3-D corner: exact linkage solution over bump, roll and steer, K&C outputs, motion ratios (docs/kinematics.md) |
 //! | input | [`scene`] | scene files: parse, validate, build the models |
 //! | analyses | [`analysis`] | frequency response, speed map, load sweep to buckling, ride comfort |
+//! | studies | [`sweep`] | design studies over scene keys: grid / Latin hypercube, metric groups, shards, files, Pareto front |
+//! | presentation | [`drawing`] | the parts of a drawn suspension as plain 2-D polylines (front / iso), mode captions |
+//! | presentation | [`figures`] | static figures with plotters (SVG, PNG) |
+//! | presentation | [`animate`] | CPU-rendered GIF / MP4 animations (tiny-skia, gif, ffmpeg) |
 //! | viewer | `viz` (feature `viz`) | logging everything to Rerun |
 //! | program | [`cli`] | the `wishbone` commands |
 //!
