@@ -646,7 +646,7 @@ const CASES: &[Case] = &[
             "--set",
             "damping={ model = \"damper\", bump = { velocity_m_s = [0.2, 0.1], force_n = [300.0, 400.0] }, rebound = { velocity_m_s = [0.1], force_n = [600.0] } }",
         ],
-        "damping.bump.velocity_m_s[1]",
+        "damping.bump.velocity_m_s.1",
         "speeds must rise from 0",
     ),
     thesis(
@@ -655,7 +655,7 @@ const CASES: &[Case] = &[
             "--set",
             "damping={ model = \"damper\", bump = { velocity_m_s = [0.1], force_n = [300.0] }, rebound = { velocity_m_s = [0.1], force_n = [-3.0] } }",
         ],
-        "damping.rebound.force_n[0]",
+        "damping.rebound.force_n.0",
         "must lie in [0, 10000000], got -3",
     ),
     thesis(
@@ -664,7 +664,7 @@ const CASES: &[Case] = &[
             "--set",
             "damping={ model = \"damper\", bump = { velocity_m_s = [0.1, 0.5], force_n = [0.0, 300.0] }, rebound = { velocity_m_s = [0.1], force_n = [600.0] } }",
         ],
-        "damping.bump.force_n[0]",
+        "damping.bump.force_n.0",
         "must be > 0",
     ),
     thesis(
@@ -673,7 +673,7 @@ const CASES: &[Case] = &[
             "--set",
             "damping={ model = \"damper\", bump = { velocity_m_s = [-0.1], force_n = [300.0] }, rebound = { velocity_m_s = [0.1], force_n = [600.0] } }",
         ],
-        "damping.bump.velocity_m_s[0]",
+        "damping.bump.velocity_m_s.0",
         "must lie in [0, 100], got -0.1",
     ),
     thesis(

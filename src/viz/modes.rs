@@ -79,9 +79,16 @@ pub fn animate_shape(
     Ok(())
 }
 
+/// The longest stretch of `sim_time` the mode animations cover, s: a long
+/// run (e.g. 600 s) would otherwise log 30 frames per second of every
+/// displayed mode for all of it (tens of MB that `rerun rrd verify` takes
+/// minutes over); past it the modes rest at their undeformed shape.
+pub const MAX_MODE_ANIMATION_S: f64 = 20.0;
+
 /// Logs the first `view.modes_per_model` modes of `m`, each under its own
 /// root, all on `sim_time` so pressing play animates every displayed mode
-/// at once, looping every `view.mode_period_s` over `duration_s`. An
+/// at once, looping every `view.mode_period_s` over `duration_s` (at most
+/// [`MAX_MODE_ANIMATION_S`]). An
 /// overdamped mode (ξ ≥ 1) is drawn still at its peak deflection: it does
 /// not oscillate. `published` are the thesis ω, rad/s.
 pub fn log_modes(
@@ -112,7 +119,8 @@ pub fn log_modes(
             log_pose(rec, &root, rig, &pose(m, rig, &phi, peak, peak))?;
             continue;
         }
-        let frames = (duration_s / view.mode_period_s * FRAMES_PER_PERIOD as f64).ceil() as usize;
+        let animated_s = duration_s.min(MAX_MODE_ANIMATION_S);
+        let frames = (animated_s / view.mode_period_s * FRAMES_PER_PERIOD as f64).ceil() as usize;
         for k in 0..=frames.max(FRAMES_PER_PERIOD) {
             let t = k as f64 * view.mode_period_s / FRAMES_PER_PERIOD as f64;
             rec.set_duration_secs(sim_time, t);
