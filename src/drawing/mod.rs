@@ -7,8 +7,8 @@
 //!
 //! - [`rig`]: the drawing geometry, read from a scene through one adapter,
 //!   [`rig::front_rig`].
-//! - [`parts`]: the parts of a drawn state in 3-D (x forward, y left, z up).
-//! - [`project`]: front and iso projections to 2-D.
+//! - [`mod@parts`]: the parts of a drawn state in 3-D (x forward, y left, z up).
+//! - [`mod@project`]: front and iso projections to 2-D.
 //! - [`caption`]: mode number, name, f, ξ, thesis value; overdamped modes.
 
 pub mod caption;
