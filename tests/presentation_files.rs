@@ -166,8 +166,9 @@ fn every_figure_renders_as_svg() {
     let dir = tempfile::tempdir().unwrap();
     let list = String::from_utf8(ok(dir.path(), &["figures", "--only", "list"])).unwrap();
     let names: Vec<&str> = list.lines().collect();
-    // 3 models × 2 speeds × 2 time figures, Bode, 3 mode rows, sheet, sweep, speed map, Rayleigh, comfort.
-    assert_eq!(names.len(), 12 + 1 + 3 + 5, "{names:?}");
+    // 3 models × 2 speeds × 2 time figures, Bode, 3 mode rows, sheet, sweep,
+    // speed map, Rayleigh, comfort, kinematics.
+    assert_eq!(names.len(), 12 + 1 + 3 + 6, "{names:?}");
     ok(dir.path(), &["figures", "--out", "all"]);
     for n in names {
         let svg = std::fs::read_to_string(dir.path().join(format!("all/{n}.svg"))).unwrap();
@@ -262,4 +263,70 @@ fn without_ffmpeg_an_mp4_fails_naming_the_fix_and_writes_nothing() {
         0,
         "left files behind"
     );
+}
+
+/// The kinematics figure's camber curve is `kinematics --json`'s bump
+/// sweep over the same travel (−80…80 mm, one point per mm).
+#[test]
+fn the_kinematics_svg_camber_curve_is_the_kinematics_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = crate::util::scene_path("passenger_car.toml");
+    let scene = scene.to_str().unwrap();
+    ok(
+        dir.path(),
+        &[
+            "figures",
+            scene,
+            "--only",
+            "kinematics",
+            "--format",
+            "svg",
+            "--out",
+            "f",
+        ],
+    );
+    let svg = std::fs::read_to_string(dir.path().join("f/kinematics.svg")).unwrap();
+    let json: serde_json::Value = serde_json::from_slice(&ok(
+        dir.path(),
+        &[
+            "kinematics",
+            scene,
+            "--json",
+            "--bump-mm",
+            "-80:80",
+            "--points",
+            "161",
+        ],
+    ))
+    .unwrap();
+    let doc = roxmltree::Document::parse(&svg).expect("the SVG parses");
+    let meta = doc
+        .descendants()
+        .find(|n| n.attribute("id") == Some("wishbone-axes"))
+        .expect("axis calibration metadata");
+    let panels: serde_json::Value = serde_json::from_str(meta.text().unwrap()).unwrap();
+    let hex = panels[0]["series"][0][1].as_str().unwrap();
+    let travel = json["bump"]["travel_m"].as_array().unwrap();
+    let camber = json["bump"]["camber_deg"].as_array().unwrap();
+    let drawn = curves(&svg, hex, 100);
+    let curve = drawn.first().expect("the camber curve is drawn");
+    assert_eq!(curve.len(), travel.len(), "one point per travel point");
+    let (x, y) = (&panels[0]["x"], &panels[0]["y"]);
+    let px = |a: &serde_json::Value| {
+        (a["v1"].as_f64().unwrap() - a["v0"].as_f64().unwrap()).abs()
+            / (a["px1"].as_f64().unwrap() - a["px0"].as_f64().unwrap()).abs()
+    };
+    for (k, &(cx, cy)) in curve.iter().enumerate() {
+        let (mm, deg) = (value(x, cx), value(y, cy));
+        let want_mm = travel[k].as_f64().unwrap() * 1000.0;
+        let want_deg = camber[k].as_f64().unwrap();
+        assert!(
+            (mm - want_mm).abs() <= 1.5 * px(x),
+            "point {k}: {mm} vs {want_mm} mm"
+        );
+        assert!(
+            (deg - want_deg).abs() <= 1.5 * px(y),
+            "point {k}: {deg} vs {want_deg}°"
+        );
+    }
 }

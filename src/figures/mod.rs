@@ -2,12 +2,14 @@
 //! and PNG charts drawn with plotters in one style ([`style`]): the time
 //! responses of the thesis' Figs 4.1–4.4, the Bode plot, mode-shape
 //! drawings and a contact sheet, the load sweep, the speed map, the Rayleigh
-//! curve and the ride-comfort spectrum ([`catalogue`]). SVGs carry each
+//! curve and the ride-comfort spectrum ([`catalogue`]), and the kinematic
+//! curves over bump travel ([`mod@kinematics`]). SVGs carry each
 //! panel's axis calibration in a `<metadata id="wishbone-axes">` element
 //! (JSON), so a curve's pixels map back to numbers.
 
 pub mod catalogue;
 pub mod chart;
+pub mod kinematics;
 pub mod modes;
 pub mod output;
 pub mod style;
@@ -63,6 +65,7 @@ pub fn names(inputs: &Inputs) -> Vec<String> {
     }
     out.push("rayleigh".into());
     out.push("comfort".into());
+    out.push("kinematics".into());
     out
 }
 
@@ -110,6 +113,7 @@ pub fn content<'a>(name: &str, inputs: &Inputs<'a>) -> anyhow::Result<Content<'a
         ),
         "rayleigh" => Content::Chart(catalogue::rayleigh(a)),
         "comfort" => Content::Chart(catalogue::comfort(a)),
+        "kinematics" => Content::Chart(kinematics::kinematics(s)?),
         "mode_sheet" => Content::Modes(
             format!("Mode shapes of every model ({drawn})"),
             inputs
