@@ -5,67 +5,20 @@
 
 use super::geometry::{Profile, fe_profile, lerp2, profile_at, rigid_profile};
 use crate::model::ModelKind;
-use crate::scene::WishboneScene;
 use crate::scene::build::SolvedModel;
 use nalgebra::DVector;
 
 /// Shape-function samples drawn per element.
 pub const SAMPLES_PER_ELEMENT: usize = 9;
 
-/// Fixed drawing data of a wishbone scene, in the suspension plane (m).
-#[derive(Debug, Clone, Copy)]
-pub struct Rig {
-    /// Upper arm pivot line.
-    pub upper_inner_m: [f64; 2],
-    /// Upper ball joint A.
-    pub upper_outer_m: [f64; 2],
-    /// Lower arm pivot line.
-    pub lower_inner_m: [f64; 2],
-    /// Lower ball joint B.
-    pub lower_outer_m: [f64; 2],
-    /// Spring seat position along the lower arm, 0 inner … 1 outer.
-    pub seat_fraction: f64,
-    /// Upper spring seat on the body.
-    pub spring_top_m: [f64; 2],
-    /// Wheel centre.
-    pub wheel_center_m: [f64; 2],
-    /// Tire radius.
-    pub wheel_radius_m: f64,
-    /// Tire width.
-    pub tire_width_m: f64,
-    /// Fore–aft spread of each A-arm's inner pivots.
-    pub arm_spread_m: f64,
-    /// Coil radius of the drawn spring.
-    pub coil_radius_m: f64,
-    /// Coils drawn.
-    pub coil_turns: f64,
-}
+/// Fixed drawing data of a wishbone scene, in the suspension plane (m):
+/// the drawing layer's [`crate::drawing::FrontRig`], built once by
+/// [`crate::drawing::front_rig`] for both the viewer and the figures.
+pub use crate::drawing::FrontRig as Rig;
 
-impl Rig {
-    /// The rig of a wishbone scene (coil data from eq 3.12 when given).
-    pub fn new(s: &WishboneScene) -> Rig {
-        let h = &s.hardpoints;
-        let d = &s.drawing;
-        Rig {
-            upper_inner_m: h.upper_inner_m,
-            upper_outer_m: h.upper_outer_m,
-            lower_inner_m: h.lower_inner_m,
-            lower_outer_m: h.lower_outer_m,
-            seat_fraction: s.quarter_car.spring_seat_fraction,
-            spring_top_m: d.spring_top_m,
-            wheel_center_m: d.wheel_center_m,
-            wheel_radius_m: d.wheel_radius_m,
-            tire_width_m: d.tire_width_m,
-            arm_spread_m: d.arm_spread_m,
-            coil_radius_m: s.coil.map_or(0.05, |c| c.coil_radius_m),
-            coil_turns: s.coil.map_or(6.0, |c| c.active_coils),
-        }
-    }
-
-    /// The lower spring seat at rest.
-    pub fn seat_m(&self) -> [f64; 2] {
-        lerp2(self.lower_inner_m, self.lower_outer_m, self.seat_fraction)
-    }
+/// The lower spring seat of `rig` at rest.
+pub fn seat_m(rig: &Rig) -> [f64; 2] {
+    lerp2(rig.lower_inner_m, rig.lower_outer_m, rig.seat_fraction)
 }
 
 /// One drawn state.

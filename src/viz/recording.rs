@@ -41,7 +41,7 @@ pub fn log_setup(
     models: &[SolvedModel],
     loads: &LoadReport,
 ) -> RecordingStreamResult<()> {
-    let rig = Rig::new(s);
+    let rig = crate::drawing::front_rig(s);
     for &v in &s.speeds_kmh {
         rec.log_static(paths::sim_speed(v), &rerun::ViewCoordinates::FLU())?;
         for (i, m) in models.iter().enumerate() {
@@ -146,7 +146,7 @@ impl<'a> RerunObserver<'a> {
             rec,
             model,
             road,
-            rig: Rig::new(s),
+            rig: crate::drawing::front_rig(s),
             root: paths::sim_model(speed_kmh, &model.model.name),
             speed_kmh,
             magnification: s.view.magnification,

@@ -223,7 +223,7 @@ pub fn log_pose(
         rig.arm_spread_m,
         &pose.lower,
     );
-    let seat_plane = rig.seat_m();
+    let seat_plane = super::pose::seat_m(rig);
     let seat = to_3d(
         [
             seat_plane[0] + pose.seat_d_m[0],

@@ -8,7 +8,6 @@ use crate::scene::WishboneScene;
 use crate::scene::build::SolvedModel;
 use crate::viz::modes::{Animation, animate_shape};
 use crate::viz::paths;
-use crate::viz::pose::Rig;
 use rerun::{RecordingStream, RecordingStreamResult};
 
 /// The label drawn over the buckling mode.
@@ -46,7 +45,7 @@ pub fn log_buckling(
     animate_shape(
         rec,
         m,
-        &Rig::new(s),
+        &crate::drawing::front_rig(s),
         &s.view,
         Animation {
             root: &root,
