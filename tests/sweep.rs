@@ -660,7 +660,7 @@ fn save_writes_the_carpet_recording() {
         "body_acceleration_m_s2",
         "tire_force_kn",
         "displacement_mm/road",
-        "displacement_mm/suspension_travel",
+        "displacement_mm/suspension_deflection",
     ] {
         assert_eq!(
             crate::viewer::rows_of(&print, &format!("/variant/{c}")),

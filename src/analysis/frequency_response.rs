@@ -15,25 +15,16 @@
 use nalgebra::{Complex, DMatrix, DVector};
 
 use super::AnalysisError;
+use crate::dynamics::Channel;
 use crate::model::{Model, QuarterCarOutputs};
-
-/// Name of the body displacement transmissibility channel.
-pub const BODY_DISPLACEMENT: &str = "body_displacement";
-/// Name of the wheel displacement transmissibility channel.
-pub const WHEEL_DISPLACEMENT: &str = "wheel_displacement";
-/// Name of the body acceleration channel.
-pub const BODY_ACCELERATION: &str = "body_acceleration";
-/// Name of the suspension deflection channel.
-pub const SUSPENSION_DEFLECTION: &str = "suspension_deflection";
-/// Name of the dynamic tire force channel.
-pub const TIRE_FORCE: &str = "tire_force";
 
 /// One complex output per grid frequency, per unit road amplitude.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ComplexChannel {
-    /// The channel's name, one of the constants of this module.
+    /// The channel's name, a [`Channel::key`].
     pub name: String,
-    /// Unit of the values, e.g. `"m/m"`, `"(m/s²)/m"`, `"N/m"`.
+    /// Unit of the values, a [`Channel::unit_per_road_m`]: `"m/m"`,
+    /// `"(m/s²)/m"`, `"N/m"`.
     pub unit: String,
     /// The complex response at each grid frequency.
     pub values: Vec<Complex<f64>>,
@@ -66,6 +57,22 @@ pub struct QuarterCarResponse {
     pub tire_force: Complex<f64>,
 }
 
+impl QuarterCarResponse {
+    /// The response of `channel` at `omega_rad_s` (the frequency this
+    /// response was solved at): the road is 1, the body velocity iω X_body.
+    pub fn value(&self, channel: Channel, omega_rad_s: f64) -> Complex<f64> {
+        match channel {
+            Channel::Road => Complex::new(1.0, 0.0),
+            Channel::BodyDisplacement => self.body_displacement,
+            Channel::BodyVelocity => self.body_displacement * Complex::new(0.0, omega_rad_s),
+            Channel::BodyAcceleration => self.body_acceleration,
+            Channel::WheelDisplacement => self.wheel_displacement,
+            Channel::SuspensionDeflection => self.suspension_deflection,
+            Channel::TireForce => self.tire_force,
+        }
+    }
+}
+
 /// A model's frequency response on a grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyResponse {
@@ -73,14 +80,15 @@ pub struct FrequencyResponse {
     pub model: String,
     /// The grid, Hz.
     pub frequencies_hz: Vec<f64>,
-    /// The output channels, each with one value per grid frequency.
+    /// The output channels ([`Channel::FREQUENCY_RESPONSE`]), each with one
+    /// value per grid frequency.
     pub channels: Vec<ComplexChannel>,
 }
 
 impl FrequencyResponse {
-    /// The channel of this name, if present.
-    pub fn channel(&self, name: &str) -> Option<&ComplexChannel> {
-        self.channels.iter().find(|c| c.name == name)
+    /// The values of `channel`, if present.
+    pub fn channel(&self, channel: Channel) -> Option<&ComplexChannel> {
+        self.channels.iter().find(|c| c.name == channel.key())
     }
 }
 
@@ -135,22 +143,19 @@ pub fn frequency_response(
         let x = solve_dynamic(&stiffness, &damping, model, omega)?;
         points.push(outputs_from(outputs, &x, omega));
     }
-    let channel =
-        |name: &str, unit: &str, pick: fn(&QuarterCarResponse) -> Complex<f64>| ComplexChannel {
-            name: name.into(),
-            unit: unit.into(),
-            values: points.iter().map(pick).collect(),
-        };
+    let channel = |c: Channel| ComplexChannel {
+        name: c.key().into(),
+        unit: c.unit_per_road_m().into(),
+        values: points
+            .iter()
+            .zip(frequencies_hz)
+            .map(|(p, f)| p.value(c, 2.0 * std::f64::consts::PI * f))
+            .collect(),
+    };
     Ok(FrequencyResponse {
         model: model.name.clone(),
         frequencies_hz: frequencies_hz.to_vec(),
-        channels: vec![
-            channel(BODY_DISPLACEMENT, "m/m", |p| p.body_displacement),
-            channel(WHEEL_DISPLACEMENT, "m/m", |p| p.wheel_displacement),
-            channel(BODY_ACCELERATION, "(m/s²)/m", |p| p.body_acceleration),
-            channel(SUSPENSION_DEFLECTION, "m/m", |p| p.suspension_deflection),
-            channel(TIRE_FORCE, "N/m", |p| p.tire_force),
-        ],
+        channels: Channel::FREQUENCY_RESPONSE.map(channel).to_vec(),
     })
 }
 
@@ -233,7 +238,7 @@ mod tests {
             .iter()
             .map(|&w| w * (1.0 - model.damping.ratio_at(w).powi(2)).sqrt())
             .collect();
-        let peak_rad_s = |name: &str, lo_hz: f64, hi_hz: f64| {
+        let peak_rad_s = |name: Channel, lo_hz: f64, hi_hz: f64| {
             let grid = log_grid(lo_hz, hi_hz, 4000).unwrap();
             let r = frequency_response(&model, &grid).unwrap();
             let mags = r.channel(name).unwrap().magnitudes();
@@ -243,8 +248,8 @@ mod tests {
             assert!(j > 0 && j < mags.len() - 1, "{name}: peak at the grid edge");
             2.0 * PI * grid[j]
         };
-        let body_peak = peak_rad_s(BODY_DISPLACEMENT, 0.5, 4.0);
-        let wheel_peak = peak_rad_s(WHEEL_DISPLACEMENT, 6.0, 30.0);
+        let body_peak = peak_rad_s(Channel::BodyDisplacement, 0.5, 4.0);
+        let wheel_peak = peak_rad_s(Channel::WheelDisplacement, 6.0, 30.0);
         eprintln!(
             "body peak {body_peak:.4} vs ω_d {:.4}; wheel peak {wheel_peak:.4} vs ω_d {:.4}",
             damped[0], damped[1]

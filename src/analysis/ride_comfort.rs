@@ -23,8 +23,9 @@
 use nalgebra::Complex;
 
 use super::AnalysisError;
-use super::frequency_response::{BODY_ACCELERATION, frequency_response};
+use super::frequency_response::frequency_response;
 use super::iso2631::{ComfortBand, comfort_bands, wk_gain};
+use crate::dynamics::Channel;
 use crate::model::Model;
 
 pub use crate::dynamics::iso8608::{N0_CYCLES_PER_M, WAVINESS};
@@ -126,7 +127,7 @@ pub fn ride_comfort_of_model(
 ) -> Result<RideComfort, AnalysisError> {
     let response = frequency_response(model, frequencies_hz)?;
     let acc = response
-        .channel(BODY_ACCELERATION)
+        .channel(Channel::BodyAcceleration)
         .expect("frequency_response emits body acceleration");
     ride_comfort(frequencies_hz, &acc.values, class, speed_m_s)
 }

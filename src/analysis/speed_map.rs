@@ -9,6 +9,7 @@ use std::f64::consts::PI;
 
 use super::AnalysisError;
 use super::frequency_response::quarter_car_response;
+use crate::dynamics::Channel;
 use crate::model::Model;
 
 /// Metres per second in one km/h.
@@ -49,12 +50,26 @@ pub struct SpeedMap {
     pub body_acceleration_m_per_s2: Vec<f64>,
     /// Wheel displacement amplitude, m.
     pub wheel_displacement_m: Vec<f64>,
-    /// Suspension travel (deflection) amplitude, m.
-    pub suspension_travel_m: Vec<f64>,
+    /// Suspension deflection amplitude, m.
+    pub suspension_deflection_m: Vec<f64>,
     /// Dynamic tire force amplitude, N.
     pub tire_force_n: Vec<f64>,
     /// The speed exciting each natural frequency.
     pub mode_speeds: Vec<ModeSpeed>,
+}
+
+impl SpeedMap {
+    /// The amplitude series of each [`Channel::FREQUENCY_RESPONSE`] channel, in
+    /// that order.
+    pub fn columns(&self) -> [(Channel, &[f64]); 5] {
+        [
+            (Channel::BodyDisplacement, &self.body_displacement_m),
+            (Channel::WheelDisplacement, &self.wheel_displacement_m),
+            (Channel::BodyAcceleration, &self.body_acceleration_m_per_s2),
+            (Channel::SuspensionDeflection, &self.suspension_deflection_m),
+            (Channel::TireForce, &self.tire_force_n),
+        ]
+    }
 }
 
 /// Excitation frequency ω_e = 2πV/L_r, rad/s (eq 3.34).
@@ -107,7 +122,7 @@ pub fn speed_map(
         body_displacement_m: Vec::with_capacity(speeds_km_h.len()),
         body_acceleration_m_per_s2: Vec::with_capacity(speeds_km_h.len()),
         wheel_displacement_m: Vec::with_capacity(speeds_km_h.len()),
-        suspension_travel_m: Vec::with_capacity(speeds_km_h.len()),
+        suspension_deflection_m: Vec::with_capacity(speeds_km_h.len()),
         tire_force_n: Vec::with_capacity(speeds_km_h.len()),
         mode_speeds: mode_speeds(natural_frequencies_rad_s, road.wavelength_m),
     };
@@ -120,7 +135,7 @@ pub fn speed_map(
             .push(h.body_acceleration.norm() * y);
         map.wheel_displacement_m
             .push(h.wheel_displacement.norm() * y);
-        map.suspension_travel_m
+        map.suspension_deflection_m
             .push(h.suspension_deflection.norm() * y);
         map.tire_force_n.push(h.tire_force.norm() * y);
     }
@@ -144,9 +159,7 @@ pub fn mode_speeds(natural_frequencies_rad_s: &[f64], wavelength_m: f64) -> Vec<
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::frequency_response::{
-        BODY_ACCELERATION, SUSPENSION_DEFLECTION, TIRE_FORCE, frequency_response,
-    };
+    use crate::analysis::frequency_response::frequency_response;
     use crate::analysis::test_models::{quarter_car_2dof, thesis_road};
 
     /// Eq 3.34 inverted: 2π V_n / L_r = ω_n for every mode; the thesis' rigid
@@ -192,21 +205,19 @@ mod tests {
         let fr = frequency_response(&model, &freqs_hz).unwrap();
         let y = thesis_road().amplitude_m;
         for j in 0..2 {
-            let at = |name| fr.channel(name).unwrap().values[j].norm() * y;
-            assert!(
-                (map.body_acceleration_m_per_s2[j] / at(BODY_ACCELERATION) - 1.0).abs() < 1e-12
-            );
-            assert!((map.suspension_travel_m[j] / at(SUSPENSION_DEFLECTION) - 1.0).abs() < 1e-12);
-            assert!((map.tire_force_n[j] / at(TIRE_FORCE) - 1.0).abs() < 1e-12);
+            for (c, amplitudes) in map.columns() {
+                let at = fr.channel(c).unwrap().values[j].norm() * y;
+                assert!((amplitudes[j] / at - 1.0).abs() < 1e-12, "{c}");
+            }
         }
         for (j, expected) in [(0, 0.1935), (1, 0.0885)] {
             assert!((map.body_displacement_m[j] / (expected * y) - 1.0).abs() < 5e-4);
         }
         eprintln!(
-            "80/120 km/h: body {:?} m, acc {:?} m/s², travel {:?} m, tire {:?} N",
+            "80/120 km/h: body {:?} m, acc {:?} m/s², deflection {:?} m, tire {:?} N",
             map.body_displacement_m,
             map.body_acceleration_m_per_s2,
-            map.suspension_travel_m,
+            map.suspension_deflection_m,
             map.tire_force_n
         );
     }

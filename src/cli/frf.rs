@@ -11,6 +11,7 @@ use crate::analysis::frequency_response::{
     FrequencyResponse, QuarterCarResponse, frequency_response, log_grid, quarter_car_response,
 };
 use crate::analysis::rayleigh_curve::{RayleighCurve, rayleigh_curve};
+use crate::dynamics::Channel;
 use crate::scene::build::{SolvedModel, solve_scene};
 use clap::Args;
 use nalgebra::Complex;
@@ -40,25 +41,9 @@ pub struct FrfArgs {
     out: OutputArgs,
 }
 
-/// The channels in output order, with their units.
-pub const CHANNELS: [(&str, &str); 5] = [
-    ("body_displacement", "m/m"),
-    ("wheel_displacement", "m/m"),
-    ("body_acceleration", "(m/s²)/m"),
-    ("suspension_deflection", "m/m"),
-    ("tire_force", "N/m"),
-];
-
-fn pick(r: &QuarterCarResponse, name: &str) -> Complex<f64> {
-    match name {
-        "body_displacement" => r.body_displacement,
-        "wheel_displacement" => r.wheel_displacement,
-        "body_acceleration" => r.body_acceleration,
-        "suspension_deflection" => r.suspension_deflection,
-        "tire_force" => r.tire_force,
-        _ => unreachable!("a channel of CHANNELS"),
-    }
-}
+/// The channels in output order (keys [`Channel::key`], units
+/// [`Channel::unit_per_road_m`]).
+const CHANNELS: [Channel; 5] = Channel::FREQUENCY_RESPONSE;
 
 /// One model's results.
 struct ModelFrf {
@@ -113,17 +98,16 @@ fn to_json(f_min: f64, f_max: f64, results: &[ModelFrf]) -> Value {
         .map(|r| {
             let m = &r.solved.model;
             let mut channels = Map::new();
-            for (name, unit) in CHANNELS {
-                let c = r.response.channel(name).expect("frequency_response emits every channel");
-                channels.insert(name.into(), json!({ "unit": unit, "magnitude": c.magnitudes(), "phase_rad": c.phases_rad() }));
+            for c in &r.response.channels {
+                channels.insert(c.name.clone(), json!({ "unit": c.unit, "magnitude": c.magnitudes(), "phase_rad": c.phases_rad() }));
             }
             let resonances: Vec<Value> = r
                 .resonances
                 .iter()
                 .map(|(mode, w, h)| {
                     let mut v = json!({ "mode": mode, "omega_rad_s": w, "frequency_hz": w / (2.0 * PI), "damping_ratio": m.damping.ratio_at(*w) });
-                    for (name, _) in CHANNELS {
-                        v[name] = mag_phase(pick(h, name));
+                    for c in CHANNELS {
+                        v[c.key()] = mag_phase(h.value(c, *w));
                     }
                     v
                 })
@@ -155,9 +139,9 @@ fn to_json(f_min: f64, f_max: f64, results: &[ModelFrf]) -> Value {
 /// `point` is `grid` or `mode_N` (a natural frequency inside the grid).
 fn write_csv(w: &mut dyn Write, results: &[ModelFrf]) -> std::io::Result<()> {
     let mut header = vec!["model".to_string(), "point".into(), "frequency_hz".into()];
-    for (name, _) in CHANNELS {
-        header.push(format!("{name}_magnitude"));
-        header.push(format!("{name}_phase_rad"));
+    for c in CHANNELS {
+        header.push(format!("{}_magnitude", c.key()));
+        header.push(format!("{}_phase_rad", c.key()));
     }
     header.push("damping_ratio".into());
     writeln!(w, "{}", header.join(","))?;
@@ -172,14 +156,12 @@ fn write_csv(w: &mut dyn Write, results: &[ModelFrf]) -> std::io::Result<()> {
             writeln!(w, "{line}")
         };
         for (j, &f) in r.response.frequencies_hz.iter().enumerate() {
-            let values: Vec<Complex<f64>> = CHANNELS
-                .iter()
-                .map(|(n, _)| r.response.channel(n).expect("channel").values[j])
-                .collect();
+            let values: Vec<Complex<f64>> =
+                r.response.channels.iter().map(|c| c.values[j]).collect();
             row(w, "grid", f, &values)?;
         }
         for (mode, omega, h) in &r.resonances {
-            let values: Vec<Complex<f64>> = CHANNELS.iter().map(|(n, _)| pick(h, n)).collect();
+            let values: Vec<Complex<f64>> = CHANNELS.map(|c| h.value(c, *omega)).to_vec();
             row(w, &format!("mode_{mode}"), omega / (2.0 * PI), &values)?;
         }
     }

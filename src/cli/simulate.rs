@@ -5,6 +5,7 @@
 use super::SceneArgs;
 use super::output::{AtomicFile, print_json};
 use super::steady::{self, SUMMARY_KEYS, SteadyState};
+use crate::dynamics::Channel;
 use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES};
 use crate::dynamics::observer::{Fanout, Observer, Sample};
 use crate::dynamics::response::{ResponseSummary, run_response};
@@ -230,10 +231,10 @@ fn run_json(
     s: &WishboneScene,
     steady: Option<&SteadyState>,
 ) -> Value {
-    let pick = |f: &dyn Fn(&str) -> Option<f64>| {
+    let pick = |f: &dyn Fn(Channel) -> Option<f64>| {
         SUMMARY_KEYS
             .iter()
-            .map(|k| (k.to_string(), json!(f(k))))
+            .map(|&k| (k.column().to_string(), json!(f(k))))
             .collect::<serde_json::Map<_, _>>()
     };
     json!({
@@ -351,7 +352,7 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io:
     let plain = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into());
     for (m, v, _, _, r, st) in runs {
         // amplitudes for a sinusoidal road, peaks otherwise
-        let get = |k: &str| r.amplitude(k).or(r.peak(k));
+        let get = |k: Channel| r.amplitude(k).or(r.peak(k));
         let settled = match st.as_ref().and_then(SteadyState::largest_change) {
             Some(c) if st.as_ref().is_some_and(SteadyState::settled) => format!("yes ({c:.1e})"),
             Some(c) => format!("no ({c:.1e})"),
@@ -364,10 +365,10 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io:
             v,
             plain(r.excitation_rad_s),
             r.stats.output_steps,
-            mm(get("body_displacement_m")),
-            mm(get("wheel_displacement_m")),
-            plain(get("body_acceleration_m_s2")),
-            plain(get("tire_force_n")),
+            mm(get(Channel::BodyDisplacement)),
+            mm(get(Channel::WheelDisplacement)),
+            plain(get(Channel::BodyAcceleration)),
+            plain(get(Channel::TireForce)),
             settled
         )?;
     }
@@ -393,10 +394,10 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io:
                     "  {:<10} {:>7}   {:>11} {:>11} {:>11} {:>11}",
                     m,
                     v,
-                    mm(st.harmonic("body_displacement_m")),
-                    mm(st.harmonic("wheel_displacement_m")),
-                    plain(st.harmonic("body_acceleration_m_s2")),
-                    plain(st.harmonic("tire_force_n"))
+                    mm(st.harmonic(Channel::BodyDisplacement)),
+                    mm(st.harmonic(Channel::WheelDisplacement)),
+                    plain(st.harmonic(Channel::BodyAcceleration)),
+                    plain(st.harmonic(Channel::TireForce))
                 )?;
             }
         }

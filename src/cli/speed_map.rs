@@ -7,6 +7,7 @@ use super::SceneArgs;
 use super::analysis_args::{MAX_POINTS, OutputArgs, count, num, positive, speed_in_range};
 use super::simulate::select_models;
 use crate::analysis::speed_map::{SinusoidalRoad, SpeedMap, speed_grid_km_h, speed_map};
+use crate::dynamics::Channel;
 use crate::dynamics::road::RoadProfile;
 use crate::scene::build::solve_scene;
 use clap::Args;
@@ -43,18 +44,6 @@ pub struct SpeedMapArgs {
     #[command(flatten)]
     out: OutputArgs,
 }
-
-/// Reads one amplitude series off a map.
-type Column = fn(&SpeedMap) -> &Vec<f64>;
-
-/// Amplitude columns: JSON/CSV key (the `simulate` summary names) and accessor.
-const COLUMNS: [(&str, Column); 5] = [
-    ("body_displacement_m", |m| &m.body_displacement_m),
-    ("wheel_displacement_m", |m| &m.wheel_displacement_m),
-    ("body_acceleration_m_s2", |m| &m.body_acceleration_m_per_s2),
-    ("suspension_deflection_m", |m| &m.suspension_travel_m),
-    ("tire_force_n", |m| &m.tire_force_n),
-];
 
 /// Runs the command.
 pub fn run(args: &SpeedMapArgs) -> anyhow::Result<ExitCode> {
@@ -139,8 +128,9 @@ fn to_json(road: SinusoidalRoad, speeds: &[f64], maps: &[(String, SpeedMap)]) ->
                     "in_range": (lo..=hi).contains(&s.speed_km_h),
                 })).collect::<Vec<_>>(),
             });
-            for (key, get) in COLUMNS {
-                v[key] = json!(get(m));
+            // JSON/CSV keys: the channel columns, as in the `simulate` summary
+            for (c, amplitudes) in m.columns() {
+                v[c.column()] = json!(amplitudes);
             }
             v
         })
@@ -149,11 +139,11 @@ fn to_json(road: SinusoidalRoad, speeds: &[f64], maps: &[(String, SpeedMap)]) ->
 }
 
 fn write_csv(w: &mut dyn Write, maps: &[(String, SpeedMap)]) -> std::io::Result<()> {
-    let keys: Vec<&str> = COLUMNS.iter().map(|c| c.0).collect();
+    let keys: Vec<&str> = Channel::FREQUENCY_RESPONSE.map(Channel::column).to_vec();
     writeln!(w, "model,speed_kmh,excitation_rad_s,{}", keys.join(","))?;
     for (name, m) in maps {
         for j in 0..m.speeds_km_h.len() {
-            let values: Vec<String> = COLUMNS.iter().map(|(_, get)| num(get(m)[j])).collect();
+            let values: Vec<String> = m.columns().iter().map(|(_, v)| num(v[j])).collect();
             writeln!(
                 w,
                 "{name},{},{},{}",
@@ -194,8 +184,8 @@ fn print_table(w: &mut dyn Write, maps: &[(String, SpeedMap)]) -> std::io::Resul
             )?;
         }
         // The speeds where each amplitude peaks.
-        for (key, get) in COLUMNS {
-            let v = get(m);
+        for (c, v) in m.columns() {
+            let key = c.column();
             if let Some(j) = (0..v.len()).max_by(|&a, &b| v[a].total_cmp(&v[b])) {
                 writeln!(
                     w,

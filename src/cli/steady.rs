@@ -6,20 +6,15 @@
 //! (thesis eq 3.40 at ω_e of eq 3.34, [`quarter_car_response`]).
 
 use crate::analysis::frequency_response::quarter_car_response;
+use crate::dynamics::Channel;
 use crate::dynamics::road::RoadProfile;
 use crate::dynamics::steady_state::{SETTLED_RELATIVE, SettlingCheck};
 use crate::model::Model;
 use serde_json::{Map, Value, json};
 
-/// The channels of the summary (the JSON keys), in order.
-pub const SUMMARY_KEYS: [&str; 6] = [
-    "body_displacement_m",
-    "body_velocity_m_s",
-    "body_acceleration_m_s2",
-    "wheel_displacement_m",
-    "suspension_deflection_m",
-    "tire_force_n",
-];
+/// The channels of the summary, in order; their JSON keys are
+/// [`Channel::column`].
+pub const SUMMARY_KEYS: [Channel; 6] = Channel::SUMMARY;
 
 /// The steady state of one sinusoidal run.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,11 +27,11 @@ pub struct SteadyState {
 }
 
 impl SteadyState {
-    /// The exact amplitude of `key`.
-    pub fn harmonic(&self, key: &str) -> Option<f64> {
+    /// The exact amplitude of `channel`.
+    pub fn harmonic(&self, channel: Channel) -> Option<f64> {
         SUMMARY_KEYS
             .iter()
-            .position(|k| *k == key)
+            .position(|k| *k == channel)
             .map(|i| self.harmonic[i])
     }
 
@@ -59,7 +54,7 @@ impl SteadyState {
             SUMMARY_KEYS
                 .iter()
                 .zip(v)
-                .map(|(k, x)| (k.to_string(), json!(x)))
+                .map(|(k, x)| (k.column().to_string(), json!(x)))
                 .collect::<Map<_, _>>()
         };
         json!({
@@ -96,21 +91,13 @@ pub fn steady_state(
     };
     let w = omega_rad_s?;
     let h = quarter_car_response(model, w).ok()?;
-    let velocity = h.body_displacement * w;
-    let harmonic = [
-        h.body_displacement.norm(),
-        velocity.norm(),
-        h.body_acceleration.norm(),
-        h.wheel_displacement.norm(),
-        h.suspension_deflection.norm(),
-        h.tire_force.norm(),
-    ]
-    .map(|x| x * amplitude_m)
-    .to_vec();
+    let harmonic = SUMMARY_KEYS
+        .map(|c| h.value(c, w).norm() * amplitude_m)
+        .to_vec();
     let change = check.and_then(|c| {
         SUMMARY_KEYS
             .iter()
-            .map(|k| c.relative_change(k))
+            .map(|&k| c.relative_change(k))
             .collect::<Option<Vec<f64>>>()
     });
     Some(SteadyState { harmonic, change })

@@ -4,21 +4,22 @@
 //! force and link axial force increments, read off a [`Sample`] through the
 //! model's [`QuarterCarOutputs`] probes.
 
+use super::channel::Channel;
 use super::observer::{Observer, Sample};
 use crate::model::QuarterCarOutputs;
 use std::ops::ControlFlow;
 
-/// The fixed channels, in column order, with their names (unit in the name).
-pub const FIXED_CHANNEL_NAMES: [&str; 8] = [
-    "time_s",
-    "road_m",
-    "body_displacement_m",
-    "body_velocity_m_s",
-    "body_acceleration_m_s2",
-    "wheel_displacement_m",
-    "suspension_deflection_m",
-    "tire_force_n",
-];
+/// The fixed columns: `time_s`, then each [`Channel::TIME_RESPONSE`]
+/// channel's [`Channel::column`] (unit in the name).
+pub const FIXED_CHANNEL_NAMES: [&str; 8] = {
+    let mut names = ["time_s"; 8];
+    let mut i = 0;
+    while i < Channel::TIME_RESPONSE.len() {
+        names[i + 1] = Channel::TIME_RESPONSE[i].column();
+        i += 1;
+    }
+    names
+};
 
 /// All channel names of a model: the fixed ones, then one
 /// `link_axial_force_<probe>_n` per link probe. Used as CSV headers.
@@ -82,18 +83,23 @@ impl ChannelSample {
         }
     }
 
+    /// The value of one channel.
+    pub fn get(&self, channel: Channel) -> f64 {
+        match channel {
+            Channel::Road => self.road_m,
+            Channel::BodyDisplacement => self.body_displacement_m,
+            Channel::BodyVelocity => self.body_velocity_m_s,
+            Channel::BodyAcceleration => self.body_acceleration_m_s2,
+            Channel::WheelDisplacement => self.wheel_displacement_m,
+            Channel::SuspensionDeflection => self.suspension_deflection_m,
+            Channel::TireForce => self.tire_force_n,
+        }
+    }
+
     /// The values in the order of [`channel_names`].
     pub fn values(&self) -> Vec<f64> {
-        let mut v = vec![
-            self.time_s,
-            self.road_m,
-            self.body_displacement_m,
-            self.body_velocity_m_s,
-            self.body_acceleration_m_s2,
-            self.wheel_displacement_m,
-            self.suspension_deflection_m,
-            self.tire_force_n,
-        ];
+        let mut v = vec![self.time_s];
+        v.extend(Channel::TIME_RESPONSE.map(|c| self.get(c)));
         v.extend_from_slice(&self.link_axial_force_n);
         v
     }
@@ -174,19 +180,17 @@ impl Channels {
         self.time_s.is_empty()
     }
 
-    /// A fixed channel's series by its name in [`FIXED_CHANNEL_NAMES`].
-    pub fn series(&self, name: &str) -> Option<&[f64]> {
-        Some(match name {
-            "time_s" => &self.time_s,
-            "road_m" => &self.road_m,
-            "body_displacement_m" => &self.body_displacement_m,
-            "body_velocity_m_s" => &self.body_velocity_m_s,
-            "body_acceleration_m_s2" => &self.body_acceleration_m_s2,
-            "wheel_displacement_m" => &self.wheel_displacement_m,
-            "suspension_deflection_m" => &self.suspension_deflection_m,
-            "tire_force_n" => &self.tire_force_n,
-            _ => return None,
-        })
+    /// One channel's series.
+    pub fn series(&self, channel: Channel) -> &[f64] {
+        match channel {
+            Channel::Road => &self.road_m,
+            Channel::BodyDisplacement => &self.body_displacement_m,
+            Channel::BodyVelocity => &self.body_velocity_m_s,
+            Channel::BodyAcceleration => &self.body_acceleration_m_s2,
+            Channel::WheelDisplacement => &self.wheel_displacement_m,
+            Channel::SuspensionDeflection => &self.suspension_deflection_m,
+            Channel::TireForce => &self.tire_force_n,
+        }
     }
 }
 

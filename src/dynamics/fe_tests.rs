@@ -105,12 +105,12 @@ fn exact_and_dormand_prince_agree_on_fe_models_over_a_short_window() {
             stats.rhs_evaluations
         );
         for name in [
-            "body_displacement_m",
-            "wheel_displacement_m",
-            "suspension_deflection_m",
-            "tire_force_n",
+            Channel::BodyDisplacement,
+            Channel::WheelDisplacement,
+            Channel::SuspensionDeflection,
+            Channel::TireForce,
         ] {
-            let d = rel_max_diff(a.series(name).unwrap(), rk.series(name).unwrap());
+            let d = rel_max_diff(a.series(name), rk.series(name));
             println!("  {name}: {d:.2e}");
             assert!(d < 1e-6, "{} {name}: {d:e}", model.name);
         }
@@ -192,11 +192,11 @@ fn fe_with_stiff_massless_arms_reproduces_the_two_dof_response() {
     let rigid = record(&models[0], &road, &spec(IntegratorKind::Exact, 3.0, 1000.0));
     let fe = record(&models[1], &road, &spec(IntegratorKind::Exact, 3.0, 1000.0));
     for name in [
-        "body_displacement_m",
-        "wheel_displacement_m",
-        "body_acceleration_m_s2",
+        Channel::BodyDisplacement,
+        Channel::WheelDisplacement,
+        Channel::BodyAcceleration,
     ] {
-        let d = rel_max_diff(rigid.series(name).unwrap(), fe.series(name).unwrap());
+        let d = rel_max_diff(rigid.series(name), fe.series(name));
         println!("stiff massless FE vs rigid {name}: {d:.2e}");
         assert!(d < 1e-3, "{name}: {d:e}");
     }

@@ -4,12 +4,14 @@
 //! - [`road`], [`iso8608`]: what the tire rolls over.
 //! - [`system`]: the validated matrices shared by the integrators.
 //! - [`exact`] (default, with [`expm`]), [`dopri`], [`newmark`]: integrators.
+//! - [`channel`]: the output quantities (key, unit, title).
 //! - [`observer`], [`channels`], [`steady_state`]: the streaming results.
 //! - [`simulate`](mod@simulate): the run loop.
 //! - [`damper`], [`nonlinear`]: the damper law, tyre lift-off, stops, and
 //!   the event-locating and Newton integrators for them (issue 11).
 //! - [`reference_models`]: hand-built systems for tests and benchmarks.
 
+pub mod channel;
 pub mod channels;
 pub mod damper;
 pub mod dopri;
@@ -32,6 +34,7 @@ mod fe_tests;
 #[cfg(test)]
 mod tests;
 
+pub use channel::Channel;
 pub use channels::{ChannelSample, Channels, channel_names};
 pub use iso8608::{Iso8608Class, Iso8608Road};
 pub use observer::{Discard, Observer, Sample};

@@ -2,6 +2,7 @@
 //! reads off Figures 4.1–4.12: the steady-state amplitude of each channel
 //! (fitted over the last whole periods of a sinusoidal road) and its peak.
 
+use super::channel::Channel;
 use super::channels::channel_names;
 use super::nonlinear::SwitchEvent;
 use super::observer::{Fanout, Observer};
@@ -37,20 +38,18 @@ pub struct ResponseSummary {
 }
 
 impl ResponseSummary {
-    /// Amplitude of channel `name`.
-    pub fn amplitude(&self, name: &str) -> Option<f64> {
-        self.names
-            .iter()
-            .position(|n| n == name)
-            .and_then(|i| self.amplitudes[i])
+    /// Amplitude of `channel`.
+    pub fn amplitude(&self, channel: Channel) -> Option<f64> {
+        self.index(channel).and_then(|i| self.amplitudes[i])
     }
 
-    /// Peak of channel `name`.
-    pub fn peak(&self, name: &str) -> Option<f64> {
-        self.names
-            .iter()
-            .position(|n| n == name)
-            .and_then(|i| self.peaks[i])
+    /// Peak of `channel`.
+    pub fn peak(&self, channel: Channel) -> Option<f64> {
+        self.index(channel).and_then(|i| self.peaks[i])
+    }
+
+    fn index(&self, channel: Channel) -> Option<usize> {
+        self.names.iter().position(|n| n == channel.column())
     }
 }
 

@@ -8,6 +8,7 @@
 //! 3×3 normal equations as samples arrive, so it needs O(1) memory per
 //! channel, whatever the run's length.
 
+use super::channel::Channel;
 use super::channels::{ChannelSample, channel_names};
 use super::observer::{Observer, Sample};
 use crate::model::QuarterCarOutputs;
@@ -170,13 +171,9 @@ impl SettlingCheck {
         })
     }
 
-    /// |A_last − A_previous| / A_last of channel `name` (0 when both are 0).
-    pub fn relative_change(&self, name: &str) -> Option<f64> {
-        let i = self
-            .names
-            .iter()
-            .position(|n| n == name)
-            .filter(|&i| i > 0)?;
+    /// |A_last − A_previous| / A_last of `channel` (0 when both are 0).
+    pub fn relative_change(&self, channel: Channel) -> Option<f64> {
+        let i = self.names.iter().position(|n| n == channel.column())?;
         let (a, b) = (self.last[i].amplitude()?, self.previous[i].amplitude()?);
         Some(if a == 0.0 && b == 0.0 {
             0.0
@@ -252,7 +249,7 @@ mod tests {
                     qdd: &zero,
                 });
             }
-            check.relative_change("body_displacement_m").unwrap()
+            check.relative_change(Channel::BodyDisplacement).unwrap()
         };
         assert!(run(0.0) < 1e-12);
         let change = run(0.1);

@@ -159,13 +159,13 @@ fn exact_and_dormand_prince_agree_on_two_dof() {
     let (a, _) = record(&model, &road, &spec(IntegratorKind::Exact, 5.0, 20_000.0));
     let (b, stats) = record(&model, &road, &spec(IntegratorKind::Rk45, 5.0, 20_000.0));
     for name in [
-        "body_displacement_m",
-        "body_velocity_m_s",
-        "body_acceleration_m_s2",
-        "wheel_displacement_m",
-        "tire_force_n",
+        Channel::BodyDisplacement,
+        Channel::BodyVelocity,
+        Channel::BodyAcceleration,
+        Channel::WheelDisplacement,
+        Channel::TireForce,
     ] {
-        let d = rel_max_diff(a.series(name).unwrap(), b.series(name).unwrap());
+        let d = rel_max_diff(a.series(name), b.series(name));
         println!(
             "2-DOF {name}: exact vs rk45 {d:.2e} (rk45 {} steps, {} evaluations)",
             stats.integrator_steps, stats.rhs_evaluations
@@ -192,11 +192,11 @@ fn exact_and_dormand_prince_agree_on_stiff_chain() {
         "rk45 should be stability-limited here"
     );
     for name in [
-        "body_displacement_m",
-        "wheel_displacement_m",
-        "tire_force_n",
+        Channel::BodyDisplacement,
+        Channel::WheelDisplacement,
+        Channel::TireForce,
     ] {
-        let d = rel_max_diff(a.series(name).unwrap(), b.series(name).unwrap());
+        let d = rel_max_diff(a.series(name), b.series(name));
         println!("stiff {name}: {d:.2e}");
         assert!(d < 1e-6, "{name}: {d:e}");
     }
@@ -218,8 +218,8 @@ fn exact_and_dormand_prince_agree_on_stiff_chain() {
     s_rk.integrator = IntegratorKind::Rk45;
     let (a, _) = record(&model, &flat, &s_exact);
     let (b, _) = record(&model, &flat, &s_rk);
-    for name in ["wheel_displacement_m", "body_acceleration_m_s2"] {
-        let d = rel_max_diff(a.series(name).unwrap(), b.series(name).unwrap());
+    for name in [Channel::WheelDisplacement, Channel::BodyAcceleration] {
+        let d = rel_max_diff(a.series(name), b.series(name));
         println!("stiff free vibration {name}: {d:.2e}");
         assert!(d < 1e-6, "free vibration {name}: {d:e}");
     }

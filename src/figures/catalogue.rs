@@ -9,7 +9,7 @@ use super::chart::{Figure, Mark, Panel, Series};
 use super::style::{self, model_rgb};
 use crate::analysis::iso2631::wk_gain;
 use crate::analysis::suite::SceneAnalyses;
-use crate::dynamics::ChannelSample;
+use crate::dynamics::{Channel, ChannelSample};
 use std::f64::consts::TAU;
 
 fn lighter(c: style::Rgb) -> style::Rgb {
@@ -117,8 +117,8 @@ pub fn bode(a: &SceneAnalyses) -> Figure {
         let c = model_rgb(&m.name);
         let f = &m.frf.frequencies_hz;
         for (key, what, rgb, dashed) in [
-            ("body_displacement", "body", c, false),
-            ("wheel_displacement", "wheel", lighter(c), true),
+            (Channel::BodyDisplacement, "body", c, false),
+            (Channel::WheelDisplacement, "wheel", lighter(c), true),
         ] {
             let ch = m.frf.channel(key).expect("FRF channel");
             let name = format!("{} {what}", m.name);

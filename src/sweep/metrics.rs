@@ -16,14 +16,12 @@
 //! A new group implements [`MetricGroup`] and joins [`group_names`] / [`build_group`].
 
 use super::road_holding::random_road_rms;
-use crate::analysis::frequency_response::{
-    BODY_ACCELERATION, SUSPENSION_DEFLECTION, TIRE_FORCE, frequency_response, log_grid,
-    quarter_car_response,
-};
+use crate::analysis::frequency_response::{frequency_response, log_grid, quarter_car_response};
 use crate::analysis::link_load_cases::{LoadCase, wishbone_load_cases, wishbone_unit_load_model};
 use crate::analysis::load_sweep::linear_buckling;
 use crate::analysis::ride_comfort::{RoadClass, ride_comfort};
 use crate::analysis::suite::{COMFORT_F_MAX_HZ, COMFORT_F_MIN_HZ};
+use crate::dynamics::Channel;
 use crate::scene::WishboneScene;
 use crate::scene::build::SolvedModel;
 
@@ -245,16 +243,22 @@ impl MetricGroup for Comfort {
             let m = model_of(v, name)?;
             let err = |e: crate::analysis::AnalysisError| format!("model `{name}`: {e}");
             let frf = frequency_response(&m.model, &self.grid).map_err(err)?;
-            let channel = |c: &str| &frf.channel(c).expect("every channel").values;
+            let channel = |c: Channel| &frf.channel(c).expect("every channel").values;
             for &kmh in &self.speeds_kmh {
                 let speed = kmh / 3.6;
-                let a_w = ride_comfort(&self.grid, channel(BODY_ACCELERATION), self.class, speed)
-                    .map_err(err)?
-                    .weighted_rms_m_per_s2;
-                let tire = random_road_rms(&self.grid, channel(TIRE_FORCE), self.class, speed);
+                let a_w = ride_comfort(
+                    &self.grid,
+                    channel(Channel::BodyAcceleration),
+                    self.class,
+                    speed,
+                )
+                .map_err(err)?
+                .weighted_rms_m_per_s2;
+                let tire =
+                    random_road_rms(&self.grid, channel(Channel::TireForce), self.class, speed);
                 let travel = random_road_rms(
                     &self.grid,
-                    channel(SUSPENSION_DEFLECTION),
+                    channel(Channel::SuspensionDeflection),
                     self.class,
                     speed,
                 );

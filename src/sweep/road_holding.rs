@@ -37,9 +37,8 @@ pub fn random_road_rms(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::frequency_response::{
-        SUSPENSION_DEFLECTION, TIRE_FORCE, frequency_response, log_grid,
-    };
+    use crate::analysis::frequency_response::{frequency_response, log_grid};
+    use crate::dynamics::Channel;
     use crate::dynamics::reference_models::thesis_rigid_2dof as quarter_car_2dof;
     use nalgebra::DMatrix;
     use std::f64::consts::PI;
@@ -60,7 +59,8 @@ mod tests {
         let (class, v) = (RoadClass::C, 80.0 / 3.6);
         let grid = log_grid(1e-3, 3e3, 60_000).unwrap();
         let frf = frequency_response(&model, &grid).unwrap();
-        let rms = |name: &str| random_road_rms(&grid, &frf.channel(name).unwrap().values, class, v);
+        let rms =
+            |name: Channel| random_road_rms(&grid, &frf.channel(name).unwrap().values, class, v);
 
         let n = model.dof_count();
         let m_inv = model.mass.clone().try_inverse().unwrap();
@@ -103,10 +103,10 @@ mod tests {
         let (tire_ref, defl_ref) = (var(&tire).sqrt(), var(&defl).sqrt());
         eprintln!(
             "tire force RMS {:.2} N (Lyapunov {tire_ref:.2}), travel RMS {:.5} m ({defl_ref:.5})",
-            rms(TIRE_FORCE),
-            rms(SUSPENSION_DEFLECTION)
+            rms(Channel::TireForce),
+            rms(Channel::SuspensionDeflection)
         );
-        assert!((rms(TIRE_FORCE) / tire_ref - 1.0).abs() < 2e-3);
-        assert!((rms(SUSPENSION_DEFLECTION) / defl_ref - 1.0).abs() < 2e-3);
+        assert!((rms(Channel::TireForce) / tire_ref - 1.0).abs() < 2e-3);
+        assert!((rms(Channel::SuspensionDeflection) / defl_ref - 1.0).abs() < 2e-3);
     }
 }

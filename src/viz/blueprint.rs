@@ -79,7 +79,7 @@ fn series(name: impl Into<String>, origin: impl Into<String>) -> Node {
 
 /// The plots of one speed, stacked.
 fn plots(speed_kmh: f64) -> Node {
-    let views = paths::QUANTITIES
+    let views = paths::quantities()
         .iter()
         .map(|(q, title)| series(format!("{title} — {COLOUR_KEY}"), paths::plot(speed_kmh, q)))
         .collect();
@@ -142,7 +142,7 @@ pub fn frequency_response() -> Node {
     let column = |part: an::Part| {
         let views = an::FRF_CHANNELS
             .iter()
-            .map(|(key, title)| match part {
+            .map(|&(key, title)| match part {
                 an::Part::Magnitude => plot(&format!("{title} in dB"), &x, an::frf(key, part)),
                 an::Part::Phase => plot(
                     &format!(
@@ -164,9 +164,15 @@ pub fn frequency_response() -> Node {
 
 /// Speed map: one plot per amplitude.
 pub fn speed_map() -> Node {
-    let views = an::SPEED_QUANTITIES
+    let views = crate::dynamics::Channel::FREQUENCY_RESPONSE
         .iter()
-        .map(|(q, title)| plot(title, "speed_kmh (km/h)", an::speed_map(q)))
+        .map(|&c| {
+            plot(
+                &an::speed_map_title(c),
+                "speed_kmh (km/h)",
+                an::speed_map(c),
+            )
+        })
         .collect();
     Node::grid(format!("Speed map (timeline {})", an::SPEED_KMH), views)
 }

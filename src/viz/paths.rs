@@ -22,6 +22,8 @@
 //! `load_percent` (% of λ_cr), so no axis shows a unit it does not mean.
 //! Each series is sent whole with `send_columns`.
 
+use crate::dynamics::Channel;
+
 /// The time-response timeline, seconds of simulated time.
 pub const SIM_TIME: &str = "sim_time";
 /// Root of the 3-D time response.
@@ -54,22 +56,41 @@ pub fn plots_speed(speed_kmh: f64) -> String {
     format!("{PLOTS}/{}", speed(speed_kmh))
 }
 
-/// One plotted quantity (a [`QUANTITIES`] key) at one speed.
+/// One plotted quantity (a [`quantities`] segment) at one speed.
 pub fn plot(speed_kmh: f64, quantity: &str) -> String {
     format!("{}/{quantity}", plots_speed(speed_kmh))
 }
 
-/// The plotted quantities: path segment and view title (with unit).
-pub const QUANTITIES: [(&str, &str); 5] = [
-    (DISPLACEMENT, "Road, wheel and body displacement (m)"),
-    ("body_velocity", "Body velocity (m/s)"),
-    ("body_acceleration", "Body acceleration (m/s²)"),
-    (
-        "suspension_deflection",
-        "Suspension deflection (m, compression +)",
-    ),
-    ("tire_force", "Dynamic tire force (N, compression +)"),
+/// The channels plotted on their own; road, wheel and body displacement
+/// share the [`DISPLACEMENT`] plot.
+pub const PLOTTED: [Channel; 4] = [
+    Channel::BodyVelocity,
+    Channel::BodyAcceleration,
+    Channel::SuspensionDeflection,
+    Channel::TireForce,
 ];
+
+/// The plotted quantities: path segment (a [`Channel::key`]) and view title
+/// with unit and sign convention.
+pub fn quantities() -> [(&'static str, String); 5] {
+    let titled = |c: Channel| {
+        let unit = match c.sign() {
+            Some(sign) => format!("{}, {sign}", c.unit()),
+            None => c.unit().to_string(),
+        };
+        (c.key(), format!("{} ({unit})", c.title()))
+    };
+    [
+        (
+            DISPLACEMENT,
+            "Road, wheel and body displacement (m)".to_string(),
+        ),
+        titled(PLOTTED[0]),
+        titled(PLOTTED[1]),
+        titled(PLOTTED[2]),
+        titled(PLOTTED[3]),
+    ]
+}
 /// The displacement plot's path segment.
 pub const DISPLACEMENT: &str = "displacement";
 
@@ -156,20 +177,28 @@ pub mod analysis {
     /// Root of the analyses.
     pub const ANALYSES: &str = "analyses";
 
-    /// Frequency response channels: key (as in `analysis::frequency_response`)
-    /// and the quantity with its unit per metre of road amplitude.
-    pub const FRF_CHANNELS: [(&str, &str); 5] = [
+    use crate::dynamics::Channel;
+
+    /// Frequency response channels (path segment [`Channel::key`]) and the
+    /// view title: the quantity with its unit per metre of road amplitude.
+    pub const FRF_CHANNELS: [(Channel, &str); 5] = [
         (
-            "body_displacement",
+            Channel::BodyDisplacement,
             "Body displacement transmissibility |X_body| (m/m)",
         ),
         (
-            "wheel_displacement",
+            Channel::WheelDisplacement,
             "Wheel displacement transmissibility |X_wheel| (m/m)",
         ),
-        ("body_acceleration", "Body acceleration |a_body| ((m/s²)/m)"),
-        ("suspension_deflection", "Suspension deflection |Δ| (m/m)"),
-        ("tire_force", "Dynamic tire force |F_t| (N/m)"),
+        (
+            Channel::BodyAcceleration,
+            "Body acceleration |a_body| ((m/s²)/m)",
+        ),
+        (
+            Channel::SuspensionDeflection,
+            "Suspension deflection |Δ| (m/m)",
+        ),
+        (Channel::TireForce, "Dynamic tire force |F_t| (N/m)"),
     ];
 
     /// Magnitude or phase of a frequency response channel.
@@ -192,8 +221,8 @@ pub mod analysis {
     }
 
     /// One frequency response plot: `/analyses/frf/body_displacement/magnitude`.
-    pub fn frf(channel: &str, part: Part) -> String {
-        format!("{ANALYSES}/frf/{channel}/{}", part.segment())
+    pub fn frf(channel: Channel, part: Part) -> String {
+        format!("{ANALYSES}/frf/{}/{}", channel.key(), part.segment())
     }
 
     /// The Rayleigh ξ(ω) plot.
@@ -203,18 +232,14 @@ pub mod analysis {
     /// The ride comfort table (markdown).
     pub const COMFORT_TABLE: &str = "analyses/comfort/table";
 
-    /// Speed map quantities: path segment and the amplitude with its unit.
-    pub const SPEED_QUANTITIES: [(&str, &str); 5] = [
-        ("body_displacement", "Body displacement amplitude (m)"),
-        ("wheel_displacement", "Wheel displacement amplitude (m)"),
-        ("body_acceleration", "Body acceleration amplitude (m/s²)"),
-        ("suspension_travel", "Suspension travel amplitude (m)"),
-        ("tire_force", "Dynamic tire force amplitude (N)"),
-    ];
+    /// The speed map's view title of `channel`: the amplitude with its unit.
+    pub fn speed_map_title(channel: Channel) -> String {
+        format!("{} amplitude ({})", channel.title(), channel.unit())
+    }
 
     /// One speed map plot: `/analyses/speed_map/tire_force`.
-    pub fn speed_map(quantity: &str) -> String {
-        format!("{ANALYSES}/speed_map/{quantity}")
+    pub fn speed_map(channel: Channel) -> String {
+        format!("{ANALYSES}/speed_map/{}", channel.key())
     }
 
     /// Natural frequencies followed through the load sweep (sorted ascending).

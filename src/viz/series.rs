@@ -5,7 +5,7 @@
 //! run logs step by step.
 
 use super::paths::{self, DISPLACEMENT};
-use crate::dynamics::{ChannelSample, Channels};
+use crate::dynamics::{Channel, ChannelSample, Channels};
 use rerun::{Color, RecordingStream, RecordingStreamResult, datatypes::Rgba32};
 
 /// Series colour of each model (body; the wheel is drawn lighter).
@@ -35,12 +35,14 @@ fn series(speed_kmh: f64, model: &str) -> [(String, Reader); 6] {
     [
         (p(DISPLACEMENT, "/wheel"), |c| c.wheel_displacement_m),
         (p(DISPLACEMENT, "/body"), |c| c.body_displacement_m),
-        (p("body_velocity", ""), |c| c.body_velocity_m_s),
-        (p("body_acceleration", ""), |c| c.body_acceleration_m_s2),
-        (p("suspension_deflection", ""), |c| {
+        (p(Channel::BodyVelocity.key(), ""), |c| c.body_velocity_m_s),
+        (p(Channel::BodyAcceleration.key(), ""), |c| {
+            c.body_acceleration_m_s2
+        }),
+        (p(Channel::SuspensionDeflection.key(), ""), |c| {
             c.suspension_deflection_m
         }),
-        (p("tire_force", ""), |c| c.tire_force_n),
+        (p(Channel::TireForce.key(), ""), |c| c.tire_force_n),
     ]
 }
 

@@ -224,7 +224,7 @@ fn blueprint() -> Blueprint {
             .into(),
     ]);
     let lower = Horizontal::new([
-        TimeSeriesView::new("Shown variant: road and suspension travel, mm")
+        TimeSeriesView::new("Shown variant: road and suspension deflection, mm")
             .with_origin("variant/displacement_mm")
             .into(),
         TimeSeriesView::new("Shown variant: body acceleration, m/s²")
@@ -294,7 +294,7 @@ pub fn save(
             for (name, values) in [
                 ("body_acceleration_m_s2", ch.body_acceleration_m_s2.clone()),
                 (
-                    "displacement_mm/suspension_travel",
+                    "displacement_mm/suspension_deflection",
                     mm(&ch.suspension_deflection_m),
                 ),
                 ("displacement_mm/road", mm(&ch.road_m)),

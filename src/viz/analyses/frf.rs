@@ -5,24 +5,11 @@
 //! inside the grid.
 
 use super::curves;
-use crate::analysis::frequency_response::QuarterCarResponse;
 use crate::analysis::suite::ModelAnalyses;
 use crate::viz::paths::analysis::{FREQUENCY_MHZ, FRF_CHANNELS, MARKS, Part, frf, series};
 use crate::viz::series::model_colour;
-use nalgebra::Complex;
 use rerun::{RecordingStream, RecordingStreamResult};
 use std::f64::consts::TAU;
-
-/// The value of channel `key` in a response.
-fn pick(r: &QuarterCarResponse, key: &str) -> Complex<f64> {
-    match key {
-        "body_displacement" => r.body_displacement,
-        "wheel_displacement" => r.wheel_displacement,
-        "body_acceleration" => r.body_acceleration,
-        "suspension_deflection" => r.suspension_deflection,
-        _ => r.tire_force,
-    }
-}
 
 /// Logs the frequency response of every model (colours by position).
 pub fn log_frf(rec: &RecordingStream, models: &[ModelAnalyses]) -> RecordingStreamResult<()> {
@@ -59,7 +46,7 @@ pub fn log_frf(rec: &RecordingStream, models: &[ModelAnalyses]) -> RecordingStre
                 m.resonances.iter().map(|r| {
                     (
                         r.omega_rad_s / TAU,
-                        curves::db(pick(&r.response, key).norm()),
+                        curves::db(r.response.value(key, r.omega_rad_s).norm()),
                     )
                 })
             })

@@ -3,27 +3,16 @@
 //! speeds that excite a natural frequency.
 
 use super::curves;
-use crate::analysis::speed_map::SpeedMap;
 use crate::analysis::suite::ModelAnalyses;
-use crate::viz::paths::analysis::{MARKS, SPEED_KMH, SPEED_QUANTITIES, series, speed_map};
+use crate::dynamics::Channel;
+use crate::viz::paths::analysis::{MARKS, SPEED_KMH, series, speed_map};
 use crate::viz::series::model_colour;
 use rerun::{RecordingStream, RecordingStreamResult};
 
-/// The amplitudes of a map, in [`SPEED_QUANTITIES`] order.
-fn amplitudes(m: &SpeedMap) -> [&[f64]; 5] {
-    [
-        &m.body_displacement_m,
-        &m.wheel_displacement_m,
-        &m.body_acceleration_m_per_s2,
-        &m.suspension_travel_m,
-        &m.tire_force_n,
-    ]
-}
-
 /// Logs the speed maps of the models that have one (colours by position).
 pub fn log_speed_map(rec: &RecordingStream, models: &[ModelAnalyses]) -> RecordingStreamResult<()> {
-    for (k, (q, _)) in SPEED_QUANTITIES.iter().enumerate() {
-        let plot = speed_map(q);
+    for (k, &channel) in Channel::FREQUENCY_RESPONSE.iter().enumerate() {
+        let plot = speed_map(channel);
         let mut at = Vec::new();
         for (i, m) in models.iter().enumerate() {
             let Some(map) = &m.speed_map else { continue };
@@ -39,14 +28,14 @@ pub fn log_speed_map(rec: &RecordingStream, models: &[ModelAnalyses]) -> Recordi
                 model_colour(i),
                 SPEED_KMH,
                 &map.map.speeds_km_h,
-                amplitudes(&map.map)[k].iter().copied(),
+                map.map.columns()[k].1.iter().copied(),
             )?;
             at.extend(
                 map.at_mode_speeds
                     .speeds_km_h
                     .iter()
                     .copied()
-                    .zip(amplitudes(&map.at_mode_speeds)[k].iter().copied()),
+                    .zip(map.at_mode_speeds.columns()[k].1.iter().copied()),
             );
         }
         if models.iter().any(|m| m.speed_map.is_some()) {
