@@ -28,6 +28,7 @@ use wishbone::dynamics::reference_models::{stiff_chain, thesis_rigid_2dof};
 use wishbone::dynamics::system::LinearSystem;
 use wishbone::dynamics::{IntegratorKind, RoadInput, RoadProfile, SimulationSpec, simulate};
 use wishbone::model::Model;
+use wishbone::model_id::ModelId;
 
 fn setup_us(model: &Model, h_s: f64) -> (f64, f64) {
     let reps = 200;
@@ -398,12 +399,11 @@ fn main() {
     let rigid = thesis_rigid_2dof();
     let stiff = stiff_chain(12);
     let scene = wishbone::scene::load::load_embedded_thesis(&[]).unwrap();
-    let fe = wishbone::scene::build::solve_scene(&scene)
+    let models = wishbone::scene::build::solve_scene(&scene).unwrap();
+    let fe = wishbone::scene::build::find(&models, ModelId::Fe)
         .unwrap()
-        .into_iter()
-        .map(|m| m.model)
-        .find(|m| m.name == "fe")
-        .unwrap();
+        .model
+        .clone();
     println!("one-time setup (step 1 ms):");
     for m in [&rigid, &stiff, &fe] {
         let (exact, newmark) = setup_us(m, 1e-3);
@@ -446,10 +446,10 @@ fn nonlinear() {
         "nonlinear path (starter scene, 100 mm bump at 40 km/h, lift-off and stops, 1 kHz output):"
     );
     for m in wishbone::scene::build::solve_scene(&scene).unwrap() {
-        if m.model.name == "fe_loaded" {
+        if m.id == Some(ModelId::FeLoaded) {
             continue;
         }
-        let kind = if m.model.name == "rigid" {
+        let kind = if m.id == Some(ModelId::Rigid) {
             IntegratorKind::Rk45
         } else {
             IntegratorKind::Newmark

@@ -20,6 +20,7 @@
 //! | layer | module | what it is |
 //! |---|---|---|
 //! | data | [`model`] | a linear model as the matrices of eq 3.40: M, K, S, Rayleigh C, road input r, output probes |
+//! | data | [`model_id`] | the models of the double wishbone template: rigid, fe, fe_loaded |
 //! | physics | [`vehicle`] | vehicle load cases, wheel loads and ball-joint forces (Ch. 2) |
 //! | physics | [`coil_spring`] | the coil spring rate (eq 3.12) |
 //! | physics | [`rigid`] | the rigid-link 2-DOF quarter car (Section 3.3.2) |
@@ -88,6 +89,7 @@ pub mod figures;
 pub mod kinematics;
 pub mod modal;
 pub mod model;
+pub mod model_id;
 pub mod rigid;
 pub mod scene;
 pub mod sweep;

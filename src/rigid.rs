@@ -39,7 +39,7 @@ pub fn rigid_model(qc: &QuarterCar, damping: Rayleigh) -> Model {
     let mass = DMatrix::from_row_slice(2, 2, &[qc.body_mass_kg, 0.0, 0.0, qc.wheel_mass_kg]);
     let stiffness = DMatrix::from_row_slice(2, 2, &[ke, -ke, -ke, ke + kt]);
     Model {
-        name: "rigid".into(),
+        name: crate::model_id::ModelId::Rigid.name().into(),
         kind: ModelKind::Rigid,
         dof_labels: vec!["body.v".into(), "wheel.v".into()],
         mass,

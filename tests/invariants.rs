@@ -3,7 +3,8 @@
 //! check: stiff, massless arms turn the FE model into the rigid one.
 
 use crate::util::{rel, scene_path};
-use wishbone::scene::build::{SolvedModel, solve_scene};
+use wishbone::model_id::ModelId;
+use wishbone::scene::build::{SolvedModel, find, solve_scene};
 use wishbone::scene::{load, load_embedded_thesis};
 
 fn all_models() -> Vec<SolvedModel> {
@@ -82,9 +83,10 @@ fn modes_solve_the_eigenproblem_are_mass_normalised_and_sorted() {
 fn thesis_fe_model_has_the_fourteen_freedoms_of_table_3_1() {
     // 16 freedoms of eq 3.35, less u₁ (fixed) and θ₇ (no mass, no stiffness).
     let models = solve_scene(&load_embedded_thesis(&[]).unwrap()).unwrap();
-    assert_eq!(models[1].model.dof_count(), 14);
-    assert_eq!(models[2].model.dof_count(), 14);
-    assert_eq!(models[0].model.dof_count(), 2);
+    let dofs = |id| find(&models, id).unwrap().model.dof_count();
+    assert_eq!(dofs(ModelId::Fe), 14);
+    assert_eq!(dofs(ModelId::FeLoaded), 14);
+    assert_eq!(dofs(ModelId::Rigid), 2);
 }
 
 #[test]
@@ -95,7 +97,8 @@ fn fe_with_stiff_massless_arms_recovers_the_rigid_model() {
         "links.section.youngs_modulus_pa=2.1e15".to_string(),
     ];
     let models = solve_scene(&load_embedded_thesis(&set).unwrap()).unwrap();
-    let (rigid, fe) = (&models[0], &models[1]);
+    let rigid = find(&models, ModelId::Rigid).unwrap();
+    let fe = find(&models, ModelId::Fe).unwrap();
     assert_eq!(
         fe.model.dof_count(),
         2,
@@ -112,7 +115,8 @@ fn lumped_arm_mass_is_not_needed_consistent_mass_changes_little() {
     // The arms' own mass (2 × 1.88 kg) lowers the thesis frequencies a little:
     // FE ω₁ < rigid ω₁ (Section 4.5: "do not depend on the link flexibilities strongly").
     let models = solve_scene(&load_embedded_thesis(&[]).unwrap()).unwrap();
-    let (rigid, fe) = (&models[0].modes.omega_rad_s, &models[1].modes.omega_rad_s);
+    let rigid = &find(&models, ModelId::Rigid).unwrap().modes.omega_rad_s;
+    let fe = &find(&models, ModelId::Fe).unwrap().modes.omega_rad_s;
     assert!(fe[0] < rigid[0] && rel(fe[0], rigid[0]) < 0.01);
     assert!(fe[1] < rigid[1] && rel(fe[1], rigid[1]) < 0.02);
 }

@@ -202,7 +202,10 @@ fn loaded_frequencies_from_the_120_kmh_forces_fall_further() {
     ])
     .unwrap();
     let models = solve_scene(&scene).unwrap();
-    let w = &models[2].modes.omega_rad_s;
+    let w = &wishbone::scene::build::find(&models, wishbone::model_id::ModelId::FeLoaded)
+        .unwrap()
+        .modes
+        .omega_rad_s;
     assert!(w[0] < 8.005 && w[1] < 76.099);
     assert!(
         (w[0] - 7.344).abs() < 5e-3 && (w[1] - 74.547).abs() < 5e-3,

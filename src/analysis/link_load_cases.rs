@@ -30,6 +30,7 @@ use crate::fe::condense::CondenseError;
 use crate::fe::frame::Frame;
 use crate::fe::wishbone::{self, LinkForces};
 use crate::model::{Model, Rayleigh};
+use crate::model_id::ModelId;
 use crate::scene::build::{loaded_link_forces, wishbone_spec};
 use crate::scene::{FrameScene, WishboneScene};
 use crate::vehicle::joint_forces::joint_forces;
@@ -148,7 +149,7 @@ fn check_linear(unloaded: &Model, loaded: &Model) -> Result<(), LinkLoadError> {
 pub fn wishbone_unit_load_model(s: &WishboneScene) -> Result<UnitLoadModel, LinkLoadError> {
     let spec = wishbone_spec(s);
     let build = |forces: LinkForces| {
-        wishbone::wishbone_model("fe", &spec, forces, Rayleigh::NONE).map(|b| b.model)
+        wishbone::wishbone_model(ModelId::Fe.name(), &spec, forces, Rayleigh::NONE).map(|b| b.model)
     };
     let unloaded = build(LinkForces::default())?;
     let upper = build(LinkForces {
@@ -247,7 +248,7 @@ pub fn wishbone_load_cases(s: &WishboneScene) -> Vec<LoadCase> {
         ));
     }
     out.push(LoadCase {
-        name: "fe_loaded".into(),
+        name: ModelId::FeLoaded.name().into(),
         speed_kmh: None,
         wheel_load: None,
         link_forces_n: forces_list(loaded_link_forces(s)),

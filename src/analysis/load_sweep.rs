@@ -375,7 +375,10 @@ mod tests {
         let s = thesis();
         let unit = wishbone_unit_load_model(&s).unwrap();
         let cases = wishbone_load_cases(&s);
-        let case = cases.iter().find(|c| c.name == "fe_loaded").unwrap();
+        let case = cases
+            .iter()
+            .find(|c| c.name == crate::analysis::suite::BUCKLING_CASE)
+            .unwrap();
         let sweep = sweep_case(
             &unit,
             case,
@@ -387,9 +390,7 @@ mod tests {
         .unwrap();
         let row = &sweep.natural_frequencies_rad_s[sweep.unit_load_index.unwrap()];
         let models = solve_scene(&load_embedded_thesis(&[]).unwrap()).unwrap();
-        let loaded = &models
-            .iter()
-            .find(|m| m.model.name == "fe_loaded")
+        let loaded = &crate::scene::build::find(&models, crate::model_id::ModelId::FeLoaded)
             .unwrap()
             .modes
             .omega_rad_s;

@@ -24,6 +24,7 @@ use super::rayleigh_curve::{RayleighCurve, rayleigh_curve};
 use super::ride_comfort::{RideComfort, RoadClass, ride_comfort_of_model};
 use super::speed_map::{SinusoidalRoad, SpeedMap, speed_grid_km_h, speed_map};
 use crate::dynamics::road::RoadProfile;
+use crate::model_id::ModelId;
 use crate::scene::WishboneScene;
 use crate::scene::build::SolvedModel;
 
@@ -50,10 +51,11 @@ pub const COMFORT_F_MIN_HZ: f64 = 0.5;
 pub const COMFORT_F_MAX_HZ: f64 = 80.0;
 /// Points of the comfort integral.
 pub const COMFORT_POINTS: usize = 800;
-/// The load case whose buckling mode is shown.
-pub const BUCKLING_CASE: &str = "fe_loaded";
+/// The load case whose buckling mode is shown (the link loads `fe_loaded`
+/// carries, named after it).
+pub const BUCKLING_CASE: &str = ModelId::FeLoaded.name();
 /// The model the buckling mode is drawn on (same coordinates as the sweep's).
-pub const BUCKLING_MODEL: &str = "fe_loaded";
+pub const BUCKLING_MODEL: ModelId = ModelId::FeLoaded;
 
 /// A natural frequency inside the frequency response grid.
 #[derive(Debug, Clone, PartialEq)]
@@ -253,7 +255,7 @@ pub fn scene_analyses(
             .iter()
             .find(|c| c.case.name == BUCKLING_CASE)
             .and_then(|c| c.buckling.as_ref()),
-        models.iter().find(|m| m.model.name == BUCKLING_MODEL),
+        crate::scene::build::find(models, BUCKLING_MODEL),
     ) {
         (Some(b), Some(m)) => {
             let shape = m.model.dof_labels.iter().map(|l| {
@@ -265,7 +267,7 @@ pub fn scene_analyses(
             });
             Some(BucklingShape {
                 case: BUCKLING_CASE.into(),
-                model: BUCKLING_MODEL.into(),
+                model: BUCKLING_MODEL.name().into(),
                 load_factor: b.load_factor,
                 shape: DVector::from_vec(shape.collect::<Result<_, _>>()?),
             })
@@ -318,14 +320,12 @@ mod tests {
         let sweep = a
             .sweeps
             .iter()
-            .find(|c| c.case.name == "fe_loaded")
+            .find(|c| c.case.name == BUCKLING_CASE)
             .unwrap();
         assert_eq!(b.load_factor, sweep.buckling.as_ref().unwrap().load_factor);
         assert_eq!(
             b.shape.len(),
-            models
-                .iter()
-                .find(|m| m.model.name == "fe_loaded")
+            crate::scene::build::find(&models, ModelId::FeLoaded)
                 .unwrap()
                 .model
                 .dof_count()

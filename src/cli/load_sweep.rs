@@ -49,7 +49,7 @@ pub fn run(args: &LoadSweepArgs) -> anyhow::Result<ExitCode> {
     };
     let (model_name, model, cases) = match &scene.kind {
         SceneKind::DoubleWishbone(s) => (
-            "fe".to_string(),
+            crate::model_id::ModelId::Fe.name().to_string(),
             wishbone_unit_load_model(s).map_err(|e| error("links", e.to_string()))?,
             wishbone_load_cases(s),
         ),

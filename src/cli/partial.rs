@@ -22,7 +22,7 @@ pub fn solve(
     for m in solve_each(scene)? {
         let name = match &m {
             Ok(s) => s.model.name.clone(),
-            Err(f) => f.model.clone(),
+            Err(f) => f.model.name().to_string(),
         };
         if !wanted.is_empty() && !wanted.contains(&name) {
             continue;

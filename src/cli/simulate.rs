@@ -10,7 +10,8 @@ use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES};
 use crate::dynamics::observer::{Fanout, Observer, Sample};
 use crate::dynamics::response::{ResponseSummary, run_response};
 use crate::dynamics::simulate::SimulationSpec;
-use crate::scene::build::{SolvedModel, WISHBONE_MODELS, road_input};
+use crate::model_id::ModelId;
+use crate::scene::build::{SolvedModel, road_input};
 use crate::scene::build_suspension::static_wheel_load_n;
 use crate::scene::{SimulationSettings, WishboneScene};
 use anyhow::Context;
@@ -109,9 +110,9 @@ pub fn select_models(
 ) -> anyhow::Result<Vec<SolvedModel>> {
     for w in wanted {
         anyhow::ensure!(
-            WISHBONE_MODELS.contains(&w.as_str()),
+            ModelId::from_name(w).is_some(),
             "{file}: --model: unknown model `{w}`: expected one of {}",
-            WISHBONE_MODELS.join(", ")
+            ModelId::names()
         );
     }
     Ok(models

@@ -146,7 +146,8 @@ pub fn mode_captions(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::build::solve_scene;
+    use crate::model_id::ModelId;
+    use crate::scene::build::{find, solve_scene};
     use crate::scene::load_embedded_thesis;
 
     fn thesis() -> (Vec<SolvedModel>, crate::scene::WishboneScene) {
@@ -173,7 +174,7 @@ mod tests {
             let phi = m.modes.shape(0);
             assert!((phi.dot(&(&m.model.mass * &phi)) - 1.0).abs() < 1e-9);
         }
-        let fe = mode_captions(&models[1], None, 4);
+        let fe = mode_captions(find(&models, ModelId::Fe).unwrap(), None, 4);
         assert!(
             fe[2].name.as_deref().is_some_and(|n| n.contains("-link")),
             "{:?}",
@@ -208,7 +209,7 @@ mod tests {
         }
         // The FE axial/bending link modes are far past critical damping; the
         // two quarter-car modes are not (thesis §4.2: ξ ≈ 0.2).
-        let fe = mode_captions(&models[1], None, 4);
+        let fe = mode_captions(find(&models, ModelId::Fe).unwrap(), None, 4);
         assert!(!fe[0].overdamped() && !fe[1].overdamped() && fe[2].overdamped());
     }
 }

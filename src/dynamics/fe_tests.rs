@@ -7,6 +7,7 @@ use super::steady_state::whole_period_window_start;
 use super::system::LinearSystem;
 use super::*;
 use crate::model::Model;
+use crate::model_id::ModelId;
 use crate::scene::{self, SceneKind};
 
 fn sine_road(speed_kmh: f64) -> RoadInput {
@@ -19,7 +20,7 @@ fn sine_road(speed_kmh: f64) -> RoadInput {
     )
 }
 
-fn thesis_models(stiff_massless_arms: bool) -> Vec<Model> {
+fn thesis_models(stiff_massless_arms: bool) -> Vec<(ModelId, Model)> {
     let mut scene = scene::load::load_embedded_thesis(&[]).unwrap();
     if stiff_massless_arms {
         let SceneKind::DoubleWishbone(s) = &mut scene.kind else {
@@ -31,8 +32,14 @@ fn thesis_models(stiff_massless_arms: bool) -> Vec<Model> {
     scene::build::solve_scene(&scene)
         .unwrap()
         .into_iter()
-        .map(|m| m.model)
+        .map(|m| (m.id.unwrap(), m.model))
         .collect()
+}
+
+/// One model of [`thesis_models`].
+fn thesis_model(id: ModelId, stiff_massless_arms: bool) -> Model {
+    let mut models = thesis_models(stiff_massless_arms).into_iter();
+    models.find(|m| m.0 == id).unwrap().1
 }
 
 fn spec(integrator: IntegratorKind, duration_s: f64, output_hz: f64) -> SimulationSpec {
@@ -82,7 +89,10 @@ fn body_wheel_amplitudes(model: &Model, speed_kmh: f64) -> (f64, f64) {
 #[test]
 fn exact_and_dormand_prince_agree_on_fe_models_over_a_short_window() {
     // Second method as the reference; 2 ms at 100 kHz (hold error ≪ 1e-6).
-    for model in thesis_models(false).iter().filter(|m| m.name != "rigid") {
+    for (_, model) in thesis_models(false)
+        .iter()
+        .filter(|m| m.0 != ModelId::Rigid)
+    {
         let sys = LinearSystem::new(model).unwrap();
         let ex = ExactDiscretisation::new(&sys, model.damping.a1_per_s, model.damping.a2_s, 1e-3)
             .unwrap();
@@ -146,7 +156,7 @@ fn three_models_body_amplitudes_are_close_and_follow_the_thesis() {
     // frequency response, (K + S − ω²M + iωC)X = rY, to 0.05 %.
     let models = thesis_models(false);
     let mut body = std::collections::BTreeMap::new();
-    for m in &models {
+    for (id, m) in &models {
         let (b80, w80) = body_wheel_amplitudes(m, 80.0);
         let (b120, w120) = body_wheel_amplitudes(m, 120.0);
         println!(
@@ -167,12 +177,12 @@ fn three_models_body_amplitudes_are_close_and_follow_the_thesis() {
                 m.name
             );
         }
-        body.insert(m.name.clone(), (b80, b120));
+        body.insert(*id, (b80, b120));
     }
-    let (r80, r120) = body["rigid"];
-    assert!(body["fe_loaded"].0 < r80 && body["fe_loaded"].1 < r120);
-    for (name, tol) in [("fe", 0.03), ("fe_loaded", 0.30)] {
-        let (b80, b120) = body[name];
+    let (r80, r120) = body[&ModelId::Rigid];
+    assert!(body[&ModelId::FeLoaded].0 < r80 && body[&ModelId::FeLoaded].1 < r120);
+    for (name, tol) in [(ModelId::Fe, 0.03), (ModelId::FeLoaded, 0.30)] {
+        let (b80, b120) = body[&name];
         let (d80, d120) = (b80 / r80 - 1.0, b120 / r120 - 1.0);
         println!(
             "{name} vs rigid: {:+.2} % at 80, {:+.2} % at 120 km/h",
@@ -187,10 +197,12 @@ fn three_models_body_amplitudes_are_close_and_follow_the_thesis() {
 fn fe_with_stiff_massless_arms_reproduces_the_two_dof_response() {
     // Two models of one system (thesis Section 4.5: "the simple model is
     // adequate"): E × 10⁴ and massless arms must give the rigid time response.
-    let models = thesis_models(true);
     let road = sine_road(80.0);
-    let rigid = record(&models[0], &road, &spec(IntegratorKind::Exact, 3.0, 1000.0));
-    let fe = record(&models[1], &road, &spec(IntegratorKind::Exact, 3.0, 1000.0));
+    let run = |id| {
+        let model = thesis_model(id, true);
+        record(&model, &road, &spec(IntegratorKind::Exact, 3.0, 1000.0))
+    };
+    let (rigid, fe) = (run(ModelId::Rigid), run(ModelId::Fe));
     for name in [
         Channel::BodyDisplacement,
         Channel::WheelDisplacement,

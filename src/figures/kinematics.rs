@@ -27,7 +27,7 @@ pub fn kinematics(s: &WishboneScene) -> anyhow::Result<Figure> {
             e.reason
         )
     })?;
-    let rgb = model_rgb("rigid");
+    let rgb = model_rgb(crate::model_id::ModelId::Rigid.name());
     let panel = |y_label: &str, name: &str, f: &dyn Fn(&curves::BumpPoint) -> f64| Panel {
         x_label: "wheel-centre travel (mm, bump +)".into(),
         y_label: y_label.into(),

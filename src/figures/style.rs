@@ -4,6 +4,7 @@
 //! font (DejaVu Sans, licence in `assets/fonts/DejaVuSans-LICENSE.txt`) so
 //! PNGs need no system font.
 
+use crate::model_id::ModelId;
 use std::sync::Once;
 
 /// An RGB colour.
@@ -31,11 +32,11 @@ pub fn register_font() {
 
 /// The colour of model `name` (the viewer's series colours), grey when unknown.
 pub fn model_rgb(name: &str) -> Rgb {
-    match name {
-        "rigid" => (60, 130, 230),
-        "fe" => (240, 140, 30),
-        "fe_loaded" => (60, 190, 90),
-        _ => (110, 110, 110),
+    match ModelId::from_name(name) {
+        Some(ModelId::Rigid) => (60, 130, 230),
+        Some(ModelId::Fe) => (240, 140, 30),
+        Some(ModelId::FeLoaded) => (60, 190, 90),
+        None => (110, 110, 110),
     }
 }
 

@@ -11,12 +11,16 @@ use crate::fe::layout::FrameLayout;
 use crate::fe::wishbone::{self, LinkForces, WishboneSpec};
 use crate::modal::{self, ModalError, Modes};
 use crate::model::{Model, Rayleigh};
+use crate::model_id::ModelId;
 use crate::rigid::rigid_model;
 use crate::vehicle::report::loads_at;
 
 /// A model with its modes and, for FE models, its geometry.
 #[derive(Debug, Clone)]
 pub struct SolvedModel {
+    /// Which model of the double wishbone template it is (`None` for a
+    /// frame scene's model).
+    pub id: Option<ModelId>,
     /// The model, damping set.
     pub model: Model,
     /// Its modes.
@@ -35,8 +39,10 @@ pub fn road_input(road: &RoadProfile, speed_kmh: f64) -> RoadInput {
     RoadInput::from_kmh(road.clone(), speed_kmh)
 }
 
-/// The model names of the `double_wishbone` template, in order.
-pub const WISHBONE_MODELS: [&str; 3] = ["rigid", "fe", "fe_loaded"];
+/// The model `id` among `models`, if it is there.
+pub fn find(models: &[SolvedModel], id: ModelId) -> Option<&SolvedModel> {
+    models.iter().find(|m| m.id == Some(id))
+}
 
 /// The FE spec of a wishbone scene. The FE spring acts vertically at the
 /// front-view seat, which moves by the fraction s of the wheel travel in the
@@ -81,8 +87,8 @@ pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
 /// A model of a scene that could not be built or solved.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelFailure {
-    /// The model's name.
-    pub model: String,
+    /// The model.
+    pub model: ModelId,
     /// Why, naming the key to change.
     pub error: SceneError,
 }
@@ -99,27 +105,27 @@ pub fn solve_each(scene: &Scene) -> Result<Vec<Result<SolvedModel, ModelFailure>
     match &scene.kind {
         SceneKind::DoubleWishbone(s) => {
             let spec = wishbone_spec(s);
-            let fail = |model: &str, error: SceneError| ModelFailure {
-                model: model.into(),
-                error,
-            };
+            let fail = |model: ModelId, error: SceneError| ModelFailure { model, error };
             let rigid = (|| {
                 let mut rigid = rigid_model(&s.quarter_car, Rayleigh::NONE);
                 super::build_suspension::attach(&mut rigid, s).map_err(|e| error("damping", &e))?;
-                finish(rigid, None, None, Some(s.damping)).map_err(|e| error("quarter_car", &e))
+                finish(ModelId::Rigid, rigid, None, None, Some(s.damping))
+                    .map_err(|e| error("quarter_car", &e))
             })()
-            .map_err(|e| fail("rigid", e));
+            .map_err(|e| fail(ModelId::Rigid, e));
             let mut out = vec![rigid];
-            for (name, forces, key) in [
-                ("fe", LinkForces::default(), "links"),
-                ("fe_loaded", loaded_link_forces(s), "link_loads"),
+            for (id, forces, key) in [
+                (ModelId::Fe, LinkForces::default(), "links"),
+                (ModelId::FeLoaded, loaded_link_forces(s), "link_loads"),
             ] {
+                let name = id.name();
                 let solved = (|| {
                     let mut built = wishbone::wishbone_model(name, &spec, forces, Rayleigh::NONE)
                         .map_err(|e| error("hardpoints", &e))?;
                     super::build_suspension::attach(&mut built.model, s)
                         .map_err(|e| error("damping", &e))?;
                     finish(
+                        id,
                         built.model,
                         Some(built.layout),
                         Some(forces),
@@ -138,7 +144,7 @@ pub fn solve_each(scene: &Scene) -> Result<Vec<Result<SolvedModel, ModelFailure>
                         _ => error(key, &format!("{e} (model `{name}`)")),
                     })
                 })()
-                .map_err(|e| fail(name, e));
+                .map_err(|e| fail(id, e));
                 out.push(solved);
             }
             Ok(out)
@@ -146,7 +152,8 @@ pub fn solve_each(scene: &Scene) -> Result<Vec<Result<SolvedModel, ModelFailure>
         SceneKind::Frame(s) => {
             let (built, _) = wishbone::frame_model(&s.model_name, &s.frame, Rayleigh::NONE)
                 .map_err(|e| error("supports", &e))?;
-            let solved = finish(built.model, Some(built.layout), None, s.damping).map_err(|e| {
+            let solved = finish_model(None, built.model, Some(built.layout), None, s.damping);
+            let solved = solved.map_err(|e| {
                 let key = match e {
                     ModalError::MassNotPositiveDefinite | ModalError::NoMass => "masses",
                     ModalError::NonFinite { .. } => "sections",
@@ -185,8 +192,20 @@ fn newtons(v: f64) -> String {
     }
 }
 
-/// Solves the modes and sets the damping.
+/// Solves the modes and sets the damping of template model `id`.
 fn finish(
+    id: ModelId,
+    model: Model,
+    layout: Option<FrameLayout>,
+    link_forces: Option<LinkForces>,
+    damping: Option<DampingSpec>,
+) -> Result<SolvedModel, ModalError> {
+    finish_model(Some(id), model, layout, link_forces, damping)
+}
+
+/// Solves the modes and sets the damping.
+fn finish_model(
+    id: Option<ModelId>,
     mut model: Model,
     layout: Option<FrameLayout>,
     link_forces: Option<LinkForces>,
@@ -206,6 +225,7 @@ fn finish(
         .or(from_ratio)
         .unwrap_or(Rayleigh::NONE);
     Ok(SolvedModel {
+        id,
         model,
         modes,
         layout,

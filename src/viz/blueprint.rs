@@ -197,14 +197,20 @@ pub fn load_sweep(models: &[&str], one: Extent) -> Node {
         "Buckling margins",
         an::SWEEP_TABLE,
     )];
-    if models.contains(&BUCKLING_MODEL) {
+    if models.contains(&BUCKLING_MODEL.name()) {
         let title = format!(
             "Buckling mode of {BUCKLING_MODEL} (timeline {})",
-            paths::buckling_timeline(BUCKLING_MODEL)
+            paths::buckling_timeline(BUCKLING_MODEL.name())
         );
         side.insert(
             0,
-            view3d(title, paths::buckling(BUCKLING_MODEL), one, 1.0, false),
+            view3d(
+                title,
+                paths::buckling(BUCKLING_MODEL.name()),
+                one,
+                1.0,
+                false,
+            ),
         );
     }
     Node::horizontal(

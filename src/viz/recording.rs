@@ -9,6 +9,7 @@ use super::pose::{Rig, pose};
 use super::scene3d::{Lifetime, log_pose, log_rig, log_road};
 use super::{modes, series, table};
 use crate::dynamics::{ChannelSample, Channels, Observer, RoadInput, Sample};
+use crate::model_id::ModelId;
 use crate::scene::WishboneScene;
 use crate::scene::build::SolvedModel;
 use crate::vehicle::report::LoadReport;
@@ -24,12 +25,13 @@ pub fn model_offset_m(index: usize, count: usize, spacing_m: f64) -> f64 {
 
 /// The label drawn over a model.
 pub fn model_label(m: &SolvedModel) -> String {
-    match (m.model.name.as_str(), m.link_forces) {
-        ("rigid", _) => "rigid · 2 DOF".into(),
-        (name, Some(f)) if f.upper_n != 0.0 || f.lower_n != 0.0 => {
+    let name = &m.model.name;
+    match (m.id, m.link_forces) {
+        (Some(ModelId::Rigid), _) => format!("{name} · 2 DOF"),
+        (_, Some(f)) if f.upper_n != 0.0 || f.lower_n != 0.0 => {
             format!("{name} · axial {:+.0} / {:+.0} N", f.upper_n, f.lower_n)
         }
-        (name, _) => format!("{name} · flexible, {} DOF", m.model.dof_count()),
+        _ => format!("{name} · flexible, {} DOF", m.model.dof_count()),
     }
 }
 
