@@ -8,3 +8,4 @@ pub mod element;
 pub mod frame;
 pub mod layout;
 pub mod wishbone;
+pub mod wishbone_node;

@@ -17,6 +17,7 @@ use super::condense::{self, CondenseError};
 use super::element::{self, Section};
 use super::frame::{Dof, Frame, Member, NodeDof, PointMass, Spring};
 use super::layout::FrameLayout;
+use super::wishbone_node::WishboneNode;
 use super::{assembly, assembly::AssembledFrame};
 use crate::model::{Model, ModelKind, Probe, QuarterCarOutputs, Rayleigh};
 use crate::rigid::QuarterCar;
@@ -65,10 +66,11 @@ pub fn frame(spec: &WishboneSpec, forces: LinkForces) -> Frame {
     let h = &spec.hardpoints;
     let qc = &spec.quarter_car;
     let mut f = Frame::default();
-    let ui = f.add_node("upper_inner", h.upper_inner_m);
-    let uo = f.add_node("upper_outer", h.upper_outer_m);
-    let li = f.add_node("lower_inner", h.lower_inner_m);
-    let lo = f.add_node("lower_outer", h.lower_outer_m);
+    // the named nodes first, in WishboneNode::ALL order (their indices)
+    let ui = f.add_node(WishboneNode::UpperInner.name(), h.upper_inner_m);
+    let uo = f.add_node(WishboneNode::UpperOuter.name(), h.upper_outer_m);
+    let li = f.add_node(WishboneNode::LowerInner.name(), h.lower_inner_m);
+    let lo = f.add_node(WishboneNode::LowerOuter.name(), h.lower_outer_m);
     let s = qc.spring_seat_fraction;
     // the spring seat splits the arm that carries it (the thesis: the lower)
     let (inner, outer, inner_m, outer_m) = if qc.spring_on_upper_arm {
@@ -80,7 +82,7 @@ pub fn frame(spec: &WishboneSpec, forces: LinkForces) -> Frame {
         inner_m[0] + s * (outer_m[0] - inner_m[0]),
         inner_m[1] + s * (outer_m[1] - inner_m[1]),
     ];
-    let seat = f.add_node("spring_seat", seat_at);
+    let seat = f.add_node(WishboneNode::SpringSeat.name(), seat_at);
     let member = |name: &str, start, end, p| Member {
         name: name.into(),
         start,
@@ -192,7 +194,6 @@ pub fn wishbone_model(
 ) -> Result<FrameModel, CondenseError> {
     let f = frame(spec, forces);
     let (mut built, assembled) = frame_model(name, &f, damping)?;
-    let node = |n: &str| f.node_index(n).expect("wishbone node");
     let full_weight = |pairs: &[(NodeDof, f64)]| {
         let mut w = DVector::zeros(assembled.labels.len());
         for (at, c) in pairs {
@@ -202,18 +203,13 @@ pub fn wishbone_model(
         }
         built.layout.expand.transpose() * w
     };
-    let body = NodeDof {
-        node: node("upper_inner"),
+    let vertical = |node: WishboneNode| NodeDof {
+        node: node.index(),
         dof: Dof::V,
     };
-    let wheel = NodeDof {
-        node: node("upper_outer"),
-        dof: Dof::V,
-    };
-    let seat = NodeDof {
-        node: node("spring_seat"),
-        dof: Dof::V,
-    };
+    let body = vertical(WishboneNode::UpperInner);
+    let wheel = vertical(WishboneNode::UpperOuter);
+    let seat = vertical(WishboneNode::SpringSeat);
     let index_of = |at: NodeDof| {
         let label = &assembled.labels[assembled.equation(at).expect("free")];
         built

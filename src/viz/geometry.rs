@@ -255,6 +255,7 @@ mod tests {
     use super::*;
     use crate::fe::element::Section;
     use crate::fe::wishbone::{Hardpoints, LinkForces, WishboneSpec, wishbone_model};
+    use crate::fe::wishbone_node::WishboneNode;
     use crate::model::Rayleigh;
     use crate::rigid::QuarterCar;
 
@@ -311,10 +312,10 @@ mod tests {
         let fe = thesis_fe();
         let q = DVector::from_fn(fe.model.dof_count(), |i, _| 1e-3 * ((i as f64) * 1.7).sin());
         let q_all = fe.layout.expand(&q);
-        let node = |name: &str| fe.layout.nodes.iter().position(|n| n.name == name).unwrap();
+        let node = WishboneNode::index;
         for (member, inner, outer) in [
-            ("upper", "upper_inner", "upper_outer"),
-            ("lower", "lower_inner", "lower_outer"),
+            ("upper", WishboneNode::UpperInner, WishboneNode::UpperOuter),
+            ("lower", WishboneNode::LowerInner, WishboneNode::LowerOuter),
         ] {
             let p = fe_profile(&fe.layout, member, &q_all, 9, 1.0, 20.0);
             let (di, d_o) = (
@@ -345,12 +346,7 @@ mod tests {
         let fe = thesis_fe();
         let q = DVector::from_fn(fe.model.dof_count(), |i, _| 1e-3 * ((i as f64) * 0.9).cos());
         let q_all = fe.layout.expand(&q);
-        let seat = fe
-            .layout
-            .nodes
-            .iter()
-            .position(|n| n.name == "spring_seat")
-            .unwrap();
+        let seat = WishboneNode::SpringSeat.index();
         let want = fe.layout.node_displacement(seat, &q_all);
         let got = profile_at(&fe_profile(&fe.layout, "lower", &q_all, 5, 1.0, 1.0), 0.5);
         assert!((got[0] - want[0]).abs() < 1e-14 && (got[1] - want[1]).abs() < 1e-14);
