@@ -30,6 +30,7 @@
 
 use super::expm::expm;
 use super::system::LinearSystem;
+use super::system_error::SystemError;
 use nalgebra::{DMatrix, DVector, Matrix2, SymmetricEigen, Vector2};
 
 /// One mode's exact one-step map.
@@ -74,12 +75,12 @@ impl ExactDiscretisation {
         a1_per_s: f64,
         a2_s: f64,
         step_s: f64,
-    ) -> Result<ExactDiscretisation, String> {
+    ) -> Result<ExactDiscretisation, SystemError> {
         let l = system.mass_cholesky.l();
         let l_inv = l
             .clone()
             .try_inverse()
-            .ok_or("mass Cholesky factor is singular")?;
+            .ok_or(SystemError::SingularMassFactor)?;
         let mut k_tilde = &l_inv * &system.stiffness * l_inv.transpose();
         k_tilde = (&k_tilde + k_tilde.transpose()) * 0.5;
         let eig = SymmetricEigen::new(k_tilde);
@@ -112,7 +113,7 @@ impl ExactDiscretisation {
         force: f64,
         h: f64,
         lambda_scale: f64,
-    ) -> Result<ModeStep, String> {
+    ) -> Result<ModeStep, SystemError> {
         // Rigid-body (λ ≈ 0) modes keep s = 1 to avoid dividing by ~0.
         let scale = if lambda.abs() > 1e-14 * lambda_scale {
             lambda.abs().sqrt()
@@ -125,8 +126,8 @@ impl ExactDiscretisation {
         aug[(1, 1)] = -damping * h;
         aug[(1, 2)] = h; // unit input on η̇; scaled by fᵢ below
         aug[(2, 3)] = 1.0;
-        let e = expm(&aug).ok_or_else(|| {
-            format!("matrix exponential failed for the mode with ω² = {lambda:e} 1/s²")
+        let e = expm(&aug).ok_or(SystemError::MatrixExponential {
+            omega_squared: lambda,
         })?;
         Ok(ModeStep {
             scale,

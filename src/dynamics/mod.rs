@@ -2,7 +2,8 @@
 //! integrators of M q̈ + C q̇ + (K + S) q = r · y_g(t), and the output channels.
 //!
 //! - [`road`], [`iso8608`]: what the tire rolls over.
-//! - [`system`]: the validated matrices shared by the integrators.
+//! - [`system`]: the validated matrices shared by the integrators;
+//!   [`system_error`]: why a model cannot be integrated.
 //! - [`exact`] (default, with [`expm`]), [`dopri`], [`newmark`]: integrators.
 //! - [`channel`]: the output quantities (key, unit, title).
 //! - [`observer`], [`channels`], [`steady_state`]: the streaming results.
@@ -28,6 +29,7 @@ pub mod road;
 pub mod simulate;
 pub mod steady_state;
 pub mod system;
+pub mod system_error;
 
 #[cfg(test)]
 mod fe_tests;

@@ -5,6 +5,7 @@
 //! step is one solve.
 
 use super::system::LinearSystem;
+use super::system_error::SystemError;
 use nalgebra::{Cholesky, DVector, Dyn};
 
 const GAMMA: f64 = 0.5;
@@ -31,13 +32,12 @@ pub struct NewmarkState {
 
 impl Newmark {
     /// Factorises K̂ = K + γ/(βh)·C + 1/(βh²)·M.
-    pub fn new(system: &LinearSystem, step_s: f64) -> Result<Newmark, String> {
+    pub fn new(system: &LinearSystem, step_s: f64) -> Result<Newmark, SystemError> {
         let h = step_s;
         let k_hat = &system.stiffness
             + &system.damping * (GAMMA / (BETA * h))
             + &system.mass * (1.0 / (BETA * h * h));
-        let k_hat =
-            Cholesky::new(k_hat).ok_or("Newmark effective stiffness is not positive definite")?;
+        let k_hat = Cholesky::new(k_hat).ok_or(SystemError::NewmarkNotPositiveDefinite)?;
         Ok(Newmark { step_s, k_hat })
     }
 

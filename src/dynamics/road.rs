@@ -71,20 +71,20 @@ impl RoadProfile {
     }
 
     /// Checks that the profile's parameters are finite and lengths positive;
-    /// the message names the offending parameter.
-    pub fn validate(&self) -> Result<(), String> {
-        let finite = |name: &str, v: f64| {
-            if v.is_finite() {
+    /// the error names the offending parameter.
+    pub fn validate(&self) -> Result<(), RoadError> {
+        let finite = |name: &'static str, value: f64| {
+            if value.is_finite() {
                 Ok(())
             } else {
-                Err(format!("road {name} = {v} must be finite"))
+                Err(RoadError::NotFinite { name, value })
             }
         };
-        let positive = |name: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
+        let positive = |name: &'static str, value: f64| {
+            if value.is_finite() && value > 0.0 {
                 Ok(())
             } else {
-                Err(format!("road {name} = {v} must be > 0"))
+                Err(RoadError::NotPositive { name, value })
             }
         };
         match self {
@@ -147,16 +147,42 @@ impl RoadInput {
         }
     }
 
-    /// Checks the speed and the profile; the message names the parameter.
-    pub fn validate(&self) -> Result<(), String> {
+    /// Checks the speed and the profile; the error names the parameter.
+    pub fn validate(&self) -> Result<(), RoadError> {
         if !self.speed_m_s.is_finite() || self.speed_m_s < 0.0 {
-            return Err(format!(
-                "road speed_m_s = {} must be finite and ≥ 0",
-                self.speed_m_s
-            ));
+            return Err(RoadError::Speed {
+                speed_m_s: self.speed_m_s,
+            });
         }
         self.profile.validate()
     }
+}
+
+/// Why a road input cannot be driven over; each names the parameter.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RoadError {
+    /// A parameter is NaN or infinite.
+    #[error("road {name} = {value} must be finite")]
+    NotFinite {
+        /// The parameter, e.g. `amplitude_m`.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A length is not positive.
+    #[error("road {name} = {value} must be > 0")]
+    NotPositive {
+        /// The parameter, e.g. `wavelength_m`.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The speed is negative or not finite.
+    #[error("road speed_m_s = {speed_m_s} must be finite and ≥ 0")]
+    Speed {
+        /// The speed, m/s.
+        speed_m_s: f64,
+    },
 }
 
 impl std::fmt::Display for RoadProfile {
@@ -240,6 +266,7 @@ mod tests {
             }
             .validate()
             .unwrap_err()
+            .to_string()
             .contains("wavelength_m")
         );
     }

@@ -8,7 +8,7 @@ use super::exact::ExactDiscretisation;
 use super::newmark::{Newmark, NewmarkState};
 use super::nonlinear::{NonlinearReport, Plant, event_dopri, newmark_newton};
 use super::observer::{Observer, Sample};
-use super::road::RoadInput;
+use super::road::{RoadError, RoadInput};
 use super::system::LinearSystem;
 use crate::model::Model;
 use nalgebra::DVector;
@@ -134,7 +134,7 @@ pub enum SimulationError {
         reason: String,
     },
     /// The road input is invalid.
-    InvalidRoad(String),
+    InvalidRoad(RoadError),
     /// A value became NaN or infinite.
     NonFinite {
         /// Model name.
@@ -317,9 +317,9 @@ pub fn simulate_reporting(
 ) -> Result<(RunStats, Option<NonlinearReport>), SimulationError> {
     let steps = check_spec(model, spec)?;
     road.validate().map_err(SimulationError::InvalidRoad)?;
-    let system = LinearSystem::new(model).map_err(|reason| SimulationError::InvalidModel {
+    let system = LinearSystem::new(model).map_err(|e| SimulationError::InvalidModel {
         model: model.name.clone(),
-        reason,
+        reason: e.to_string(),
     })?;
     let kind = spec.integrator.resolve(model);
     if kind == IntegratorKind::Exact && !model.is_rayleigh_only() {
@@ -369,9 +369,9 @@ pub fn simulate_reporting(
         IntegratorKind::Exact | IntegratorKind::Auto => {
             let exact =
                 ExactDiscretisation::new(&system, model.damping.a1_per_s, model.damping.a2_s, h)
-                    .map_err(|reason| SimulationError::InvalidModel {
+                    .map_err(|e| SimulationError::InvalidModel {
                         model: model.name.clone(),
-                        reason,
+                        reason: e.to_string(),
                     })?;
             let mut z = exact.modal_state(&q0, &qd0);
             let mut work = [DVector::zeros(n), DVector::zeros(n), DVector::zeros(n)];
@@ -398,11 +398,10 @@ pub fn simulate_reporting(
             }
         }
         IntegratorKind::Newmark => {
-            let newmark =
-                Newmark::new(&system, h).map_err(|reason| SimulationError::InvalidModel {
-                    model: model.name.clone(),
-                    reason,
-                })?;
+            let newmark = Newmark::new(&system, h).map_err(|e| SimulationError::InvalidModel {
+                model: model.name.clone(),
+                reason: e.to_string(),
+            })?;
             system.acceleration(&q0, &qd0, road.height_at(0.0), &mut qdd);
             let mut st = NewmarkState {
                 q: q0,

@@ -2,6 +2,7 @@
 //! eqs 3.40–3.42) that all integrators share, with the first-order form
 //! ẏ = A y + f(t) of eqs 3.43–3.46 available as M⁻¹(K + S), M⁻¹C, M⁻¹r.
 
+use super::system_error::SystemError;
 use crate::model::Model;
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
@@ -34,46 +35,47 @@ fn asymmetry(a: &DMatrix<f64>) -> f64 {
 
 impl LinearSystem {
     /// Checks shapes, finiteness, symmetry and that M is positive definite.
-    /// The message names the offending matrix.
-    pub fn new(model: &Model) -> Result<LinearSystem, String> {
+    /// The error names the offending matrix.
+    pub fn new(model: &Model) -> Result<LinearSystem, SystemError> {
         let n = model.dof_count();
         if n == 0 {
-            return Err("the model has no degrees of freedom".into());
+            return Err(SystemError::NoDegreesOfFreedom);
         }
         let named = [
             ("mass", &model.mass),
             ("elastic_stiffness", &model.elastic_stiffness),
             ("geometric_stiffness", &model.geometric_stiffness),
         ];
-        for (name, m) in named {
+        for (matrix, m) in named {
             if m.nrows() != n || m.ncols() != n {
-                return Err(format!(
-                    "{name} matrix is {}×{}, expected {n}×{n}",
-                    m.nrows(),
-                    m.ncols()
-                ));
+                return Err(SystemError::Shape {
+                    matrix,
+                    rows: m.nrows(),
+                    cols: m.ncols(),
+                    expected: n,
+                });
             }
             if m.iter().any(|x| !x.is_finite()) {
-                return Err(format!("{name} matrix has a non-finite entry"));
+                return Err(SystemError::NonFinite { matrix });
             }
             if asymmetry(m) > 1e-9 {
-                return Err(format!(
-                    "{name} matrix is not symmetric (relative asymmetry {:.1e})",
-                    asymmetry(m)
-                ));
+                return Err(SystemError::Asymmetric {
+                    matrix,
+                    asymmetry: asymmetry(m),
+                });
             }
         }
         if model.road_input_n_per_m.len() != n
             || model.road_input_n_per_m.iter().any(|x| !x.is_finite())
         {
-            return Err(format!("road input vector must have {n} finite entries"));
+            return Err(SystemError::RoadInput { expected: n });
         }
         let d = model.damping;
         if !d.a1_per_s.is_finite() || !d.a2_s.is_finite() {
-            return Err("Rayleigh coefficients must be finite".into());
+            return Err(SystemError::RayleighNotFinite);
         }
         let mass_cholesky =
-            Cholesky::new(model.mass.clone()).ok_or("mass matrix is not positive definite")?;
+            Cholesky::new(model.mass.clone()).ok_or(SystemError::MassNotPositiveDefinite)?;
         let stiffness = model.total_stiffness();
         let damping = model.damping_matrix();
         let minv_k = mass_cholesky.solve(&stiffness);

@@ -62,9 +62,32 @@ pub fn body_mode_ratio(qc: &QuarterCar, mr: f64, c: f64) -> (f64, nalgebra::Comp
     }
 }
 
+/// Why the scene's damper, stops or tyre contact cannot be put on a model.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SuspensionError {
+    /// No linear damper reaches the body-mode damping ratio asked for.
+    #[error(
+        "no damper between body and wheel gives the body mode ξ = {ratio}: the most it reaches is {best_ratio:.4} (at {best_n_s_per_m:.4e} N·s/m), because a stiff damper locks body and wheel together on the tyre"
+    )]
+    BodyRatioUnreachable {
+        /// The ratio asked for.
+        ratio: f64,
+        /// The largest ratio any damper gives.
+        best_ratio: f64,
+        /// The damper coefficient that gives it, N·s/m.
+        best_n_s_per_m: f64,
+    },
+    /// The model has no quarter-car outputs to hang the elements on.
+    #[error("the model has no body and wheel")]
+    NoBodyAndWheel,
+    /// K + S is singular, so the static wheel load is unknown.
+    #[error("the stiffness matrix is singular")]
+    SingularStiffness,
+}
+
 /// The linear damper coefficient (at the damper), N·s/m, that gives the
 /// rigid model's body mode the ratio `xi`, or why none does.
-pub fn damper_for_body_ratio(qc: &QuarterCar, mr: f64, xi: f64) -> Result<f64, String> {
+pub fn damper_for_body_ratio(qc: &QuarterCar, mr: f64, xi: f64) -> Result<f64, SuspensionError> {
     if xi == 0.0 {
         return Ok(0.0);
     }
@@ -93,10 +116,11 @@ pub fn damper_for_body_ratio(qc: &QuarterCar, mr: f64, xi: f64) -> Result<f64, S
         }
         prev = c;
     }
-    Err(format!(
-        "no damper between body and wheel gives the body mode ξ = {xi}: the most it reaches is {:.4} (at {:.4e} N·s/m), because a stiff damper locks body and wheel together on the tyre",
-        best.0, best.1
-    ))
+    Err(SuspensionError::BodyRatioUnreachable {
+        ratio: xi,
+        best_ratio: best.0,
+        best_n_s_per_m: best.1,
+    })
 }
 
 /// The static wheel load, N: the tyre carries everything that rises with
@@ -112,7 +136,7 @@ pub fn static_wheel_load_n(model: &Model, gravity_m_s2: f64) -> Option<f64> {
 
 /// Puts the scene's damper, stops and tyre contact on `model`; leaves a
 /// thesis model (Rayleigh damping, linear tyre, no stops) as it is.
-pub fn attach(model: &mut Model, s: &WishboneScene) -> Result<(), String> {
+pub fn attach(model: &mut Model, s: &WishboneScene) -> Result<(), SuspensionError> {
     if s.damper.is_none() && s.stops.is_none() && s.tire_contact == TireContact::Linear {
         return Ok(());
     }
@@ -120,7 +144,7 @@ pub fn attach(model: &mut Model, s: &WishboneScene) -> Result<(), String> {
     let outputs = model
         .outputs
         .as_ref()
-        .ok_or("the model has no body and wheel")?;
+        .ok_or(SuspensionError::NoBodyAndWheel)?;
     let (body_dof, wheel_dof, kt) = (
         outputs.body_dof,
         outputs.wheel_dof,
@@ -148,7 +172,7 @@ pub fn attach(model: &mut Model, s: &WishboneScene) -> Result<(), String> {
         TireContact::Linear => None,
         TireContact::Unilateral => {
             let load = static_wheel_load_n(model, s.vehicle.gravity_m_s2)
-                .ok_or("the stiffness matrix is singular")?;
+                .ok_or(SuspensionError::SingularStiffness)?;
             if let Some(o) = model.outputs.as_mut() {
                 o.tire_static_load_n = Some(load);
             }
@@ -212,6 +236,6 @@ mod tests {
     #[test]
     fn an_unreachable_ratio_says_how_far_it_goes() {
         let e = damper_for_body_ratio(&car(), 0.7, 0.95).unwrap_err();
-        assert!(e.contains("the most it reaches is"), "{e}");
+        assert!(e.to_string().contains("the most it reaches is"), "{e}");
     }
 }

@@ -131,7 +131,7 @@ pub fn check_axis(file: &str, table: &toml::Table, axis: &mut Axis) -> Result<()
     }
     for end in [axis.start, axis.stop] {
         let mut t = table.clone();
-        overrides::apply(&mut t, &axis.assignment(end)).map_err(&bad)?;
+        overrides::apply(&mut t, &axis.assignment(end)).map_err(|e| bad(e.to_string()))?;
         if let Err(e) = from_table(file, t) {
             // An unknown key or one that is not a number is refused; a value
             // out of its valid range is a failing variant (a row with its error).
