@@ -58,6 +58,12 @@ pub enum ModalError {
         /// The mode's largest-amplitude coordinate.
         coordinate: String,
     },
+    /// K + S factors, yet a mode comes out with no positive stiffness: the
+    /// stiffnesses span more decades than f64 resolves.
+    IllConditioned {
+        /// The mode's largest-amplitude coordinate.
+        coordinate: String,
+    },
 }
 
 impl std::fmt::Display for ModalError {
@@ -89,6 +95,10 @@ impl std::fmt::Display for ModalError {
                     "the axial loads exceed buckling: K + S has negative stiffness in a mode led by {coordinate}"
                 )
             }
+            ModalError::IllConditioned { coordinate } => write!(
+                f,
+                "K + S is too ill-conditioned to resolve a mode led by {coordinate}: its stiffness is lost in rounding beside the largest (a stiffness or axial load far out of scale)"
+            ),
         }
     }
 }
@@ -214,11 +224,55 @@ pub fn solve_matrices(
         if phi[lead] < 0.0 {
             phi = -phi;
         }
+        if !(lambda.is_finite() && *lambda > 0.0) {
+            return Err(ModalError::IllConditioned {
+                coordinate: labels
+                    .get(lead)
+                    .cloned()
+                    .unwrap_or_else(|| format!("coordinate {lead}")),
+            });
+        }
         shapes.set_column(i, &phi);
-        omega.push(lambda.max(0.0).sqrt());
+        omega.push(lambda.sqrt());
     }
     Ok(Modes {
         omega_rad_s: omega,
         shapes,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{SceneKind, build::solve_each, load};
+
+    /// A tension of 10³⁰ N on the steel cantilever (past what validation
+    /// lets through, E·A = 1.26·10⁸ N) factors, but its bending stiffness is
+    /// lost in rounding: an error naming `elements`, not a zero frequency.
+    #[test]
+    fn a_stiffness_lost_in_rounding_is_an_error_not_a_zero_frequency() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenes/reference/cantilever.toml");
+        let mut scene = load::load(&path, &[]).unwrap();
+        let SceneKind::Frame(f) = &mut scene.kind else {
+            panic!("the cantilever is a frame scene")
+        };
+        let model = crate::fe::wishbone::frame_model("c", &f.frame, crate::model::Rayleigh::NONE)
+            .unwrap()
+            .0
+            .model;
+        assert!(solve(&model).is_ok());
+        for m in &mut f.frame.members {
+            m.axial_force_n = 1e30;
+        }
+        let model = crate::fe::wishbone::frame_model("c", &f.frame, crate::model::Rayleigh::NONE)
+            .unwrap()
+            .0
+            .model;
+        let e = solve(&model).unwrap_err();
+        assert!(matches!(e, ModalError::IllConditioned { .. }), "{e}");
+        let e = solve_each(&scene).unwrap_err();
+        assert_eq!(e.key, "elements");
+        assert!(e.problem.contains("too ill-conditioned"), "{e}");
+    }
 }

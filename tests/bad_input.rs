@@ -277,6 +277,15 @@ const CASES: &[Case] = &[
         key: "elements",
         problem: "the axial loads exceed buckling",
     },
+    // A tension of E·A or more is no small-strain state; left through, it
+    // drowned the bending stiffness in rounding and printed NaN ratios.
+    Case {
+        command: "modes",
+        scene: Scene::Good("reference/cantilever.toml"),
+        args: &["--set", "elements.0.axial_force_n=1e30"],
+        key: "elements.0.axial_force_n",
+        problem: "is not below the section's axial rigidity E·A = 1.260e8 N",
+    },
     Case {
         command: "modes",
         scene: Scene::Good("reference/simply_supported.toml"),

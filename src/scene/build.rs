@@ -158,6 +158,7 @@ pub fn solve_each(scene: &Scene) -> Result<Vec<Result<SolvedModel, ModelFailure>
                     ModalError::MassNotPositiveDefinite | ModalError::NoMass => "masses",
                     ModalError::NonFinite { .. } => "sections",
                     ModalError::Mechanism { .. } => "supports",
+                    ModalError::IllConditioned { .. } => "elements",
                     ModalError::Buckled { .. } => {
                         // no single element buckles: name the compressed ones
                         let mut compressed: Vec<String> = Vec::new();

@@ -79,12 +79,25 @@ pub fn frame(file: &str, raw: RawFrame) -> Result<Scene, SceneError> {
                 format!("the frame would have {total_elements} elements in all, more than {MAX_FRAME_ELEMENTS} (the dense eigensolver's time grows as the cube)"),
             ));
         }
+        let axial_force_n = c.finite(&key("axial_force_n"), e.axial_force_n)?;
+        // The geometric stiffness (eq 3.8) linearises about a small axial
+        // strain P/(EA); a load of EA or more is no such state (and drowns the
+        // elastic stiffness in rounding, leaving modes of no stiffness).
+        let ea = section.axial_rigidity_n();
+        if axial_force_n.abs() >= ea {
+            return Err(c.error(
+                &key("axial_force_n"),
+                format!(
+                    "{axial_force_n:e} N is not below the section's axial rigidity E·A = {ea:.3e} N: the axial strain P/(EA) would be 100 % or more, and the geometric stiffness (thesis eq 3.8) holds for small strains only"
+                ),
+            ));
+        }
         let member = Member {
             name: e.name.clone().unwrap_or_else(|| format!("e{i}")),
             start,
             end,
             section,
-            axial_force_n: c.finite(&key("axial_force_n"), e.axial_force_n)?,
+            axial_force_n,
             hinge_start: e.hinge_start,
             hinge_end: e.hinge_end,
         };
