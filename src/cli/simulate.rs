@@ -6,7 +6,7 @@ use super::SceneArgs;
 use super::output::{AtomicFile, print_json};
 use super::steady::{self, SUMMARY_KEYS, SteadyState};
 use crate::dynamics::Channel;
-use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES};
+use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES, link_column};
 use crate::dynamics::observer::{Fanout, Observer, Sample};
 use crate::dynamics::response::{ResponseSummary, run_response};
 use crate::dynamics::simulate::SimulationSpec;
@@ -254,13 +254,13 @@ fn run_json(
     })
 }
 
-/// The link columns of the CSV (empty for the rigid model).
-const LINK_COLUMNS: [&str; 2] = ["link_axial_force_upper_n", "link_axial_force_lower_n"];
+/// The links of the CSV's link columns (empty for the rigid model).
+const LINK_COLUMNS: [&str; 2] = crate::fe::wishbone::LINKS;
 
 fn write_csv_header(w: &mut dyn Write) -> std::io::Result<()> {
-    let mut cols = vec!["model", "speed_kmh"];
-    cols.extend(FIXED_CHANNEL_NAMES);
-    cols.extend(LINK_COLUMNS);
+    let mut cols = vec!["model".to_string(), "speed_kmh".into()];
+    cols.extend(FIXED_CHANNEL_NAMES.map(String::from));
+    cols.extend(LINK_COLUMNS.map(link_column));
     writeln!(w, "{}", cols.join(","))
 }
 

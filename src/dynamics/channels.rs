@@ -21,8 +21,14 @@ pub const FIXED_CHANNEL_NAMES: [&str; 8] = {
     names
 };
 
-/// All channel names of a model: the fixed ones, then one
-/// `link_axial_force_<probe>_n` per link probe. Used as CSV headers.
+/// The column of the axial force increment of link `probe`:
+/// `link_axial_force_<probe>_n`.
+pub fn link_column(probe: &str) -> String {
+    format!("link_axial_force_{probe}_n")
+}
+
+/// All channel names of a model: the fixed ones, then one [`link_column`]
+/// per link probe. Used as CSV headers.
 pub fn channel_names(outputs: &QuarterCarOutputs) -> Vec<String> {
     FIXED_CHANNEL_NAMES
         .iter()
@@ -31,7 +37,7 @@ pub fn channel_names(outputs: &QuarterCarOutputs) -> Vec<String> {
             outputs
                 .link_axial_force_n
                 .iter()
-                .map(|p| format!("link_axial_force_{}_n", p.name)),
+                .map(|p| link_column(&p.name)),
         )
         .collect()
 }
