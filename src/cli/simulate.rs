@@ -5,11 +5,13 @@
 use super::SceneArgs;
 use super::output::{AtomicFile, print_json};
 use super::steady::{self, SUMMARY_KEYS, SteadyState};
-use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES};
+use crate::dynamics::Channel;
+use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES, link_column};
 use crate::dynamics::observer::{Fanout, Observer, Sample};
 use crate::dynamics::response::{ResponseSummary, run_response};
 use crate::dynamics::simulate::SimulationSpec;
-use crate::scene::build::{SolvedModel, WISHBONE_MODELS, road_input};
+use crate::model_id::ModelId;
+use crate::scene::build::{SolvedModel, road_input};
 use crate::scene::build_suspension::static_wheel_load_n;
 use crate::scene::{SimulationSettings, WishboneScene};
 use anyhow::Context;
@@ -108,9 +110,9 @@ pub fn select_models(
 ) -> anyhow::Result<Vec<SolvedModel>> {
     for w in wanted {
         anyhow::ensure!(
-            WISHBONE_MODELS.contains(&w.as_str()),
+            ModelId::from_name(w).is_some(),
             "{file}: --model: unknown model `{w}`: expected one of {}",
-            WISHBONE_MODELS.join(", ")
+            ModelId::names()
         );
     }
     Ok(models
@@ -230,10 +232,10 @@ fn run_json(
     s: &WishboneScene,
     steady: Option<&SteadyState>,
 ) -> Value {
-    let pick = |f: &dyn Fn(&str) -> Option<f64>| {
+    let pick = |f: &dyn Fn(Channel) -> Option<f64>| {
         SUMMARY_KEYS
             .iter()
-            .map(|k| (k.to_string(), json!(f(k))))
+            .map(|&k| (k.column().to_string(), json!(f(k))))
             .collect::<serde_json::Map<_, _>>()
     };
     json!({
@@ -252,13 +254,13 @@ fn run_json(
     })
 }
 
-/// The link columns of the CSV (empty for the rigid model).
-const LINK_COLUMNS: [&str; 2] = ["link_axial_force_upper_n", "link_axial_force_lower_n"];
+/// The links of the CSV's link columns (empty for the rigid model).
+const LINK_COLUMNS: [&str; 2] = crate::fe::wishbone::LINKS;
 
 fn write_csv_header(w: &mut dyn Write) -> std::io::Result<()> {
-    let mut cols = vec!["model", "speed_kmh"];
-    cols.extend(FIXED_CHANNEL_NAMES);
-    cols.extend(LINK_COLUMNS);
+    let mut cols = vec!["model".to_string(), "speed_kmh".into()];
+    cols.extend(FIXED_CHANNEL_NAMES.map(String::from));
+    cols.extend(LINK_COLUMNS.map(link_column));
     writeln!(w, "{}", cols.join(","))
 }
 
@@ -351,7 +353,7 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io:
     let plain = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into());
     for (m, v, _, _, r, st) in runs {
         // amplitudes for a sinusoidal road, peaks otherwise
-        let get = |k: &str| r.amplitude(k).or(r.peak(k));
+        let get = |k: Channel| r.amplitude(k).or(r.peak(k));
         let settled = match st.as_ref().and_then(SteadyState::largest_change) {
             Some(c) if st.as_ref().is_some_and(SteadyState::settled) => format!("yes ({c:.1e})"),
             Some(c) => format!("no ({c:.1e})"),
@@ -364,10 +366,10 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io:
             v,
             plain(r.excitation_rad_s),
             r.stats.output_steps,
-            mm(get("body_displacement_m")),
-            mm(get("wheel_displacement_m")),
-            plain(get("body_acceleration_m_s2")),
-            plain(get("tire_force_n")),
+            mm(get(Channel::BodyDisplacement)),
+            mm(get(Channel::WheelDisplacement)),
+            plain(get(Channel::BodyAcceleration)),
+            plain(get(Channel::TireForce)),
             settled
         )?;
     }
@@ -393,10 +395,10 @@ fn print_table(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io:
                     "  {:<10} {:>7}   {:>11} {:>11} {:>11} {:>11}",
                     m,
                     v,
-                    mm(st.harmonic("body_displacement_m")),
-                    mm(st.harmonic("wheel_displacement_m")),
-                    plain(st.harmonic("body_acceleration_m_s2")),
-                    plain(st.harmonic("tire_force_n"))
+                    mm(st.harmonic(Channel::BodyDisplacement)),
+                    mm(st.harmonic(Channel::WheelDisplacement)),
+                    plain(st.harmonic(Channel::BodyAcceleration)),
+                    plain(st.harmonic(Channel::TireForce))
                 )?;
             }
         }
