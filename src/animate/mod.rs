@@ -1,16 +1,19 @@
 //! Animations rendered on the CPU without the viewer (`wishbone animate`):
 //! a mode shape oscillating between its ±max over the undeformed ghost, or a
-//! model's time response to the scene's road, drawn with the parts of
-//! [`crate::drawing`] from the front or an iso camera ([`raster`]), and
+//! model's time response to the scene's road, drawn with the exact
+//! kinematics ([`crate::drawing::exact_parts`]: the wheel's travel relative
+//! to the body drives the 3-D linkage each frame) from the front or an iso
+//! camera ([`raster`]), and
 //! written as a looping GIF ([`encode::Gif`]) or, through `ffmpeg`, an MP4
 //! ([`encode::Mp4`]).
 
 pub mod encode;
 pub mod raster;
 
+use crate::drawing::exact_rig::design_state;
 use crate::drawing::{
-    DrawnState, FrontRig, ModeCaption, View, drawn_state, mode_captions, mode_scale, parts,
-    picture_bounds,
+    ExactAnimation, ExactRig, ExactState, FrontRig, ModeCaption, View, drawn_state, exact_parts,
+    exact_rig, mode_captions, mode_scale, picture_bounds,
 };
 use crate::dynamics::{Observer, Sample, SimulationSpec, simulate};
 use crate::figures::modes::Fit;
@@ -62,7 +65,7 @@ pub fn render(
     set: &Settings,
     sink: &mut dyn FnMut(&[u8]) -> anyhow::Result<()>,
 ) -> anyhow::Result<usize> {
-    let rig = crate::drawing::front_rig(s);
+    let rig = exact_rig(s);
     let name = match subject {
         Subject::Mode { model, .. } | Subject::Response { model, .. } => model,
     };
@@ -83,11 +86,11 @@ pub fn render(
 }
 
 fn frame(
-    rig: &FrontRig,
+    rig: &ExactRig,
     set: &Settings,
     fit: &Fit,
-    ghost: &DrawnState,
-    state: &DrawnState,
+    ghost: &ExactState,
+    state: &ExactState,
     road_m: f64,
     caption: &[(String, f64)],
 ) -> anyhow::Result<Vec<u8>> {
@@ -100,7 +103,7 @@ fn frame(
         &mut pix,
         fit,
         set.view,
-        &parts(rig, ghost, Some(0.0)),
+        &exact_parts(rig, ghost, Some(0.0)),
         true,
         line,
     );
@@ -108,7 +111,7 @@ fn frame(
         &mut pix,
         fit,
         set.view,
-        &parts(rig, state, Some(road_m)),
+        &exact_parts(rig, state, Some(road_m)),
         false,
         line,
     );
@@ -130,10 +133,17 @@ fn text_px(set: &Settings) -> f64 {
     (set.size.1 as f64 / 22.0).clamp(10.0, 48.0)
 }
 
+/// Prints the animation's out-of-reach warning, if it has one.
+fn warn(a: &mut ExactAnimation) {
+    if let Some(w) = a.take_warning() {
+        eprintln!("warning: {w}");
+    }
+}
+
 fn mode_frames(
     s: &WishboneScene,
     m: &SolvedModel,
-    rig: &FrontRig,
+    rig: &ExactRig,
     number: usize,
     set: &Settings,
     sink: &mut dyn FnMut(&[u8]) -> anyhow::Result<()>,
@@ -151,8 +161,7 @@ fn mode_frames(
         .expect("mode exists");
     let phi = m.modes.shape(number - 1);
     let k = mode_scale(m, &phi, s.view.magnification);
-    let zero = DVector::zeros(m.model.dof_count());
-    let ghost = drawn_state(m, &zero, 1.0, 1.0);
+    let ghost = design_state(rig);
     let t = text_px(set);
     let caption = vec![
         (c.title(), t),
@@ -167,12 +176,13 @@ fn mode_frames(
         ),
     ];
     let fit = fit_for(
-        rig,
+        &rig.front,
         set,
         s.view.magnification * crate::drawing::MODE_AMPLITUDE_M,
         3.6 * t,
     );
     let n = ((set.fps * s.view.mode_period_s * set.cycles).round() as usize).max(2);
+    let mut anim = ExactAnimation::new(rig, m, format!("mode {number} of `{}`", m.model.name));
     for i in 0..n {
         let x = i as f64 / n as f64;
         let a = if c.overdamped() {
@@ -181,15 +191,9 @@ fn mode_frames(
         } else {
             k * (TAU * set.cycles * x).sin()
         };
-        sink(&frame(
-            rig,
-            set,
-            &fit,
-            &ghost,
-            &drawn_state(m, &(&phi * a), 1.0, 1.0),
-            0.0,
-            &caption,
-        )?)?;
+        let st = anim.state(&phi, a, a, || format!("frame {i}"));
+        warn(&mut anim);
+        sink(&frame(rig, set, &fit, &ghost, &st, 0.0, &caption)?)?;
     }
     Ok(n)
 }
@@ -214,7 +218,7 @@ impl Observer for AtFrames {
 fn response_frames(
     s: &WishboneScene,
     m: &SolvedModel,
-    rig: &FrontRig,
+    rig: &ExactRig,
     speed_kmh: f64,
     set: &Settings,
     sink: &mut dyn FnMut(&[u8]) -> anyhow::Result<()>,
@@ -237,13 +241,20 @@ fn response_frames(
     };
     simulate(&m.model, &road, &spec, &mut keep)
         .map_err(|e| anyhow::anyhow!("model `{}` at {speed_kmh} km/h: {e}", m.model.name))?;
-    let zero = DVector::zeros(m.model.dof_count());
-    let ghost = drawn_state(m, &zero, 1.0, 1.0);
+    let ghost = design_state(rig);
     let t = text_px(set);
-    let fit = fit_for(rig, set, 0.06, 3.0 * t);
+    let fit = fit_for(&rig.front, set, 0.06, 3.0 * t);
     let n = keep.states.len();
+    let mut anim = ExactAnimation::new(
+        rig,
+        m,
+        format!("model `{}` at {speed_kmh} km/h", m.model.name),
+    );
+    let out = m.model.outputs.as_ref().expect("outputs");
     for (time, q, h) in &keep.states {
-        let st = drawn_state(m, q, 1.0, s.view.magnification);
+        let st = anim.state(q, 1.0, s.view.magnification, || format!("t = {time:.2} s"));
+        warn(&mut anim);
+        let wheel_dz_m = q[out.wheel_dof];
         let caption = vec![
             (
                 format!("{} at {speed_kmh} km/h — t = {time:.2} s", m.model.name),
@@ -251,11 +262,18 @@ fn response_frames(
             ),
             (
                 format!(
-                    "body {:+.1} mm, wheel {:+.1} mm, road {:+.1} mm (true scale; link bending ×{})",
+                    "body {:+.1} mm, wheel {:+.1} mm, road {:+.1} mm (true scale, exact linkage; link bending ×{}){}",
                     1e3 * st.body_dz_m,
-                    1e3 * st.wheel_dz_m,
+                    1e3 * wheel_dz_m,
                     1e3 * h,
-                    s.view.magnification
+                    s.view.magnification,
+                    match &st.clamp {
+                        Some(c) => format!(
+                            " — travel beyond reach, linkage drawn at {:+.1} mm",
+                            1e3 * c.reached_m
+                        ),
+                        None => String::new(),
+                    }
                 ),
                 0.65 * t,
             ),

@@ -9,14 +9,23 @@
 //!   [`rig::front_rig`].
 //! - [`mod@parts`]: the parts of a drawn state in 3-D (x forward, y left, z up).
 //! - [`mod@project`]: front and iso projections to 2-D.
+//! - [`exact_rig`], [`mod@exact_parts`], [`exact_animation`]: the exact-kinematic
+//!   drawing of a state (the linkage solved for the wheel's travel relative
+//!   to the body), frame by frame, warning once where it is out of reach.
 //! - [`caption`]: mode number, name, f, ξ, thesis value; overdamped modes.
 
 pub mod caption;
+pub mod exact_animation;
+pub mod exact_parts;
+pub mod exact_rig;
 pub mod parts;
 pub mod project;
 pub mod rig;
 
 pub use caption::{ModeCaption, mode_captions};
+pub use exact_animation::ExactAnimation;
+pub use exact_parts::exact_parts;
+pub use exact_rig::{ExactRig, ExactState, exact_rig, exact_state};
 pub use parts::{
     DrawnState, MODE_AMPLITUDE_M, Part, PartKind, Stroke, draw_model, drawn_state, mode_scale,
     parts, picture_bounds,

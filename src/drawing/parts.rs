@@ -28,6 +28,8 @@ pub enum PartKind {
     LowerArm,
     /// Upright between the ball joints.
     Upright,
+    /// Tie rod, rack to steering arm.
+    TieRod,
     /// Coil spring.
     Spring,
     /// Tire tread.
@@ -62,7 +64,7 @@ pub struct Part {
     pub points: Vec<P3>,
 }
 
-fn part(kind: PartKind, stroke: Stroke, points: Vec<P3>) -> Part {
+pub(crate) fn part(kind: PartKind, stroke: Stroke, points: Vec<P3>) -> Part {
     Part {
         kind,
         stroke,
@@ -82,7 +84,7 @@ const SAMPLES: usize = 7;
 
 /// The drawn profile of FE member `member`: the chord between the end
 /// displacements × `rigid_scale` plus what bends off it × `bend_scale`.
-fn fe_profile(
+pub(crate) fn fe_profile(
     layout: &FrameLayout,
     member: &str,
     q_all: &DVector<f64>,
@@ -126,7 +128,7 @@ fn fe_profile(
 }
 
 /// The profile's displacement at `xi` (linear between samples).
-fn profile_at(p: &Profile, xi: f64) -> [f64; 2] {
+pub(crate) fn profile_at(p: &Profile, xi: f64) -> [f64; 2] {
     let i = p
         .iter()
         .position(|(x, _)| *x >= xi)
@@ -225,7 +227,7 @@ fn ring(c: P3, r: f64, n: usize) -> Vec<P3> {
         .collect()
 }
 
-fn helix(bottom: P3, top: P3, radius_m: f64, turns: f64) -> Vec<P3> {
+pub(crate) fn helix(bottom: P3, top: P3, radius_m: f64, turns: f64) -> Vec<P3> {
     // Axis nearly vertical: coils in the x–y plane about it.
     let n = ((turns * 24.0).ceil() as usize).max(2);
     let mut out = vec![bottom];
@@ -243,7 +245,7 @@ fn helix(bottom: P3, top: P3, radius_m: f64, turns: f64) -> Vec<P3> {
 }
 
 /// A box's six faces as polygons.
-fn box_faces(lo: P3, hi: P3) -> Vec<Vec<P3>> {
+pub(crate) fn box_faces(lo: P3, hi: P3) -> Vec<Vec<P3>> {
     let c = |i: usize| -> P3 {
         [
             if i & 1 == 0 { lo[0] } else { hi[0] },

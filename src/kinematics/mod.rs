@@ -10,13 +10,15 @@
 //!   camber gain, bump steer, roll-centre height, static geometry);
 //! - [`design::Rates`]: wheel rate k·MR², ride rate, ride frequency;
 //! - [`curves::bump`], [`curves::roll`], [`curves::steer`]: the sweeps;
-//! - [`solver::Linkage`]: one pose at a time (the viewer's animation).
+//! - [`solver::Linkage`]: one pose at a time;
+//! - [`follow::Follower`]: a travel history frame by frame (the animations).
 //!
 //! No viewer types here: the module uses nalgebra only.
 
 pub mod corner;
 pub mod curves;
 pub mod design;
+pub mod follow;
 pub mod metrics;
 pub mod scene;
 pub mod solver;

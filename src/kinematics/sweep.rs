@@ -89,7 +89,7 @@ fn walk(
 }
 
 /// Says why the linkage cannot go on from `state`.
-fn diagnose(linkage: &Linkage, state: &State, input: &Input, e: SolveError) -> String {
+pub(crate) fn diagnose(linkage: &Linkage, state: &State, input: &Input, e: SolveError) -> String {
     let [lower, upper] = linkage.arm_inclinations(state, input);
     let worst = if lower.abs() > upper.abs() + 1e-9 {
         ("lower", lower)

@@ -3,9 +3,10 @@
 //! and never feeds anything back into the physics.
 //!
 //! - [`paths`]: every entity path and timeline name.
-//! - [`geometry`], [`pose`]: pure drawing geometry (helix, A-arms, bent
-//!   links, wheel, body, road) and the drawn state of a model.
-//! - [`scene3d`]: the 3-D suspension — static shapes moved by transforms.
+//! - [`geometry`]: pure drawing geometry (helix, A-arms, bent links, wheel,
+//!   body, road).
+//! - [`scene3d`]: the 3-D suspension drawn from the exact kinematics
+//!   ([`crate::drawing::exact_rig`]) — static shapes moved by transforms.
 //! - [`modes`]: the displayed modes' animations, all on `sim_time`.
 //! - [`series`]: time-series plots on `sim_time`.
 //! - [`table`]: the markdown frequency/loads/scene summary.
@@ -29,7 +30,6 @@ pub mod geometry;
 pub mod kinematics;
 pub mod modes;
 pub mod paths;
-pub mod pose;
 pub mod recording;
 pub mod scene3d;
 pub mod series;

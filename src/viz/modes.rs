@@ -5,13 +5,14 @@
 //! overdamped mode is drawn still. Each mode is scaled
 //! to a physical peak translation of [`MODE_AMPLITUDE_M`] and drawn with the
 //! scene's magnification, so FE modes show the arms bending through their
-//! shape functions; the rigid model's modes move body and wheel.
+//! shape functions; the rigid model's modes move body and wheel. The mode's
+//! wheel-minus-body amplitude drives the exact linkage
+//! ([`crate::drawing::exact_rig`]), so the arms swing about their pivot axes.
 //! [`animate_shape`] animates any shape so, e.g. a buckling mode.
 
 use super::paths;
-use super::pose::{Rig, pose};
 use super::scene3d::{Lifetime, log_pose, log_rig};
-use crate::drawing::mode_captions;
+use crate::drawing::{ExactAnimation, ExactRig as Rig, drawn_state, mode_captions};
 use crate::scene::ViewSettings;
 use crate::scene::build::SolvedModel;
 use nalgebra::DVector;
@@ -28,16 +29,17 @@ pub fn frames_per_mode(view: &ViewSettings) -> usize {
     (view.mode_cycles * FRAMES_PER_PERIOD as f64).round() as usize + 1
 }
 
-/// The largest drawn translation of mode shape `phi` at unit scales, m.
-fn peak_translation(m: &SolvedModel, rig: &Rig, phi: &DVector<f64>) -> f64 {
-    let p = pose(m, rig, phi, 1.0, 1.0);
-    let arms = p
-        .upper
-        .iter()
-        .chain(&p.lower)
-        .flat_map(|(_, d)| [d[0].abs(), d[1].abs()]);
-    arms.chain([p.body_dz_m.abs(), p.wheel_dz_m.abs()])
-        .fold(0.0, f64::max)
+/// The largest drawn translation of mode shape `phi` at unit scales (the
+/// planar drawing: body, wheel and link displacements), m.
+fn peak_translation(m: &SolvedModel, phi: &DVector<f64>) -> f64 {
+    drawn_state(m, phi, 1.0, 1.0).peak_m()
+}
+
+/// Prints the animation's out-of-reach warning, if it has one.
+fn warn(a: &mut ExactAnimation) {
+    if let Some(w) = a.take_warning() {
+        eprintln!("warning: {w}");
+    }
 }
 
 /// Where and how one shape animates.
@@ -63,7 +65,8 @@ pub fn animate_shape(
     phi: &DVector<f64>,
 ) -> RecordingStreamResult<()> {
     let (root, label) = (a.root, a.label);
-    let scale = MODE_AMPLITUDE_M / peak_translation(m, rig, phi).max(f64::MIN_POSITIVE);
+    let scale = MODE_AMPLITUDE_M / peak_translation(m, phi).max(f64::MIN_POSITIVE);
+    let mut anim = ExactAnimation::new(rig, m, format!("`{root}` of `{}`", m.model.name));
     let timeline =
         rerun::TimelineName::try_new(a.timeline).expect("a mode timeline name is not empty");
     rec.reset_time();
@@ -73,8 +76,10 @@ pub fn animate_shape(
         let t = k as f64 * view.mode_period_s / FRAMES_PER_PERIOD as f64;
         rec.set_duration_secs(timeline, t);
         let amplitude = view.magnification * scale * (TAU * t / view.mode_period_s).sin();
-        log_pose(rec, root, rig, &pose(m, rig, phi, amplitude, amplitude))?;
+        let st = anim.state(phi, amplitude, amplitude, || format!("t = {t:.2} s"));
+        log_pose(rec, root, rig, &st)?;
     }
+    warn(&mut anim);
     rec.reset_time();
     Ok(())
 }
@@ -111,12 +116,19 @@ pub fn log_modes(
         };
         log_rig(rec, &root, rig, 0.0, &label, false, Lifetime::Static)?;
         let phi = m.modes.shape(c.number - 1);
-        let scale = MODE_AMPLITUDE_M / peak_translation(m, rig, &phi).max(f64::MIN_POSITIVE);
+        let scale = MODE_AMPLITUDE_M / peak_translation(m, &phi).max(f64::MIN_POSITIVE);
         let peak = view.magnification * scale;
+        let mut anim = ExactAnimation::new(rig, m, format!("mode {} of `{name}`", c.number));
         rec.reset_time();
         if c.overdamped() {
             rec.set_duration_secs(sim_time, 0.0);
-            log_pose(rec, &root, rig, &pose(m, rig, &phi, peak, peak))?;
+            log_pose(
+                rec,
+                &root,
+                rig,
+                &anim.state(&phi, peak, peak, || "its peak".into()),
+            )?;
+            warn(&mut anim);
             continue;
         }
         let animated_s = duration_s.min(MAX_MODE_ANIMATION_S);
@@ -125,8 +137,10 @@ pub fn log_modes(
             let t = k as f64 * view.mode_period_s / FRAMES_PER_PERIOD as f64;
             rec.set_duration_secs(sim_time, t);
             let a = peak * (TAU * t / view.mode_period_s).sin();
-            log_pose(rec, &root, rig, &pose(m, rig, &phi, a, a))?;
+            let st = anim.state(&phi, a, a, || format!("t = {t:.2} s"));
+            log_pose(rec, &root, rig, &st)?;
         }
+        warn(&mut anim);
     }
     rec.reset_time();
     Ok(())

@@ -84,7 +84,8 @@ pub fn mode(model: &str, number: usize) -> String {
 }
 
 /// Parts of one drawn suspension, relative to its root. The body and the
-/// wheel are transform frames; their children are static shapes.
+/// wheel are transform frames (the wheel's carries the upright's exact
+/// rotation and translation); their children are static shapes.
 pub mod part {
     /// Moved by the body displacement.
     pub const BODY: &str = "body";
@@ -94,18 +95,28 @@ pub mod part {
     pub const CHASSIS: &str = "body/chassis";
     /// The inner pivots and the upper spring seat (child of [`BODY`]).
     pub const PIVOTS: &str = "body/pivots";
-    /// Moved by the wheel displacement.
+    /// The pivots' names, set off from them (child of [`BODY`]).
+    pub const PIVOT_LABELS: &str = "body/pivot_labels";
+    /// Leader lines from the pivots' names to the pivots (child of [`BODY`]).
+    pub const PIVOT_LEADERS: &str = "body/pivot_leaders";
+    /// Moved as the upright moves (exact kinematics).
     pub const WHEEL: &str = "wheel";
     /// The tire (child of [`WHEEL`]).
     pub const TIRE: &str = "wheel/tire";
     /// The rim rings (child of [`WHEEL`]).
     pub const RIM: &str = "wheel/rim";
-    /// The upright between the ball joints (child of [`WHEEL`]).
+    /// The upright: ball joints, spindle, steering arm (child of [`WHEEL`]).
     pub const UPRIGHT: &str = "wheel/upright";
     /// The ball joints (child of [`WHEEL`]).
     pub const BALL_JOINTS: &str = "wheel/ball_joints";
-    /// The ball joints' names, in a light colour (child of [`WHEEL`]).
+    /// The ball joints' names, set off from them (child of [`WHEEL`]).
     pub const JOINT_LABELS: &str = "wheel/joint_labels";
+    /// Leader lines from the ball joints' names to the joints (child of [`WHEEL`]).
+    pub const JOINT_LEADERS: &str = "wheel/joint_leaders";
+    /// The tie rod, re-logged each frame.
+    pub const TIE_ROD: &str = "tie_rod";
+    /// The damper where it is not on the spring's line, re-logged each frame.
+    pub const DAMPER: &str = "damper";
     /// The upper A-arm, re-logged each frame.
     pub const UPPER_ARM: &str = "upper_arm";
     /// The lower A-arm, re-logged each frame.

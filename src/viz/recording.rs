@@ -5,9 +5,9 @@
 //! on `sim_time`. The viewer only reads results; nothing here feeds back.
 
 use super::paths::{self, SIM_TIME};
-use super::pose::{Rig, pose};
 use super::scene3d::{Lifetime, log_pose, log_rig, log_road};
 use super::{modes, series, table};
+use crate::drawing::{ExactAnimation, exact_rig};
 use crate::dynamics::{ChannelSample, Channels, Observer, RoadInput, Sample};
 use crate::scene::WishboneScene;
 use crate::scene::build::SolvedModel;
@@ -41,7 +41,7 @@ pub fn log_setup(
     models: &[SolvedModel],
     loads: &LoadReport,
 ) -> RecordingStreamResult<()> {
-    let rig = crate::drawing::front_rig(s);
+    let rig = exact_rig(s);
     for &v in &s.speeds_kmh {
         rec.log_static(paths::sim_speed(v), &rerun::ViewCoordinates::FLU())?;
         for (i, m) in models.iter().enumerate() {
@@ -111,7 +111,7 @@ pub struct RerunObserver<'a> {
     rec: &'a RecordingStream,
     model: &'a SolvedModel,
     road: &'a RoadInput,
-    rig: Rig,
+    anim: ExactAnimation<'a>,
     root: String,
     speed_kmh: f64,
     magnification: f64,
@@ -146,7 +146,11 @@ impl<'a> RerunObserver<'a> {
             rec,
             model,
             road,
-            rig: crate::drawing::front_rig(s),
+            anim: ExactAnimation::new(
+                &exact_rig(s),
+                model,
+                format!("model `{}` at {speed_kmh} km/h", model.model.name),
+            ),
             root: paths::sim_model(speed_kmh, &model.model.name),
             speed_kmh,
             magnification: s.view.magnification,
@@ -164,16 +168,18 @@ impl<'a> RerunObserver<'a> {
         self.rec.set_duration_secs(SIM_TIME, s.t_s);
         // The 3-D view at `view.frame_hz`, the plots at `view.plot_hz`.
         if self.frame_gate.due(s.t_s) {
-            log_pose(
-                self.rec,
-                &self.root,
-                &self.rig,
-                &pose(self.model, &self.rig, s.q, 1.0, self.magnification),
-            )?;
+            let t = s.t_s;
+            let st = self
+                .anim
+                .state(s.q, 1.0, self.magnification, || format!("t = {t:.3} s"));
+            if let Some(w) = self.anim.take_warning() {
+                eprintln!("warning: {w}");
+            }
+            log_pose(self.rec, &self.root, &self.anim.rig, &st)?;
             log_road(
                 self.rec,
                 &self.root,
-                &self.rig,
+                &self.anim.rig,
                 self.road.speed_m_s * s.t_s,
                 |x| self.road.profile.height_m(x),
             )?;

@@ -1,15 +1,25 @@
-//! The 3-D suspension in the viewer: the rigid shapes (body box, chassis
-//! brackets, pivots, tire, rim) are logged once and moved by the `body` and
-//! `wheel` transforms; only what deforms — the arms, the upright between the
-//! moved joints, the spring helix and the passing road — is re-logged per
-//! frame. Each model's subtree is placed by a static root transform at its
-//! fore–aft offset, so all coordinates below it are model-local.
+//! The 3-D suspension in the viewer, drawn from the exact kinematics
+//! ([`crate::drawing::exact_rig`]): the rigid shapes (body box, chassis
+//! brackets and pivot axes, pivots; tire, rim, upright and ball joints) are
+//! logged once at design and moved by the `body` transform (the body
+//! coordinate) and the `wheel` transform (the upright's exact rotation and
+//! translation as the linkage follows the wheel's travel relative to the
+//! body); only what deforms — both A-arms turning about their pivot axes
+//! (with the FE bending), the tie rod, the spring helix between its exact
+//! seats and the passing road — is re-logged per frame. Each model's
+//! subtree is placed by a static root transform at its lateral offset, so
+//! all coordinates below it are model-local. The hardpoint names stand off
+//! their parts on leader lines, each at its own height (the upper pivot's
+//! and the spring top's above, the lower pivot's and the ball joints'
+//! below), so that no two overlap in the front or the iso view.
 
-use super::geometry::{
-    Mesh, P3, a_arm, body_box, helix, lerp3, road_ribbon, tire_band, to_3d, wheel_ring,
-};
+use super::geometry::{Mesh, P3, body_box, helix, road_ribbon};
 use super::paths::{join, part};
-use super::pose::{Pose, Rig};
+use crate::drawing::exact_rig::{
+    ExactRig, ExactState, chassis_at_design, exact_lines, member_point, p3, upright_at_design,
+    wheel_at_design,
+};
+use crate::kinematics::SpringArm;
 use rerun::{AsComponents, Color, RecordingStream, RecordingStreamResult};
 
 /// Part colours.
@@ -25,6 +35,8 @@ pub mod colour {
     pub const LOWER_ARM: Color = Color(Rgba32::from_rgb(220, 90, 40));
     /// Upright.
     pub const UPRIGHT: Color = Color(Rgba32::from_rgb(200, 40, 60));
+    /// Tie rod.
+    pub const TIE_ROD: Color = Color(Rgba32::from_rgb(175, 130, 215));
     /// Coil spring.
     pub const SPRING: Color = Color(Rgba32::from_rgb(60, 200, 90));
     /// Tire.
@@ -86,61 +98,102 @@ fn translation(dz_m: f64) -> rerun::Transform3D {
     rerun::Transform3D::from_translation([0.0, 0.0, dz_m as f32])
 }
 
+/// Segments of the drawn tire and rim.
+const WHEEL_SEGMENTS: usize = 48;
+/// Points per coil turn of the drawn spring (its seats move in 3-D each
+/// frame, so every point is new data in the recording).
+const COIL_SAMPLES_PER_TURN: usize = 14;
+
+/// Names at points set off by `[dy, dz]` each, with leader lines back to them.
+fn labelled(
+    rec: &RecordingStream,
+    paths: [String; 2],
+    life: Lifetime,
+    at: &[(P3, [f64; 2], &str)],
+) -> RecordingStreamResult<()> {
+    let anchors: Vec<P3> = at
+        .iter()
+        .map(|(p, d, _)| [p[0], p[1] + d[0], p[2] + d[1]])
+        .collect();
+    let labels = rerun::Points3D::new(anchors.iter().map(|p| f32s(*p)))
+        .with_radii([0.001])
+        .with_colors([colour::LABEL])
+        .with_labels(at.iter().map(|(_, _, l)| *l));
+    put(rec, paths[0].clone(), life, &labels)?;
+    let leaders = at.iter().zip(&anchors).map(|((p, _, _), a)| vec![*a, *p]);
+    put(
+        rec,
+        paths[1].clone(),
+        life,
+        &strips(leaders, 0.002, colour::LABEL),
+    )
+}
+
 /// Logs the fixed shapes of one suspension under `root`, offset laterally by `x_m`;
-/// `label` names the model, `hardpoint_labels` adds names to the pivots.
+/// `label` names the model, `hardpoint_labels` adds names to the pivots and joints.
 pub fn log_rig(
     rec: &RecordingStream,
     root: &str,
-    rig: &Rig,
+    rig: &ExactRig,
     x_m: f64,
     label: &str,
     hardpoint_labels: bool,
     life: Lifetime,
 ) -> RecordingStreamResult<()> {
     let at = |p: &str| join(root, p);
+    let (f, c) = (&rig.front, &rig.corner);
     rec.log_static(
         root.to_string(),
         &rerun::Transform3D::from_translation([0.0, x_m as f32, 0.0]),
     )?;
-    let inboard = rig.upper_inner_m[0].min(rig.lower_inner_m[0]) - 0.05;
-    let z = [rig.lower_inner_m[1] - 0.1, rig.spring_top_m[1] + 0.04];
-    let (c, h) = body_box(0.0, inboard, 0.45, z, rig.arm_spread_m + 0.2);
-    let body = rerun::Boxes3D::from_centers_and_half_sizes([f32s(c)], [f32s(h)])
+    let z = f.body_z_m();
+    let (centre, h) = body_box(0.0, f.body_face_m(), 0.45, z, f.arm_spread_m + 0.2);
+    let body = rerun::Boxes3D::from_centers_and_half_sizes([f32s(centre)], [f32s(h)])
         .with_colors([colour::BODY])
         .with_fill_mode(rerun::FillMode::Solid);
     put(rec, at(part::BODY_BOX), life, &body)?;
-    let half = rig.arm_spread_m / 2.0;
-    let mut brackets = Vec::new();
-    for p in [rig.upper_inner_m, rig.lower_inner_m] {
-        for x in [half, -half] {
-            brackets.push(vec![[x, inboard, p[1]], to_3d(p, x)]);
-        }
-    }
-    let top = to_3d(rig.spring_top_m, 0.0);
-    brackets.push(vec![
-        [0.0, inboard, top[2] + 0.02],
-        [0.0, top[1] + rig.coil_radius_m, top[2] + 0.02],
-    ]);
+    let chassis = chassis_at_design(rig);
+    let axes = [
+        vec![p3(&c.uca_front), p3(&c.uca_rear)],
+        vec![p3(&c.lca_front), p3(&c.lca_rear)],
+    ];
     put(
         rec,
         at(part::CHASSIS),
         life,
-        &strips(brackets, 0.012, colour::CHASSIS),
+        &strips(
+            chassis.brackets.into_iter().chain(axes),
+            0.010,
+            colour::CHASSIS,
+        ),
     )?;
-    let pivots = [
-        to_3d(rig.upper_inner_m, half),
-        to_3d(rig.lower_inner_m, half),
-        top,
-    ];
-    let mut points = rerun::Points3D::new(pivots.map(f32s))
-        .with_radii([0.018])
+    let points = rerun::Points3D::new(chassis.pivots.map(f32s))
+        .with_radii([0.016])
         .with_colors([colour::LABEL]);
-    if hardpoint_labels {
-        points = points.with_labels(["upper pivot", "lower pivot", "spring top"]);
-    }
     put(rec, at(part::PIVOTS), life, &points)?;
+    if hardpoint_labels {
+        let mid = |a: &crate::kinematics::corner::Point, b| p3(&((a + b) / 2.0));
+        labelled(
+            rec,
+            [at(part::PIVOT_LABELS), at(part::PIVOT_LEADERS)],
+            life,
+            &[
+                (
+                    mid(&c.uca_front, c.uca_rear),
+                    [0.0, 0.085],
+                    "upper pivot axis",
+                ),
+                (
+                    mid(&c.lca_front, c.lca_rear),
+                    [0.0, -0.095],
+                    "lower pivot axis",
+                ),
+                (p3(&c.spring_upper), [0.0, 0.07], "spring top"),
+            ],
+        )?;
+    }
     log_wheel(rec, root, rig, hardpoint_labels, life)?;
-    let label_at = [0.0, rig.wheel_center_m[0] - 0.2, z[1] + 0.45];
+    let label_at = [0.0, f.wheel_center_m[0] - 0.2, z[1] + 0.45];
     let name = rerun::Points3D::new([f32s(label_at)])
         .with_radii([0.001])
         .with_colors([colour::LABEL])
@@ -148,49 +201,65 @@ pub fn log_rig(
     put(rec, at(part::LABEL), life, &name)
 }
 
+/// The tread of a tire between its two edge circles (equal lengths, closed).
+fn tire_band(edges: &[Vec<P3>; 2]) -> Mesh {
+    let n = edges[0].len() - 1;
+    let mut m = Mesh::default();
+    for e in edges {
+        m.positions.extend(e.iter().take(n));
+    }
+    let n32 = n as u32;
+    for k in 0..n32 {
+        let (a, b) = (k, (k + 1) % n32);
+        m.triangles.push([a, b, n32 + b]);
+        m.triangles.push([a, n32 + b, n32 + a]);
+    }
+    m
+}
+
 fn log_wheel(
     rec: &RecordingStream,
     root: &str,
-    rig: &Rig,
+    rig: &ExactRig,
     hardpoint_labels: bool,
     life: Lifetime,
 ) -> RecordingStreamResult<()> {
     let at = |p: &str| join(root, p);
-    let centre = to_3d(rig.wheel_center_m, 0.0);
+    let c = &rig.corner;
+    let wheel = wheel_at_design(c, WHEEL_SEGMENTS);
     put(
         rec,
         at(part::TIRE),
         life,
-        &mesh(
-            &tire_band(centre, rig.wheel_radius_m, rig.tire_width_m, 48),
-            colour::TIRE,
-        ),
+        &mesh(&tire_band(&wheel.tire_edges), colour::TIRE),
     )?;
-    let rim_r = 0.62 * rig.wheel_radius_m;
-    let mut rims: Vec<Vec<P3>> = [-0.45, 0.45]
-        .map(|s| {
-            wheel_ring(
-                [centre[0], centre[1] + s * rig.tire_width_m, centre[2]],
-                rim_r,
-                48,
-            )
-        })
-        .into();
-    let outer_face = [centre[0], centre[1] + 0.45 * rig.tire_width_m, centre[2]];
-    rims.extend((0..5).map(|k| vec![outer_face, wheel_ring(outer_face, rim_r, 5)[k]]));
-    put(rec, at(part::RIM), life, &strips(rims, 0.006, colour::RIM))?;
-    let joints = [to_3d(rig.upper_outer_m, 0.0), to_3d(rig.lower_outer_m, 0.0)];
-    let points = rerun::Points3D::new(joints.map(f32s))
-        .with_radii([0.02])
+    put(
+        rec,
+        at(part::RIM),
+        life,
+        &strips(wheel.rim, 0.006, colour::RIM),
+    )?;
+    put(
+        rec,
+        at(part::UPRIGHT),
+        life,
+        &strips(upright_at_design(c), 0.018, colour::UPRIGHT),
+    )?;
+    let (a, b, t) = (p3(&c.uca_outer), p3(&c.lca_outer), p3(&c.tierod_outer));
+    let points = rerun::Points3D::new([a, b, t].map(f32s))
+        .with_radii([0.02, 0.02, 0.014])
         .with_colors([colour::UPRIGHT]);
     put(rec, at(part::BALL_JOINTS), life, &points)?;
     if hardpoint_labels {
-        // Light labels (readable over the dark tire), at the joints.
-        let labels = rerun::Points3D::new(joints.map(f32s))
-            .with_radii([0.001])
-            .with_colors([colour::LABEL])
-            .with_labels(["A upper ball joint", "B lower ball joint"]);
-        put(rec, at(part::JOINT_LABELS), life, &labels)?;
+        labelled(
+            rec,
+            [at(part::JOINT_LABELS), at(part::JOINT_LEADERS)],
+            life,
+            &[
+                (a, [0.0, -0.055], "A · upper ball joint"),
+                (b, [0.0, -0.22], "B · lower ball joint"),
+            ],
+        )?;
     }
     Ok(())
 }
@@ -199,61 +268,66 @@ fn log_wheel(
 pub fn log_pose(
     rec: &RecordingStream,
     root: &str,
-    rig: &Rig,
-    pose: &Pose,
+    rig: &ExactRig,
+    st: &ExactState,
 ) -> RecordingStreamResult<()> {
     let at = |p: &str| join(root, p);
-    rec.log(at(part::BODY), &translation(pose.body_dz_m))?;
-    rec.log(at(part::WHEEL), &translation(pose.wheel_dz_m))?;
-    let upper = a_arm(
-        rig.upper_inner_m,
-        rig.upper_outer_m,
-        0.0,
-        rig.arm_spread_m,
-        &pose.upper,
-    );
+    let lines = exact_lines(rig, st);
+    rec.log(at(part::BODY), &translation(st.body_dz_m))?;
+    let (q, t) = (lines.wheel.rotation, lines.wheel.translation);
+    rec.log(
+        at(part::WHEEL),
+        &rerun::Transform3D::from_translation_rotation(
+            [t.x as f32, t.y as f32, t.z as f32],
+            rerun::datatypes::Quaternion::from_xyzw([q.i, q.j, q.k, q.w].map(|v| v as f32)),
+        ),
+    )?;
+    // the spring's arm carries the seat pad between its two members
+    let s = rig.front.seat_fraction;
+    let (arm, bend) = match rig.corner.spring_arm {
+        SpringArm::Lower => (&lines.lower, &st.lower_bend),
+        SpringArm::Upper => (&lines.upper, &st.upper_bend),
+    };
+    let on = |m: &Vec<P3>| member_point(&m[0], m.last().expect("arm points"), bend, s);
+    let pad = vec![on(&arm[0]), lines.spring[0], on(&arm[1])];
+    let (upper_pad, lower_pad) = match rig.corner.spring_arm {
+        SpringArm::Lower => (None, Some(pad)),
+        SpringArm::Upper => (Some(pad), None),
+    };
     rec.log(
         at(part::UPPER_ARM),
-        &strips(upper.clone(), 0.014, colour::UPPER_ARM),
+        &strips(
+            lines.upper.iter().cloned().chain(upper_pad),
+            0.014,
+            colour::UPPER_ARM,
+        ),
     )?;
-    let lower = a_arm(
-        rig.lower_inner_m,
-        rig.lower_outer_m,
-        0.0,
-        rig.arm_spread_m,
-        &pose.lower,
-    );
-    let seat_plane = super::pose::seat_m(rig);
-    let seat = to_3d(
-        [
-            seat_plane[0] + pose.seat_d_m[0],
-            seat_plane[1] + pose.seat_d_m[1],
-        ],
-        0.0,
-    );
-    let s = rig.seat_fraction;
-    let pad = vec![
-        lerp3(lower[0][0], lower[0][lower[0].len() - 1], s),
-        seat,
-        lerp3(lower[1][0], lower[1][lower[1].len() - 1], s),
-    ];
-    let (a, b) = (
-        *upper[0].last().expect("arm points"),
-        *lower[0].last().expect("arm points"),
-    );
     rec.log(
         at(part::LOWER_ARM),
-        &strips(lower.into_iter().chain([pad]), 0.016, colour::LOWER_ARM),
+        &strips(
+            lines.lower.iter().cloned().chain(lower_pad),
+            0.016,
+            colour::LOWER_ARM,
+        ),
     )?;
     rec.log(
-        at(part::UPRIGHT),
-        &strips([vec![b, lerp3(b, a, 0.5), a]], 0.022, colour::UPRIGHT),
+        at(part::TIE_ROD),
+        &strips([lines.tie_rod.to_vec()], 0.009, colour::TIE_ROD),
     )?;
-    let top = to_3d(
-        [rig.spring_top_m[0], rig.spring_top_m[1] + pose.body_dz_m],
-        0.0,
+    if let Some(d) = lines.damper {
+        rec.log(
+            at(part::DAMPER),
+            &strips([d.to_vec()], 0.012, colour::CHASSIS),
+        )?;
+    }
+    let [seat, top] = lines.spring;
+    let coil = helix(
+        seat,
+        top,
+        rig.front.coil_radius_m,
+        rig.front.coil_turns,
+        COIL_SAMPLES_PER_TURN,
     );
-    let coil = helix(seat, top, rig.coil_radius_m, rig.coil_turns, 20);
     rec.log(at(part::SPRING), &strips([coil], 0.007, colour::SPRING))
 }
 
@@ -262,7 +336,7 @@ pub fn log_pose(
 pub fn log_road(
     rec: &RecordingStream,
     root: &str,
-    rig: &Rig,
+    rig: &ExactRig,
     distance_m: f64,
     height_m: impl Fn(f64) -> f64,
 ) -> RecordingStreamResult<()> {
@@ -270,6 +344,10 @@ pub fn log_road(
         .map(|k| -0.75 + 0.05 * k as f64)
         .map(|x| (x, height_m(distance_m + x)))
         .collect();
-    let ribbon = road_ribbon(&sections, rig.wheel_center_m[0], rig.tire_width_m + 0.25);
+    let ribbon = road_ribbon(
+        &sections,
+        rig.front.wheel_center_m[0],
+        rig.front.tire_width_m + 0.25,
+    );
     rec.log(join(root, part::ROAD), &mesh(&ribbon, colour::ROAD))
 }

@@ -45,7 +45,7 @@ pub fn log_buckling(
     animate_shape(
         rec,
         m,
-        &crate::drawing::front_rig(s),
+        &crate::drawing::exact_rig(s),
         &s.view,
         Animation {
             root: &root,
