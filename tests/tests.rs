@@ -5,6 +5,7 @@ mod analysis;
 mod bad_input;
 mod closed_form;
 mod determinism;
+mod exact_animation;
 mod fuzz;
 mod invariants;
 mod isolation;

@@ -55,7 +55,7 @@ impl<'a> ExactAnimation<'a> {
         if let (Some(c), false) = (&st.clamp, self.clamped) {
             self.clamped = true;
             self.pending = Some(format!(
-                "{}: the wheel's travel relative to the body reaches {:+.1} mm at {}, beyond the linkage's reach ({}): the 3-D animation holds the linkage at {:+.1} mm there and wherever the travel is out of reach (the computed results are not affected)",
+                "{}: the wheel's travel relative to the body reaches {:+.1} mm at {}, beyond the linkage's reach — {}. The 3-D animation draws the linkage at {:+.1} mm while the travel is out of reach; the computed results are not affected",
                 self.subject,
                 1e3 * c.target_m,
                 when(),

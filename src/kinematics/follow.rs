@@ -4,16 +4,21 @@
 //! (docs/kinematics.md §2.3), in steps of at most [`MAX_STEP_M`] that are
 //! halved where Newton cannot take them. Where a target lies beyond the
 //! linkage's reach the travel is clamped at the furthest pose reached (to
-//! [`MIN_STEP_M`]) and the result says so, with the reason — never a
+//! [`MIN_STEP_M`]; just short of a fold such as an arm over centre, so it
+//! can be driven back) and the result says so, with the reason — never a
 //! least-squares best fit.
 
-use super::solver::{Input, Linkage, State};
+use super::solver::{Input, Linkage, SolveError, State};
 use super::sweep::diagnose;
 
 /// The largest travel step solved in one go, m.
 pub const MAX_STEP_M: f64 = 0.005;
 /// The smallest step tried before a target is declared out of reach, m.
 pub const MIN_STEP_M: f64 = 1e-5;
+/// The fastest the linkage may turn per metre of travel, rad/m: beyond it
+/// a pose counts as at a fold (for an arm of length r, dθ/dz = 1/(r·cos θ):
+/// 0.4 m arms stop 0.14° short of over centre, 4 µm of travel).
+pub const MAX_RATE_PER_M: f64 = 1e3;
 
 /// A target the linkage could not reach.
 #[derive(Debug, Clone, PartialEq)]
@@ -88,10 +93,11 @@ impl Follower {
             } else {
                 self.travel_m + step
             };
-            match self.linkage.solve(&bump(next), &self.state) {
+            match self.solve_clear_of_a_fold(next) {
                 Ok(s) => {
                     self.state = s;
                     self.travel_m = next;
+                    step = (2.0 * step).clamp(-MAX_STEP_M, MAX_STEP_M);
                 }
                 Err(e) => {
                     step /= 2.0;
@@ -110,6 +116,17 @@ impl Follower {
             state: self.state,
             travel_m: self.travel_m,
             clamp: None,
+        }
+    }
+
+    /// Solves at `travel_m` from the current state; a pose so near a fold
+    /// (an arm over centre) that the linkage could not be driven back from
+    /// it counts as out of reach.
+    fn solve_clear_of_a_fold(&self, travel_m: f64) -> Result<State, SolveError> {
+        let s = self.linkage.solve(&bump(travel_m), &self.state)?;
+        match self.linkage.tangent(&s, &bump(travel_m)) {
+            Some(t) if t.amax() <= MAX_RATE_PER_M => Ok(s),
+            _ => Err(SolveError::Singular),
         }
     }
 }
@@ -174,7 +191,9 @@ mod tests {
         // back within reach it follows again
         let back = f.follow(0.1);
         assert!(back.clamp.is_none());
-        assert!((back.state.theta_lower.sin() * 0.4 - 0.1).abs() < 1e-9);
+        // on the branch it left: B back outboard of its pivot, 0.1 m up
+        let b = link.pose(&back.state, &bump(0.1)).lca_outer;
+        assert!((b.z - 0.3).abs() < 1e-9 && (b.y - (0.3 + 0.15f64.sqrt())).abs() < 1e-9);
         assert!(f.follow(f64::NAN).clamp.is_some());
     }
 }

@@ -6,8 +6,10 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 /// Entities every recording of the thesis scene holds.
-const ENTITIES: [&str; 12] = [
+const ENTITIES: [&str; 14] = [
     "/sim/80_kmh/rigid/body/box",
+    "/sim/80_kmh/fe/tie_rod",
+    "/sim/120_kmh/fe_loaded/wheel/upright",
     "/sim/80_kmh/fe/upper_arm",
     "/sim/80_kmh/fe_loaded/lower_arm",
     "/sim/120_kmh/fe/spring",
