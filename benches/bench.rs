@@ -8,7 +8,8 @@
 //! scene (frequency response, Rayleigh curve, speed map, load sweeps of every
 //! load case, ride comfort), which should take milliseconds.
 //!
-//! The third part times the exact 3-D kinematics (issue 10; `kinematics.rs`),
+//! The third part times the exact 3-D kinematics (issue 10; `kinematics.rs`)
+//! and the per-frame cost of the exact-kinematic 3-D animation,
 //! then `wishbone figures` (SVG and PNG of a few figures, then all of them)
 //! and `wishbone animate` (frames rendered, and with GIF encoding).
 //! The nonlinear part times the nonlinear path on the passenger-car
@@ -385,6 +386,7 @@ fn presentation() {
 
 fn main() {
     kinematics::run();
+    kinematics::animation();
     presentation();
     sweeps();
     analyses();

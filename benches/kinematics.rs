@@ -4,6 +4,7 @@
 //! and motion ratios, and per isolated solve from the design position (what
 //! one animation frame costs when it starts from the design pose). Goal:
 //! ≤ 5 µs per travel point (a Python `fsolve` solver takes about 2 400 µs).
+//! [`animation`]: what each frame of the exact-kinematic 3-D animation costs.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -52,6 +53,84 @@ pub fn run() {
         });
         println!(
             "  {file:<28} bump sweep, {n} points of 1 mm: {solve:.2} µs per point solved, {outputs:.2} µs with outputs and motion ratios; one 50 mm solve from design {far:.2} µs"
+        );
+    }
+}
+
+/// The per-frame cost the exact-kinematic 3-D animation adds: for each
+/// thesis model's 80 km/h response at the viewer's 50 frames/s, the linkage
+/// followed from the previous frame plus the moving geometry the viewer
+/// logs (arms about their pivot axes, FE bending, upright motion, tie rod,
+/// spring ends), against the planar drawn state it replaced; and the CPU
+/// renderer's full part list of one frame.
+pub fn animation() {
+    use wishbone::drawing::exact_rig::exact_lines;
+    use wishbone::drawing::{ExactAnimation, drawn_state, exact_parts, exact_rig};
+    use wishbone::dynamics::{Observer, Sample, SimulationSpec, simulate};
+    use wishbone::scene::build::{road_input, solve_scene};
+
+    struct Frames(Vec<nalgebra::DVector<f64>>, f64);
+    impl Observer for Frames {
+        fn observe(&mut self, s: &Sample) -> std::ops::ControlFlow<()> {
+            if s.t_s >= self.1 - 1e-9 {
+                self.0.push(s.q.clone());
+                self.1 += 0.02;
+            }
+            std::ops::ControlFlow::Continue(())
+        }
+    }
+    let scene = wishbone::scene::load::load_embedded_thesis(&[]).unwrap();
+    let models = solve_scene(&scene).unwrap();
+    let SceneKind::DoubleWishbone(s) = &scene.kind else {
+        unreachable!()
+    };
+    let rig = exact_rig(s);
+    let c = &s.simulation;
+    let spec = SimulationSpec {
+        duration_s: c.duration_s,
+        output_hz: c.output_hz,
+        integrator: c.integrator,
+        rtol: c.relative_tolerance,
+        atol: c.absolute_tolerance,
+        max_steps: c.max_steps as u64,
+        initial: None,
+    };
+    println!("3-D animation per frame (thesis, 80 km/h response at 50 frames/s):");
+    for m in &models {
+        let mut f = Frames(Vec::new(), 0.0);
+        simulate(&m.model, &road_input(&s.road, 80.0), &spec, &mut f).unwrap();
+        let n = f.0.len();
+        let reps = 40;
+        let mag = s.view.magnification;
+        let exact = per_point_us(reps, n, || {
+            let mut anim = ExactAnimation::new(&rig, m, "bench");
+            for q in &f.0 {
+                let st = anim.state(black_box(q), 1.0, mag, String::new);
+                black_box(exact_lines(&rig, &st));
+            }
+        });
+        let solve_only = per_point_us(reps, n, || {
+            let mut follower = rig.follower();
+            let out = m.model.outputs.as_ref().unwrap();
+            for q in &f.0 {
+                black_box(follower.follow(black_box(q[out.wheel_dof] - q[out.body_dof])));
+            }
+        });
+        let planar = per_point_us(reps, n, || {
+            for q in &f.0 {
+                black_box(drawn_state(m, black_box(q), 1.0, mag));
+            }
+        });
+        let cpu = per_point_us(reps, n, || {
+            let mut anim = ExactAnimation::new(&rig, m, "bench");
+            for q in &f.0 {
+                let st = anim.state(black_box(q), 1.0, mag, String::new);
+                black_box(exact_parts(&rig, &st, Some(0.0)));
+            }
+        });
+        println!(
+            "  {:>9}: {n} frames; linkage followed {solve_only:.2} µs, + drawn state and moving geometry {exact:.2} µs per frame (the planar drawn state it replaced {planar:.2} µs); animate's full part list {cpu:.2} µs",
+            m.model.name
         );
     }
 }
