@@ -1,7 +1,7 @@
 //! Animations rendered on the CPU without the viewer (`wishbone animate`):
 //! a mode shape oscillating between its ±max over the undeformed ghost, or a
 //! model's time response to the scene's road, drawn with the exact
-//! kinematics ([`crate::drawing::exact_parts`]: the wheel's travel relative
+//! kinematics ([`mod@crate::drawing::exact_parts`]: the wheel's travel relative
 //! to the body drives the 3-D linkage each frame) from the front or an iso
 //! camera ([`raster`]), and
 //! written as a looping GIF ([`encode::Gif`]) or, through `ffmpeg`, an MP4

@@ -1,6 +1,6 @@
 //! One exact-kinematic animation of one model (a time response, a mode):
 //! its frames' states solved in order, each continued from the one before
-//! ([`super::exact_rig`]), and the first frame whose travel lies beyond the
+//! ([`mod@super::exact_rig`]), and the first frame whose travel lies beyond the
 //! linkage's reach turned into one warning naming the subject, the time,
 //! the travel asked and the travel drawn instead. The caller prints it.
 

@@ -1,5 +1,5 @@
-//! The parts of an exactly drawn state ([`super::exact_rig`]) as the plain
-//! polylines and polygons of [`super::parts`], for the CPU renderer
+//! The parts of an exactly drawn state ([`mod@super::exact_rig`]) as the plain
+//! polylines and polygons of [`mod@super::parts`], for the CPU renderer
 //! (`wishbone animate`): body, chassis brackets and pivots moved by the body
 //! coordinate; both A-arms from their front and rear pivots to the exact
 //! ball joints (with the FE bending); the tie rod; the spring from its exact

@@ -9,7 +9,7 @@
 //!   [`rig::front_rig`].
 //! - [`mod@parts`]: the parts of a drawn state in 3-D (x forward, y left, z up).
 //! - [`mod@project`]: front and iso projections to 2-D.
-//! - [`exact_rig`], [`mod@exact_parts`], [`exact_animation`]: the exact-kinematic
+//! - [`mod@exact_rig`], [`mod@exact_parts`], [`exact_animation`]: the exact-kinematic
 //!   drawing of a state (the linkage solved for the wheel's travel relative
 //!   to the body), frame by frame, warning once where it is out of reach.
 //! - [`caption`]: mode number, name, f, ξ, thesis value; overdamped modes.

@@ -6,7 +6,7 @@
 //! - [`geometry`]: pure drawing geometry (helix, A-arms, bent links, wheel,
 //!   body, road).
 //! - [`scene3d`]: the 3-D suspension drawn from the exact kinematics
-//!   ([`crate::drawing::exact_rig`]) — static shapes moved by transforms.
+//!   ([`mod@crate::drawing::exact_rig`]) — static shapes moved by transforms.
 //! - [`modes`]: the displayed modes' animations, all on `sim_time`.
 //! - [`series`]: time-series plots on `sim_time`.
 //! - [`table`]: the markdown frequency/loads/scene summary.

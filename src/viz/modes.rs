@@ -7,7 +7,7 @@
 //! scene's magnification, so FE modes show the arms bending through their
 //! shape functions; the rigid model's modes move body and wheel. The mode's
 //! wheel-minus-body amplitude drives the exact linkage
-//! ([`crate::drawing::exact_rig`]), so the arms swing about their pivot axes.
+//! ([`mod@crate::drawing::exact_rig`]), so the arms swing about their pivot axes.
 //! [`animate_shape`] animates any shape so, e.g. a buckling mode.
 
 use super::paths;

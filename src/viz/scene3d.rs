@@ -1,5 +1,5 @@
 //! The 3-D suspension in the viewer, drawn from the exact kinematics
-//! ([`crate::drawing::exact_rig`]): the rigid shapes (body box, chassis
+//! ([`mod@crate::drawing::exact_rig`]): the rigid shapes (body box, chassis
 //! brackets and pivot axes, pivots; tire, rim, upright and ball joints) are
 //! logged once at design and moved by the `body` transform (the body
 //! coordinate) and the `wheel` transform (the upright's exact rotation and
@@ -9,9 +9,9 @@
 //! seats and the passing road — is re-logged per frame. Each model's
 //! subtree is placed by a static root transform at its lateral offset, so
 //! all coordinates below it are model-local. The hardpoint names stand off
-//! their parts on leader lines, each at its own height (the upper pivot's
-//! and the spring top's above, the lower pivot's and the ball joints'
-//! below), so that no two overlap in the front or the iso view.
+//! their parts on leader lines, each at its own height (the pivots' inboard,
+//! the upper ones' and the spring top's above, the lower ones' below), so
+//! that no two overlap in the front or the iso view.
 
 use super::geometry::{Mesh, P3, body_box, helix, road_ribbon};
 use super::paths::{join, part};
@@ -180,12 +180,12 @@ pub fn log_rig(
             &[
                 (
                     mid(&c.uca_front, c.uca_rear),
-                    [0.0, 0.085],
+                    [-0.1, 0.085],
                     "upper pivot axis",
                 ),
                 (
                     mid(&c.lca_front, c.lca_rear),
-                    [0.0, -0.095],
+                    [-0.1, -0.12],
                     "lower pivot axis",
                 ),
                 (p3(&c.spring_upper), [0.0, 0.07], "spring top"),
@@ -256,8 +256,8 @@ fn log_wheel(
             [at(part::JOINT_LABELS), at(part::JOINT_LEADERS)],
             life,
             &[
-                (a, [0.0, -0.055], "A · upper ball joint"),
-                (b, [0.0, -0.22], "B · lower ball joint"),
+                (a, [0.1, 0.14], "A · upper ball joint"),
+                (b, [0.0, -0.24], "B · lower ball joint"),
             ],
         )?;
     }
