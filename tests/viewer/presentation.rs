@@ -45,6 +45,9 @@ pub fn screenshot(dir: &Path, rrd: &Path, keep_as: &str) -> Vec<u8> {
             "-a",
             rerun.to_str().unwrap(),
             rrd.to_str().unwrap(),
+            // its own port: a viewer or server another test left on 9876 would take the data
+            "--port",
+            "auto",
             "--screenshot-to",
         ])
         .arg(&shot)
