@@ -61,7 +61,7 @@ pub fn part_rgb(kind: crate::drawing::PartKind) -> Rgb {
         UpperArm => (235, 130, 20),
         LowerArm => (205, 80, 35),
         Upright => (190, 30, 55),
-        TieRod => (95, 140, 45),
+        TieRod => (150, 100, 190),
         Spring => (40, 160, 70),
         Tire => (55, 55, 60),
         Rim => (175, 175, 185),
