@@ -7,6 +7,7 @@
 //!   body, road).
 //! - [`scene3d`]: the 3-D suspension drawn from the exact kinematics
 //!   ([`mod@crate::drawing::exact_rig`]) — static shapes moved by transforms.
+//! - [`labels`]: where the hardpoint names stand, clear of each other.
 //! - [`modes`]: the displayed modes' animations, all on `sim_time`.
 //! - [`series`]: time-series plots on `sim_time`.
 //! - [`table`]: the markdown frequency/loads/scene summary.
@@ -28,6 +29,7 @@ pub mod blueprint;
 pub mod blueprint_tree;
 pub mod geometry;
 pub mod kinematics;
+pub mod labels;
 pub mod modes;
 pub mod paths;
 pub mod recording;

@@ -14,6 +14,7 @@
 //! that no two overlap in the front or the iso view.
 
 use super::geometry::{Mesh, P3, body_box, helix, road_ribbon};
+use super::labels::{Name, hardpoint_names};
 use super::paths::{join, part};
 use crate::drawing::exact_rig::{
     ExactRig, ExactState, chassis_at_design, exact_lines, member_point, p3, upright_at_design,
@@ -104,23 +105,19 @@ const WHEEL_SEGMENTS: usize = 48;
 /// frame, so every point is new data in the recording).
 const COIL_SAMPLES_PER_TURN: usize = 14;
 
-/// Names at points set off by `[dy, dz]` each, with leader lines back to them.
+/// Names at their anchors, with leader lines back to their parts.
 fn labelled(
     rec: &RecordingStream,
     paths: [String; 2],
     life: Lifetime,
-    at: &[(P3, [f64; 2], &str)],
+    names: &[Name],
 ) -> RecordingStreamResult<()> {
-    let anchors: Vec<P3> = at
-        .iter()
-        .map(|(p, d, _)| [p[0], p[1] + d[0], p[2] + d[1]])
-        .collect();
-    let labels = rerun::Points3D::new(anchors.iter().map(|p| f32s(*p)))
+    let labels = rerun::Points3D::new(names.iter().map(|n| f32s(n.anchor)))
         .with_radii([0.001])
         .with_colors([colour::LABEL])
-        .with_labels(at.iter().map(|(_, _, l)| *l));
+        .with_labels(names.iter().map(|n| n.text));
     put(rec, paths[0].clone(), life, &labels)?;
-    let leaders = at.iter().zip(&anchors).map(|((p, _, _), a)| vec![*a, *p]);
+    let leaders = names.iter().map(|n| vec![n.anchor, n.part]);
     put(
         rec,
         paths[1].clone(),
@@ -172,24 +169,12 @@ pub fn log_rig(
         .with_colors([colour::LABEL]);
     put(rec, at(part::PIVOTS), life, &points)?;
     if hardpoint_labels {
-        let mid = |a: &crate::kinematics::corner::Point, b| p3(&((a + b) / 2.0));
+        let n = hardpoint_names(c);
         labelled(
             rec,
             [at(part::PIVOT_LABELS), at(part::PIVOT_LEADERS)],
             life,
-            &[
-                (
-                    mid(&c.uca_front, c.uca_rear),
-                    [-0.1, 0.085],
-                    "upper pivot axis",
-                ),
-                (
-                    mid(&c.lca_front, c.lca_rear),
-                    [-0.1, -0.12],
-                    "lower pivot axis",
-                ),
-                (p3(&c.spring_upper), [0.0, 0.07], "spring top"),
-            ],
+            &[n[0], n[1], n[3]],
         )?;
     }
     log_wheel(rec, root, rig, hardpoint_labels, life)?;
@@ -251,14 +236,12 @@ fn log_wheel(
         .with_colors([colour::UPRIGHT]);
     put(rec, at(part::BALL_JOINTS), life, &points)?;
     if hardpoint_labels {
+        let n = hardpoint_names(c);
         labelled(
             rec,
             [at(part::JOINT_LABELS), at(part::JOINT_LEADERS)],
             life,
-            &[
-                (a, [0.1, 0.14], "A · upper ball joint"),
-                (b, [0.0, -0.24], "B · lower ball joint"),
-            ],
+            &[n[2], n[4]],
         )?;
     }
     Ok(())
