@@ -86,6 +86,7 @@ pub mod dynamics;
 pub mod fe;
 pub mod figures;
 pub mod kinematics;
+pub mod linalg;
 pub mod modal;
 pub mod model;
 pub mod rigid;

@@ -27,7 +27,7 @@ use super::link_load_cases::{LoadCase, UnitLoadModel};
 
 /// Eigenvalues μ = 1/λ at or below this fraction of the largest |μ| are taken
 /// as zero (a load that never buckles that mode).
-const ZERO_RELATIVE: f64 = 1e-12;
+pub(crate) const ZERO_RELATIVE: f64 = 1e-12;
 
 /// The linear buckling load factor and mode of a load case.
 #[derive(Debug, Clone, PartialEq)]
@@ -174,24 +174,7 @@ pub fn sweep_case(
         .iter()
         .map(|row| row.iter().map(|w| w * w).collect())
         .collect();
-    let links = model
-        .links
-        .iter()
-        .zip(&forces)
-        .map(|(l, &p)| {
-            let euler =
-                std::f64::consts::PI.powi(2) * l.bending_stiffness_n_m2 / (l.length_m * l.length_m);
-            LinkUtilisation {
-                name: l.name.clone(),
-                axial_force_n: p,
-                critical_axial_force_n: buckling.as_ref().map(|b| b.load_factor * p),
-                load_ratio: buckling.as_ref().map_or(0.0, |b| 1.0 / b.load_factor),
-                length_m: l.length_m,
-                euler_load_n: euler,
-                euler_ratio: (-p).max(0.0) / euler,
-            }
-        })
-        .collect();
+    let links = link_utilisation(model, &forces, buckling.as_ref());
     Ok(CaseSweep {
         case: case.clone(),
         load_factors,
@@ -201,6 +184,33 @@ pub fn sweep_case(
         buckling,
         links,
     })
+}
+
+/// Each link's utilisation in a case with link `forces` (N at λ = 1) and
+/// `buckling`.
+pub(crate) fn link_utilisation(
+    model: &UnitLoadModel,
+    forces: &[f64],
+    buckling: Option<&Buckling>,
+) -> Vec<LinkUtilisation> {
+    model
+        .links
+        .iter()
+        .zip(forces)
+        .map(|(l, &p)| {
+            let euler =
+                std::f64::consts::PI.powi(2) * l.bending_stiffness_n_m2 / (l.length_m * l.length_m);
+            LinkUtilisation {
+                name: l.name.clone(),
+                axial_force_n: p,
+                critical_axial_force_n: buckling.map(|b| b.load_factor * p),
+                load_ratio: buckling.map_or(0.0, |b| 1.0 / b.load_factor),
+                length_m: l.length_m,
+                euler_load_n: euler,
+                euler_ratio: (-p).max(0.0) / euler,
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]

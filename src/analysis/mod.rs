@@ -11,6 +11,7 @@
 //! | [`generalized_eigen`] | symmetric generalized eigenproblems by Cholesky, for buckling | (K + λS)φ = 0 |
 //! | [`link_load_cases`] | the thesis load cases as link axial forces, unit-load geometric stiffness per link | eqs 2.5–2.26, 3.8 |
 //! | [`load_sweep`] | natural frequencies versus load factor up to linear buckling, link utilisation | (K + λS₁)φ = 0, eq 3.41, P_E = π²EI/L² |
+//! | [`load_sweep_lowest`] | the load sweep of a large model: lowest modes by subspace iteration, buckling by Lanczos | Bathe §11.6; Golub & Van Loan §10.1 |
 //! | [`rayleigh_curve`] | damping ratio versus frequency | thesis eq 3.37 |
 //! | [`iso2631`] | the W_k weighting, weighted RMS, comfort bands | ISO 2631-1:1997 Annex A, Annex C |
 //! | [`ride_comfort`] | a_w on an ISO 8608 random road, spectrally | ISO 8608, ISO 2631-1 |
@@ -25,6 +26,7 @@ pub mod generalized_eigen;
 pub mod iso2631;
 pub mod link_load_cases;
 pub mod load_sweep;
+pub mod load_sweep_lowest;
 pub mod rayleigh_curve;
 pub mod ride_comfort;
 pub mod speed_map;
