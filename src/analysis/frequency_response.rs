@@ -121,19 +121,28 @@ pub fn quarter_car_response(
     Ok(outputs_from(outputs, &x, omega_rad_s))
 }
 
-/// The frequency response of `model` at each of `frequencies_hz`.
+/// The frequency response of `model` at each of `frequencies_hz`: the
+/// dense LU for small models, modal superposition for large ones
+/// ([`super::modal_frf::ResponseSolver::new`]).
 pub fn frequency_response(
     model: &Model,
     frequencies_hz: &[f64],
 ) -> Result<FrequencyResponse, AnalysisError> {
-    let outputs = outputs_of(model)?;
-    let stiffness = model.total_stiffness();
-    let damping = model.damping_matrix();
+    super::modal_frf::ResponseSolver::new(model).frequency_response(frequencies_hz)
+}
+
+/// The response of `model` on `frequencies_hz` with `point` giving the
+/// outputs at each ω.
+pub(crate) fn response_on_grid(
+    model: &Model,
+    frequencies_hz: &[f64],
+    mut point: impl FnMut(f64) -> Result<QuarterCarResponse, AnalysisError>,
+) -> Result<FrequencyResponse, AnalysisError> {
+    outputs_of(model)?;
     let mut points = Vec::with_capacity(frequencies_hz.len());
     for &f in frequencies_hz {
         let omega = 2.0 * std::f64::consts::PI * f;
-        let x = solve_dynamic(&stiffness, &damping, model, omega)?;
-        points.push(outputs_from(outputs, &x, omega));
+        points.push(point(omega)?);
     }
     let channel =
         |name: &str, unit: &str, pick: fn(&QuarterCarResponse) -> Complex<f64>| ComplexChannel {
@@ -154,7 +163,7 @@ pub fn frequency_response(
     })
 }
 
-fn outputs_of(model: &Model) -> Result<&QuarterCarOutputs, AnalysisError> {
+pub(crate) fn outputs_of(model: &Model) -> Result<&QuarterCarOutputs, AnalysisError> {
     model
         .outputs
         .as_ref()
@@ -163,7 +172,7 @@ fn outputs_of(model: &Model) -> Result<&QuarterCarOutputs, AnalysisError> {
         })
 }
 
-fn solve_dynamic(
+pub(crate) fn solve_dynamic(
     stiffness: &DMatrix<f64>,
     damping: &DMatrix<f64>,
     model: &Model,
@@ -192,7 +201,7 @@ fn solve_dynamic(
     }
 }
 
-fn outputs_from(
+pub(crate) fn outputs_from(
     outputs: &QuarterCarOutputs,
     x: &DVector<Complex<f64>>,
     omega_rad_s: f64,

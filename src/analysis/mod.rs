@@ -7,6 +7,7 @@
 //! | module | concept | follows |
 //! |---|---|---|
 //! | [`frequency_response`] | complex response per unit road amplitude | (K + S − ω²M + iωC)X = r, thesis eq 3.40 |
+//! | [`modal_frf`] | the frequency response of a large model by modal superposition (Sherman–Morrison for a damper), one decomposition for all analyses | Φᵀ C Φ diagonal for eq 3.36 |
 //! | [`speed_map`] | response amplitudes versus vehicle speed | ω_e = 2πV/L_r, thesis eq 3.34 |
 //! | [`generalized_eigen`] | symmetric generalized eigenproblems by Cholesky, for buckling | (K + λS)φ = 0 |
 //! | [`link_load_cases`] | the thesis load cases as link axial forces, unit-load geometric stiffness per link | eqs 2.5–2.26, 3.8 |
@@ -27,6 +28,7 @@ pub mod iso2631;
 pub mod link_load_cases;
 pub mod load_sweep;
 pub mod load_sweep_lowest;
+pub mod modal_frf;
 pub mod rayleigh_curve;
 pub mod ride_comfort;
 pub mod speed_map;

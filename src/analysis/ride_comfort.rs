@@ -23,8 +23,9 @@
 use nalgebra::Complex;
 
 use super::AnalysisError;
-use super::frequency_response::{BODY_ACCELERATION, frequency_response};
+use super::frequency_response::BODY_ACCELERATION;
 use super::iso2631::{ComfortBand, comfort_bands, wk_gain};
+use super::modal_frf::ResponseSolver;
 use crate::model::Model;
 
 pub use crate::dynamics::iso8608::{N0_CYCLES_PER_M, WAVINESS};
@@ -124,7 +125,22 @@ pub fn ride_comfort_of_model(
     speed_m_s: f64,
     frequencies_hz: &[f64],
 ) -> Result<RideComfort, AnalysisError> {
-    let response = frequency_response(model, frequencies_hz)?;
+    ride_comfort_with(
+        &ResponseSolver::new(model),
+        class,
+        speed_m_s,
+        frequencies_hz,
+    )
+}
+
+/// [`ride_comfort_of_model`] with a given solver.
+pub fn ride_comfort_with(
+    solver: &ResponseSolver,
+    class: RoadClass,
+    speed_m_s: f64,
+    frequencies_hz: &[f64],
+) -> Result<RideComfort, AnalysisError> {
+    let response = solver.frequency_response(frequencies_hz)?;
     let acc = response
         .channel(BODY_ACCELERATION)
         .expect("frequency_response emits body acceleration");

@@ -8,7 +8,7 @@
 use std::f64::consts::PI;
 
 use super::AnalysisError;
-use super::frequency_response::quarter_car_response;
+use super::modal_frf::ResponseSolver;
 use crate::model::Model;
 
 /// Metres per second in one km/h.
@@ -92,6 +92,17 @@ pub fn speed_map(
     speeds_km_h: &[f64],
     natural_frequencies_rad_s: &[f64],
 ) -> Result<SpeedMap, AnalysisError> {
+    let solver = ResponseSolver::new(model);
+    speed_map_with(&solver, road, speeds_km_h, natural_frequencies_rad_s)
+}
+
+/// [`speed_map`] with a given solver (one decomposition for many maps).
+pub fn speed_map_with(
+    solver: &ResponseSolver,
+    road: SinusoidalRoad,
+    speeds_km_h: &[f64],
+    natural_frequencies_rad_s: &[f64],
+) -> Result<SpeedMap, AnalysisError> {
     if !(road.wavelength_m > 0.0) {
         return Err(AnalysisError::InvalidParameter {
             name: "wavelength_m",
@@ -113,7 +124,7 @@ pub fn speed_map(
     };
     for &v in speeds_km_h {
         let omega = excitation_frequency_rad_s(v * M_PER_S_PER_KM_H, road.wavelength_m);
-        let h = quarter_car_response(model, omega)?;
+        let h = solver.quarter_car_response(omega)?;
         map.excitation_frequencies_rad_s.push(omega);
         map.body_displacement_m.push(h.body_displacement.norm() * y);
         map.body_acceleration_m_per_s2

@@ -7,7 +7,7 @@
 //! |---|---|
 //! | frequency response, resonances, Rayleigh ξ(ω) | [`FRF_POINTS`] log-spaced, [`FRF_F_MIN_HZ`]–[`FRF_F_MAX_HZ`] |
 //! | speed map (sine roads only), mode-exciting speeds | [`SPEED_POINTS`] evenly, [`SPEED_MIN_KMH`]–[`SPEED_MAX_KMH`] |
-//! | load sweep of every load case, buckling mode of `fe_loaded` | [`SWEEP`] |
+//! | load sweep of every load case, buckling mode of `fe_loaded` | [`SWEEP`]; the lowest [`SWEEP_MODES`] frequencies of a large model |
 //! | ride comfort at the scene's first speed | [`COMFORT_POINTS`] log-spaced, [`COMFORT_F_MIN_HZ`]–[`COMFORT_F_MAX_HZ`] |
 
 use std::f64::consts::TAU;
@@ -15,14 +15,14 @@ use std::f64::consts::TAU;
 use nalgebra::DVector;
 
 use super::AnalysisError;
-use super::frequency_response::{
-    FrequencyResponse, QuarterCarResponse, frequency_response, log_grid, quarter_car_response,
-};
+use super::frequency_response::{FrequencyResponse, QuarterCarResponse, log_grid};
 use super::link_load_cases::{LinkLoadError, wishbone_load_cases, wishbone_unit_load_model};
-use super::load_sweep::{CaseSweep, SweepSettings, sweep_case};
+use super::load_sweep::{CaseSweep, SweepSettings};
+use super::load_sweep_lowest::sweep_case_shown;
+use super::modal_frf::ResponseSolver;
 use super::rayleigh_curve::{RayleighCurve, rayleigh_curve};
-use super::ride_comfort::{RideComfort, RoadClass, ride_comfort_of_model};
-use super::speed_map::{SinusoidalRoad, SpeedMap, speed_grid_km_h, speed_map};
+use super::ride_comfort::{RideComfort, RoadClass, ride_comfort_with};
+use super::speed_map::{SinusoidalRoad, SpeedMap, speed_grid_km_h, speed_map_with};
 use crate::dynamics::road::RoadProfile;
 use crate::scene::WishboneScene;
 use crate::scene::build::SolvedModel;
@@ -44,6 +44,10 @@ pub const SWEEP: SweepSettings = SweepSettings {
     points: 50,
     stable_max_load_factor: 10.0,
 };
+/// Natural frequencies per load factor kept by the load sweep of a model of
+/// more than [`crate::linalg::DENSE_MAX_DOFS`] coordinates (smaller models
+/// keep all): at least what `run` and `figures` show (3 and 2).
+pub const SWEEP_MODES: usize = 3;
 /// Lowest frequency of the comfort integral, Hz (ISO 2631-1).
 pub const COMFORT_F_MIN_HZ: f64 = 0.5;
 /// Highest frequency of the comfort integral, Hz (ISO 2631-1).
@@ -188,20 +192,22 @@ pub fn scene_analyses(
         speed_grid_km_h(SPEED_MIN_KMH, SPEED_MAX_KMH, SPEED_POINTS).map_err(SuiteError::Grid)?;
     let per_model = |m: &SolvedModel| -> Result<ModelAnalyses, AnalysisError> {
         let omegas = &m.modes.omega_rad_s;
+        // One decomposition for every analysis of a large model.
+        let solver = ResponseSolver::with_modes(&m.model, &m.modes);
         let mut resonances = Vec::new();
         for (i, &w) in omegas.iter().enumerate() {
             if (FRF_F_MIN_HZ..=FRF_F_MAX_HZ).contains(&(w / TAU)) {
                 resonances.push(Resonance {
                     mode_number: i + 1,
                     omega_rad_s: w,
-                    response: quarter_car_response(&m.model, w)?,
+                    response: solver.quarter_car_response(w)?,
                 });
             }
         }
         let omega_grid: Vec<f64> = frf_grid.iter().map(|f| TAU * f).collect();
         let speed_map = match road {
             Some(r) => {
-                let map = speed_map(&m.model, r, &speeds, omegas)?;
+                let map = speed_map_with(&solver, r, &speeds, omegas)?;
                 let exciting: Vec<f64> = map
                     .mode_speeds
                     .iter()
@@ -209,7 +215,7 @@ pub fn scene_analyses(
                     .filter(|v| (SPEED_MIN_KMH..=SPEED_MAX_KMH).contains(v))
                     .collect();
                 Some(ModelSpeedMap {
-                    at_mode_speeds: speed_map(&m.model, r, &exciting, omegas)?,
+                    at_mode_speeds: speed_map_with(&solver, r, &exciting, omegas)?,
                     map,
                 })
             }
@@ -217,12 +223,12 @@ pub fn scene_analyses(
         };
         Ok(ModelAnalyses {
             name: m.model.name.clone(),
-            frf: frequency_response(&m.model, &frf_grid)?,
+            frf: solver.frequency_response(&frf_grid)?,
             resonances,
             rayleigh: rayleigh_curve(m.model.damping, &omega_grid, omegas),
             speed_map,
-            comfort: ride_comfort_of_model(
-                &m.model,
+            comfort: ride_comfort_with(
+                &solver,
                 comfort_class,
                 comfort_speed_kmh / 3.6,
                 &comfort_grid,
@@ -242,7 +248,7 @@ pub fn scene_analyses(
     let sweeps = wishbone_load_cases(s)
         .iter()
         .map(|c| {
-            sweep_case(&unit, c, SWEEP).map_err(|error| SuiteError::LoadCase {
+            sweep_case_shown(&unit, c, SWEEP, SWEEP_MODES).map_err(|error| SuiteError::LoadCase {
                 case: c.name.clone(),
                 error,
             })
