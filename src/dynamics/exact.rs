@@ -167,6 +167,29 @@ impl ExactDiscretisation {
         }
     }
 
+    /// The mass-normalised modes Φ (q = Φ η).
+    pub fn modes(&self) -> &DMatrix<f64> {
+        &self.modes
+    }
+
+    /// The modal coordinates η, η̇, η̈ of `z` at road input `u_m` (those of
+    /// [`physical`](Self::physical), before the product with Φ).
+    pub fn modal_coordinates(
+        &self,
+        z: &ModalState,
+        u_m: f64,
+        eta: &mut [f64],
+        eta_d: &mut [f64],
+        eta_dd: &mut [f64],
+    ) {
+        for (i, (zi, m)) in z.0.iter().zip(&self.steps).enumerate() {
+            let e = zi[0] / m.scale;
+            eta[i] = e;
+            eta_d[i] = zi[1];
+            eta_dd[i] = m.force * u_m - m.damping * zi[1] - m.lambda * e;
+        }
+    }
+
     /// Physical q, q̇ and q̈ (from the modal equations at road input `u_m`).
     pub fn physical(
         &self,

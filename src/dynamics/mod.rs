@@ -3,7 +3,8 @@
 //!
 //! - [`road`], [`iso8608`]: what the tire rolls over.
 //! - [`system`]: the validated matrices shared by the integrators.
-//! - [`exact`] (default, with [`expm`]), [`dopri`], [`newmark`]: integrators.
+//! - [`exact`] (default, with [`expm`]; its loop batched for large models
+//!   in `exact_batch`), [`dopri`], [`newmark`]: integrators.
 //! - [`observer`], [`channels`], [`steady_state`]: the streaming results.
 //! - [`simulate`](mod@simulate): the run loop.
 //! - [`damper`], [`nonlinear`]: the damper law, tyre lift-off, stops, and
@@ -14,6 +15,7 @@ pub mod channels;
 pub mod damper;
 pub mod dopri;
 pub mod exact;
+mod exact_batch;
 pub mod expm;
 pub mod iso8608;
 pub mod newmark;

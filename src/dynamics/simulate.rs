@@ -374,6 +374,21 @@ pub fn simulate_reporting(
                         reason,
                     })?;
             let mut z = exact.modal_state(&q0, &qd0);
+            if n > crate::linalg::DENSE_MAX_DOFS {
+                let mut emit_fn =
+                    |s: &Sample, obs: &mut dyn Observer, st: &mut RunStats| emit(model, obs, s, st);
+                super::exact_batch::run(
+                    &exact,
+                    road,
+                    h,
+                    steps,
+                    z,
+                    observer,
+                    &mut stats,
+                    &mut emit_fn,
+                )?;
+                return Ok((stats, None));
+            }
             let mut work = [DVector::zeros(n), DVector::zeros(n), DVector::zeros(n)];
             let mut u = road.height_at(0.0);
             for k in 0..=steps {

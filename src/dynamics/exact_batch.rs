@@ -1,0 +1,87 @@
+//! The exact integrator's loop ([`super::exact`]) for large models, with the
+//! modal-to-physical products batched. Each output step of the exact method
+//! costs three products q = Φη, q̇ = Φη̇, q̈ = Φη̈ with the dense n × n mode
+//! matrix, memory-bound matrix–vector products; here the modal coordinates
+//! of [`BATCH`] steps are gathered as the columns of one n × 3·BATCH matrix
+//! and multiplied by Φ at once (a matrix–matrix product, several times the
+//! throughput), then handed to the observer step by step as before. The
+//! recursion on the modal state is the same; only the summation order of the
+//! products differs (rounding). Samples computed past an observer's stop are
+//! dropped.
+
+use super::exact::{ExactDiscretisation, ModalState};
+use super::observer::{Observer, Sample};
+use super::road::RoadInput;
+use super::simulate::{RunStats, SimulationError};
+use nalgebra::{DMatrix, DVector};
+
+/// Output steps per matrix–matrix product.
+pub const BATCH: usize = 64;
+
+/// Runs steps 0..=`steps` of step `h_s` from modal state `z`, handing each
+/// sample to `emit` (which returns whether to stop).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn run(
+    exact: &ExactDiscretisation,
+    road: &RoadInput,
+    h_s: f64,
+    steps: u64,
+    mut z: ModalState,
+    observer: &mut dyn Observer,
+    stats: &mut RunStats,
+    emit: &mut dyn FnMut(
+        &Sample,
+        &mut dyn Observer,
+        &mut RunStats,
+    ) -> Result<bool, SimulationError>,
+) -> Result<(), SimulationError> {
+    let phi = exact.modes();
+    let n = phi.nrows();
+    let time = |k: u64| k as f64 * h_s;
+    let mut w = DMatrix::<f64>::zeros(n, 3 * BATCH);
+    let mut p = DMatrix::<f64>::zeros(n, 3 * BATCH);
+    let (mut q, mut qd, mut qdd) = (DVector::zeros(n), DVector::zeros(n), DVector::zeros(n));
+    let mut roads = [0.0; BATCH];
+    let mut u = road.height_at(0.0);
+    let mut k: u64 = 0;
+    while k <= steps {
+        let count = BATCH.min((steps - k + 1) as usize);
+        for b in 0..count {
+            let step = k + b as u64;
+            if step > 0 {
+                let u1 = road.height_at(time(step));
+                exact.step(&mut z, u, u1);
+                u = u1;
+            }
+            roads[b] = u;
+            let (eta, rest) = w.as_mut_slice()[3 * b * n..3 * (b + 1) * n].split_at_mut(n);
+            let (eta_d, eta_dd) = rest.split_at_mut(n);
+            exact.modal_coordinates(&z, u, eta, eta_d, eta_dd);
+        }
+        let cols = 3 * count;
+        p.columns_mut(0, cols)
+            .gemm(1.0, phi, &w.columns(0, cols), 0.0);
+        for (b, &road_m) in roads.iter().enumerate().take(count) {
+            let step = k + b as u64;
+            if step > 0 {
+                stats.integrator_steps += 1;
+            }
+            q.copy_from(&p.column(3 * b));
+            qd.copy_from(&p.column(3 * b + 1));
+            qdd.copy_from(&p.column(3 * b + 2));
+            let s = Sample {
+                t_s: time(step),
+                road_m,
+                q: &q,
+                qd: &qd,
+                qdd: &qdd,
+            };
+            if emit(&s, observer, stats)? && step < steps {
+                stats.stopped_early = true;
+                return Ok(());
+            }
+        }
+        k += count as u64;
+    }
+    Ok(())
+}
