@@ -280,3 +280,109 @@ impl<'a> ResponseSolver<'a> {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::frequency_response::log_grid;
+    use crate::scene::build::{SolvedModel, solve_scene};
+
+    fn models(scene: &str, sets: &[&str]) -> Vec<SolvedModel> {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let scene = match scene {
+            "thesis" => crate::scene::load_embedded_thesis(&sets).unwrap(),
+            path => crate::scene::load(
+                &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path),
+                &sets,
+            )
+            .unwrap(),
+        };
+        solve_scene(&scene).unwrap()
+    }
+
+    /// Largest |modal − dense| over the grid, relative to the largest |dense|
+    /// of the channel, for every channel of every FE model of the scene.
+    fn worst_relative_difference(models: &[SolvedModel]) -> f64 {
+        let grid = log_grid(0.1, 80.0, 120).unwrap();
+        let mut worst = 0.0f64;
+        for m in models.iter().filter(|m| m.model.dof_count() > 2) {
+            let modal = ResponseSolver::modal(&m.model, &m.modes).expect("modes diagonalise");
+            let fast = modal.frequency_response(&grid).unwrap();
+            let dense = ResponseSolver::dense(&m.model)
+                .frequency_response(&grid)
+                .unwrap();
+            for (f, d) in fast.channels.iter().zip(&dense.channels) {
+                let scale = d.values.iter().map(|v| v.norm()).fold(0.0, f64::max);
+                for (a, b) in f.values.iter().zip(&d.values) {
+                    worst = worst.max((a - b).norm() / scale);
+                }
+            }
+            let w = 2.0 * std::f64::consts::PI * 7.3;
+            let x = modal.coordinate_response(w).unwrap();
+            let y = ResponseSolver::dense(&m.model)
+                .coordinate_response(w)
+                .unwrap();
+            worst = worst.max((x - &y).camax() / y.camax());
+        }
+        worst
+    }
+
+    /// The modal sum equals the dense complex LU on the thesis scene with 64
+    /// elements per arm (386 coordinates, Rayleigh damping), every channel on
+    /// 0.1–80 Hz, to 1e-5 of the channel's peak (seen: 7e-7, near the body
+    /// resonance). That is the rounding floor of so fine a mesh (element
+    /// stiffness up to 10¹² N/m), not of the method: the dense LU itself
+    /// moves |X_body| at 1.3 Hz by 3.5e-7 when the coordinates are merely
+    /// numbered in reverse. On 12 elements per arm (74 coordinates) 1e-8
+    /// (seen 1.4e-9).
+    #[test]
+    fn modal_sum_equals_the_dense_solve_at_64_elements_per_arm() {
+        let models = models("thesis", &["links.elements_per_arm=64"]);
+        let worst = worst_relative_difference(&models);
+        eprintln!("thesis, 64 elements per arm: worst {worst:.2e}");
+        assert!(worst < 1e-5);
+        let worst =
+            worst_relative_difference(&self::models("thesis", &["links.elements_per_arm=12"]));
+        eprintln!("thesis, 12 elements per arm: worst {worst:.2e}");
+        assert!(worst < 1e-8);
+        let fe = models.iter().find(|m| m.model.name == "fe").unwrap();
+        assert!(ResponseSolver::with_modes(&fe.model, &fe.modes).is_modal());
+    }
+
+    /// With the starter scene's damper (C = C_Rayleigh + c ℓℓᵀ, not
+    /// diagonalised by the modes) the Sherman–Morrison form equals the dense
+    /// solve to 1e-9 of the peak on its own mesh (seen 1e-11) and to 1e-5 at
+    /// 64 elements per arm (seen 3.5e-6; the floor of the test above).
+    #[test]
+    fn sherman_morrison_damper_equals_the_dense_solve() {
+        for (sets, tolerance) in [(&[][..], 1e-9), (&["links.elements_per_arm=64"][..], 1e-5)] {
+            let models = models("scenes/starter/passenger_car.toml", sets);
+            assert!(models.iter().any(|m| {
+                m.model
+                    .suspension
+                    .as_ref()
+                    .is_some_and(|s| s.linear_damper_n_s_per_m() > 0.0)
+            }));
+            let worst = worst_relative_difference(&models);
+            eprintln!("starter {sets:?}: worst {worst:.2e}");
+            assert!(worst < tolerance);
+        }
+    }
+
+    /// Shapes that are not the model's modes fail the diagonality check, and
+    /// small models keep the dense solver (the thesis scene's numbers).
+    #[test]
+    fn wrong_modes_are_refused_and_small_models_stay_dense() {
+        let models = models("thesis", &["links.elements_per_arm=12"]);
+        let (fe, loaded) = (&models[1], &models[2]);
+        assert!(fe.model.dof_count() > DENSE_MAX_DOFS);
+        assert!(ResponseSolver::modal(&fe.model, &fe.modes).is_some());
+        assert!(ResponseSolver::modal(&fe.model, &loaded.modes).is_none());
+        let thesis = self::models("thesis", &[]);
+        assert!(
+            thesis
+                .iter()
+                .all(|m| !ResponseSolver::with_modes(&m.model, &m.modes).is_modal())
+        );
+    }
+}

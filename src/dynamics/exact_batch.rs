@@ -85,3 +85,88 @@ pub(crate) fn run(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::system::LinearSystem;
+    use crate::dynamics::{IntegratorKind, RoadProfile, SimulationSpec, simulate};
+    use std::ops::ControlFlow;
+
+    /// Keeps q, q̇, q̈ of every sample, stopping after `stop_after` samples.
+    struct Keep(Vec<[DVector<f64>; 3]>, usize);
+
+    impl Observer for Keep {
+        fn observe(&mut self, s: &Sample) -> ControlFlow<()> {
+            self.0.push([s.q.clone(), s.qd.clone(), s.qdd.clone()]);
+            if self.0.len() >= self.1 {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        }
+    }
+
+    /// The batched loop (what `simulate` runs for the 386-coordinate model of
+    /// 64 elements per arm) equals the step-by-step matrix–vector loop of the
+    /// exact method to 1e-12 of each quantity's largest value, over 0.3 s
+    /// (five batches and a part); a stop inside a batch stops there.
+    #[test]
+    fn batched_products_equal_the_step_by_step_loop() {
+        let scene =
+            crate::scene::load_embedded_thesis(&["links.elements_per_arm=64".into()]).unwrap();
+        let model = crate::scene::build::solve_scene(&scene).unwrap()[2]
+            .model
+            .clone();
+        assert!(model.dof_count() > crate::linalg::DENSE_MAX_DOFS);
+        let road = RoadInput::from_kmh(
+            RoadProfile::Sine {
+                wavelength_m: 6.0,
+                amplitude_m: 0.02,
+            },
+            80.0,
+        );
+        let spec = SimulationSpec {
+            duration_s: 0.3,
+            output_hz: 1000.0,
+            integrator: IntegratorKind::Exact,
+            rtol: 1e-6,
+            atol: 1e-9,
+            max_steps: 1_000_000,
+            initial: None,
+        };
+        let mut batched = Keep(Vec::new(), usize::MAX);
+        let stats = simulate(&model, &road, &spec, &mut batched).unwrap();
+        assert_eq!(batched.0.len(), 301);
+        assert_eq!(stats.integrator_steps, 300);
+
+        let sys = LinearSystem::new(&model).unwrap();
+        let exact =
+            ExactDiscretisation::new(&sys, model.damping.a1_per_s, model.damping.a2_s, 1e-3)
+                .unwrap();
+        let n = model.dof_count();
+        let mut z = exact.modal_state(&DVector::zeros(n), &DVector::zeros(n));
+        let mut work = [DVector::zeros(n), DVector::zeros(n), DVector::zeros(n)];
+        let (mut q, mut qd, mut qdd) = (DVector::zeros(n), DVector::zeros(n), DVector::zeros(n));
+        let mut u = road.height_at(0.0);
+        let mut worst = 0.0f64;
+        for (k, kept) in batched.0.iter().enumerate() {
+            if k > 0 {
+                let u1 = road.height_at(k as f64 * 1e-3);
+                exact.step(&mut z, u, u1);
+                u = u1;
+            }
+            exact.physical(&z, u, &mut q, &mut qd, &mut qdd, &mut work);
+            for (a, b) in kept.iter().zip([&q, &qd, &qdd]) {
+                worst = worst.max((a - b).amax() / b.amax().max(f64::MIN_POSITIVE));
+            }
+        }
+        eprintln!("worst relative difference {worst:.2e}");
+        assert!(worst < 1e-12);
+
+        let mut stopped = Keep(Vec::new(), 70);
+        let stats = simulate(&model, &road, &spec, &mut stopped).unwrap();
+        assert!(stats.stopped_early);
+        assert_eq!((stopped.0.len(), stats.output_steps), (70, 70));
+    }
+}
