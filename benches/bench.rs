@@ -15,10 +15,19 @@
 //! starter scene (damper, stops, unilateral tyre) over a 100 mm bump with
 //! lift-off: event-locating rk45 on the rigid model, Newmark–Newton on `fe`.
 //!
-//! Run with `cargo bench --no-default-features --bench bench`.
+//! The first part (issue 9, item 4) times what `wishbone run` computes for
+//! the thesis scene with 64 elements per arm (386 coordinates), each fast
+//! path against the dense method it replaces, measured in the same run:
+//! modal superposition against the complex LU per frequency, the lowest
+//! modes by subspace iteration against the dense eigenproblem per load
+//! factor, the batched exact integrator against the step-by-step loop.
+//!
+//! Run with `cargo bench --no-default-features --bench bench`
+//! (`-- large_mesh` for the first part alone).
 
 mod kinematics;
 
+use nalgebra::DVector;
 use std::hint::black_box;
 use std::time::Instant;
 use wishbone::dynamics::exact::ExactDiscretisation;
@@ -384,6 +393,11 @@ fn presentation() {
 }
 
 fn main() {
+    large_mesh();
+    // `cargo bench --bench bench -- large_mesh` runs the part above only.
+    if std::env::args().any(|a| a == "large_mesh") {
+        return;
+    }
     kinematics::run();
     presentation();
     sweeps();
@@ -456,4 +470,137 @@ fn nonlinear() {
         };
         println!("  {}", per_step_us(&m.model, &road, kind, 3.0, 1000.0));
     }
+}
+
+/// Issue 9, item 4: the analyses and simulations of `wishbone run` on the
+/// thesis scene with 64 elements per arm, old (dense) and new per unit of
+/// work, and the whole pipeline without the viewer.
+fn large_mesh() {
+    use wishbone::analysis::frequency_response::log_grid;
+    use wishbone::analysis::link_load_cases::{wishbone_load_cases, wishbone_unit_load_model};
+    use wishbone::analysis::load_sweep::{SweepSettings, sweep_case};
+    use wishbone::analysis::load_sweep_lowest::sweep_case_lowest;
+    use wishbone::analysis::modal_frf::ResponseSolver;
+    use wishbone::analysis::suite::{SWEEP, SWEEP_MODES, scene_analyses};
+    use wishbone::dynamics::exact::ExactDiscretisation;
+    use wishbone::scene::{SceneKind, build::solve_scene, load::load_embedded_thesis};
+    let scene = load_embedded_thesis(&["links.elements_per_arm=64".into()]).unwrap();
+    let SceneKind::DoubleWishbone(s) = &scene.kind else {
+        unreachable!("the thesis scene is a double wishbone")
+    };
+    let solve = best_ms(3, || drop(solve_scene(&scene).unwrap()));
+    let models = solve_scene(&scene).unwrap();
+    let fe = &models[2];
+    println!(
+        "thesis scene, 64 elements per arm ({} coordinates), old (dense) against new, one run:",
+        fe.model.dof_count()
+    );
+    println!(
+        "  {:<58} {solve:>9.1} ms",
+        "solve_scene (3 models, all modes)"
+    );
+    let line = |what: &str, old: f64, new: f64| {
+        println!(
+            "  {what:<58} {old:>9.3} ms old {new:>9.3} ms new  ×{:.0}",
+            old / new
+        );
+    };
+    // Per frequency point: the dense LU on 20 points, the modal sum on 800
+    // (its one-time check of the decomposition timed apart).
+    let grid = log_grid(0.5, 80.0, 800).unwrap();
+    let dense = ResponseSolver::dense(&fe.model);
+    let old = best_ms(2, || drop(dense.frequency_response(&grid[..20]).unwrap())) / 20.0;
+    let setup = best_ms(3, || drop(ResponseSolver::with_modes(&fe.model, &fe.modes)));
+    let modal = ResponseSolver::with_modes(&fe.model, &fe.modes);
+    assert!(modal.is_modal());
+    let new = best_ms(3, || drop(modal.frequency_response(&grid).unwrap())) / 800.0;
+    line("fe_loaded: frequency response, per frequency", old, new);
+    println!(
+        "  {:<58} {setup:>9.1} ms",
+        "fe_loaded: modal check of the decomposition (once per model)"
+    );
+    // Per load factor of the fe_loaded case.
+    let unit = wishbone_unit_load_model(s).unwrap();
+    let case = wishbone_load_cases(s)
+        .into_iter()
+        .find(|c| c.name == "fe_loaded")
+        .unwrap();
+    let few = SweepSettings { points: 4, ..SWEEP };
+    let old = best_ms(1, || drop(sweep_case(&unit, &case, few).unwrap())) / 5.0;
+    let new = best_ms(3, || {
+        drop(sweep_case_lowest(&unit, &case, SWEEP, SWEEP_MODES).unwrap())
+    }) / (SWEEP.points + 1) as f64;
+    line(
+        "fe_loaded case: load sweep, per load factor (+ buckling)",
+        old,
+        new,
+    );
+    // One second of the exact integrator's output at 1 kHz.
+    let road = RoadInput::from_kmh(
+        RoadProfile::Sine {
+            wavelength_m: 6.0,
+            amplitude_m: 0.02,
+        },
+        80.0,
+    );
+    let sys = LinearSystem::new(&fe.model).unwrap();
+    let exact =
+        ExactDiscretisation::new(&sys, fe.model.damping.a1_per_s, fe.model.damping.a2_s, 1e-3)
+            .unwrap();
+    let n = fe.model.dof_count();
+    let old = best_ms(3, || {
+        let mut z = exact.modal_state(&DVector::zeros(n), &DVector::zeros(n));
+        let mut work = [DVector::zeros(n), DVector::zeros(n), DVector::zeros(n)];
+        let (mut q, mut qd, mut qdd) = (DVector::zeros(n), DVector::zeros(n), DVector::zeros(n));
+        let mut u = 0.0;
+        for k in 1..=1000 {
+            let u1 = road.height_at(k as f64 * 1e-3);
+            exact.step(&mut z, u, u1);
+            u = u1;
+            exact.physical(&z, u, &mut q, &mut qd, &mut qdd, &mut work);
+            black_box(&q);
+        }
+    });
+    let spec = SimulationSpec {
+        duration_s: 1.0,
+        ..SimulationSpec::default()
+    };
+    let with_setup = best_ms(3, || {
+        simulate(&fe.model, &road, &spec, &mut Discard).unwrap();
+    });
+    let setup = best_ms(3, || {
+        let sys = LinearSystem::new(&fe.model).unwrap();
+        drop(
+            ExactDiscretisation::new(&sys, fe.model.damping.a1_per_s, fe.model.damping.a2_s, 1e-3)
+                .unwrap(),
+        )
+    });
+    line(
+        "fe_loaded: exact integrator, 1 s at 1 kHz (setup apart)",
+        old,
+        with_setup - setup,
+    );
+    println!(
+        "  {:<58} {setup:>9.1} ms",
+        "fe_loaded: exact integrator setup (modes, step maps)"
+    );
+    let analyses = best_ms(2, || drop(scene_analyses(s, &models).unwrap()));
+    println!(
+        "  {:<58} {analyses:>9.1} ms",
+        "scene_analyses (all of `run`'s analyses, new)"
+    );
+    let all = best_ms(2, || {
+        let models = solve_scene(&scene).unwrap();
+        drop(scene_analyses(s, &models).unwrap());
+        for &v in &s.speeds_kmh {
+            let road = wishbone::scene::build::road_input(&s.road, v);
+            for m in &models {
+                simulate(&m.model, &road, &SimulationSpec::default(), &mut Discard).unwrap();
+            }
+        }
+    });
+    println!(
+        "  {:<58} {all:>9.1} ms",
+        "the whole pipeline of `run` without the viewer (new)"
+    );
 }

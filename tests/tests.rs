@@ -9,6 +9,7 @@ mod fuzz;
 mod invariants;
 mod isolation;
 mod kinematics;
+mod large_mesh;
 mod loads;
 mod numerical_guards;
 mod presentation_files;
