@@ -20,6 +20,7 @@
 //! | layer | module | what it is |
 //! |---|---|---|
 //! | data | [`model`] | a linear model as the matrices of eq 3.40: M, K, S, Rayleigh C, road input r, output probes |
+//! | numerics | [`linalg`] | variable-band (skyline) matrices, subspace iteration and Lanczos for the lowest modes of large models |
 //! | physics | [`vehicle`] | vehicle load cases, wheel loads and ball-joint forces (Ch. 2) |
 //! | physics | [`coil_spring`] | the coil spring rate (eq 3.12) |
 //! | physics | [`rigid`] | the rigid-link 2-DOF quarter car (Section 3.3.2) |
@@ -66,7 +67,7 @@
 //! | 3.42–3.47 | time response in first-order form | [`dynamics::simulate()`] (exact: [`dynamics::exact`], Runge–Kutta as in the thesis: [`dynamics::dopri`]) |
 //!
 //! ## The dependency rule
-//! The physics core (`model`, `vehicle`, `coil_spring`, `rigid`, `fe`,
+//! The physics core (`model`, `linalg`, `vehicle`, `coil_spring`, `rigid`, `fe`,
 //! `modal`, `damping`, `dynamics`, `kinematics`, `scene`, `analysis`,
 //! `sweep`) and the viewer-free presentation layer (`drawing`, `figures`,
 //! `animate`: plotters, tiny-skia, gif) use no viewer types.

@@ -56,7 +56,7 @@ fn the_suite_on_a_fine_mesh_keeps_the_lowest_modes_and_buckling() {
 #[cfg(feature = "viz")]
 #[test]
 fn the_viewer_follows_no_more_sweep_modes_than_are_kept() {
-    assert!(wishbone::viz::paths::analysis::SWEEP_MODES <= SWEEP_MODES);
+    const { assert!(wishbone::viz::paths::analysis::SWEEP_MODES <= SWEEP_MODES) };
 }
 
 /// `run --save` of the 64-element mesh writes at most 30 MB (issue 9).

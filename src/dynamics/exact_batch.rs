@@ -15,12 +15,16 @@ use super::road::RoadInput;
 use super::simulate::{RunStats, SimulationError};
 use nalgebra::{DMatrix, DVector};
 
+/// Hands a sample to the observer (counting it); `true` when it asked to stop.
+pub(crate) type Emit<'a> =
+    dyn FnMut(&Sample, &mut dyn Observer, &mut RunStats) -> Result<bool, SimulationError> + 'a;
+
 /// Output steps per matrix–matrix product.
 pub const BATCH: usize = 64;
 
 /// Runs steps 0..=`steps` of step `h_s` from modal state `z`, handing each
 /// sample to `emit` (which returns whether to stop).
-#[allow(clippy::too_many_arguments)]
+#[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
 pub(crate) fn run(
     exact: &ExactDiscretisation,
     road: &RoadInput,
@@ -29,11 +33,7 @@ pub(crate) fn run(
     mut z: ModalState,
     observer: &mut dyn Observer,
     stats: &mut RunStats,
-    emit: &mut dyn FnMut(
-        &Sample,
-        &mut dyn Observer,
-        &mut RunStats,
-    ) -> Result<bool, SimulationError>,
+    emit: &mut Emit,
 ) -> Result<(), SimulationError> {
     let phi = exact.modes();
     let n = phi.nrows();

@@ -11,6 +11,9 @@
 //! same operations on the entries inside the envelope): Bathe, *Finite
 //! Element Procedures*, §8.2.3.
 
+// Index loops mirror the textbook algorithms (row i, column j, envelope k).
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::DMatrix;
 #[cfg(test)]
 use nalgebra::DVector;

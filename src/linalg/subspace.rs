@@ -23,8 +23,7 @@
 //! (the callers then use the dense solver).
 
 use super::skyline::Skyline;
-use crate::analysis::generalized_eigen;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 /// Relative change of every wanted ω² between two iterations at convergence.
 pub const TOLERANCE: f64 = 1e-10;
@@ -82,6 +81,33 @@ fn mul_columns(a: &Skyline, x: &DMatrix<f64>) -> DMatrix<f64> {
         y.column_mut(j).copy_from_slice(&out);
     }
     y
+}
+
+/// Eigenpairs of M̂ q = μ K̂ q (K̂ positive definite) through K̂ = L Lᵀ:
+/// μ ascending, q K̂-orthonormal.
+fn reduced_inverse(mr: &DMatrix<f64>, kr: &DMatrix<f64>) -> Option<Reduced> {
+    let l = kr.clone().cholesky()?.l();
+    let a = l.solve_lower_triangular(mr)?;
+    let a = l.solve_lower_triangular(&a.transpose())?;
+    let eig = SymmetricEigen::new((&a + a.transpose()) * 0.5);
+    let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
+    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+    let vectors = l.transpose().solve_upper_triangular(&eig.eigenvectors)?;
+    Some(Reduced {
+        eigenvalues: DVector::from_iterator(order.len(), order.iter().map(|&i| eig.eigenvalues[i])),
+        eigenvectors: DMatrix::from_columns(
+            &order
+                .iter()
+                .map(|&i| vectors.column(i).into_owned())
+                .collect::<Vec<_>>(),
+        ),
+    })
+}
+
+/// The reduced problem's eigenpairs.
+struct Reduced {
+    eigenvalues: DVector<f64>,
+    eigenvectors: DMatrix<f64>,
 }
 
 /// Gram–Schmidt in the M inner product on the columns of `y`, twice, with
@@ -158,8 +184,7 @@ pub fn lowest_modes(
         let mr = y.transpose() * my;
         let sym = |a: DMatrix<f64>| (&a + a.transpose()) * 0.5;
         // μ = 1/ω², ascending; the largest μ are the lowest modes.
-        let eig = generalized_eigen::solve(&sym(mr), &sym(kr), "projected stiffness")
-            .map_err(|_| SubspaceError::NoConvergence)?;
+        let eig = reduced_inverse(&sym(mr), &sym(kr)).ok_or(SubspaceError::NoConvergence)?;
         let mut omega_squared = Vec::with_capacity(q);
         let mut next = DMatrix::zeros(n, q);
         for t in 0..q {
