@@ -1,6 +1,6 @@
 //! The lowest p eigenpairs of K φ = ω² M φ (K, M symmetric positive
 //! definite, in [`Skyline`] storage) by subspace iteration, Bathe, *Finite
-//! Element Procedures* (1996), §11.6.3, Table 11.5: with q = max(2p, p + 8)
+//! Element Procedures* (1996), §11.6.3, Table 11.5: with q = min(2p, p + 8)
 //! vectors X (M-orthonormal),
 //!
 //! ```text
@@ -163,7 +163,7 @@ pub fn lowest_modes(
 ) -> Result<LowestModes, SubspaceError> {
     let n = k.size();
     let p = p.min(n);
-    let q = n.min((2 * p).max(p + 8));
+    let q = n.min((2 * p).min(p + 8)).max(p.min(n));
     let factor = k.cholesky().ok_or(SubspaceError::NotPositiveDefinite)?;
     let mut x = match start {
         Some(s) if s.nrows() == n && s.ncols() == q => s.clone(),
