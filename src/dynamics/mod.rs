@@ -4,7 +4,8 @@
 //! - [`road`], [`iso8608`]: what the tire rolls over.
 //! - [`system`]: the validated matrices shared by the integrators;
 //!   [`system_error`]: why a model cannot be integrated.
-//! - [`exact`] (default, with [`expm`]), [`dopri`], [`newmark`]: integrators.
+//! - [`exact`] (default, with [`expm`]; its loop batched for large models
+//!   in `exact_batch`), [`dopri`], [`newmark`]: integrators.
 //! - [`channel`]: the output quantities (key, unit, title).
 //! - [`observer`], [`channels`], [`steady_state`]: the streaming results.
 //! - [`simulate`](mod@simulate): the run loop.
@@ -17,6 +18,7 @@ pub mod channels;
 pub mod damper;
 pub mod dopri;
 pub mod exact;
+mod exact_batch;
 pub mod expm;
 pub mod iso8608;
 pub mod newmark;
