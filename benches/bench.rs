@@ -8,7 +8,7 @@
 //! scene (frequency response, Rayleigh curve, speed map, load sweeps of every
 //! load case, ride comfort), which should take milliseconds.
 //!
-//! The third part times the exact 3-D kinematics (issue 10; `kinematics.rs`)
+//! The third part times the exact 3-D kinematics (`kinematics.rs`)
 //! and the per-frame cost of the exact-kinematic 3-D animation,
 //! then `wishbone figures` (SVG and PNG of a few figures, then all of them)
 //! and `wishbone animate` (frames rendered, and with GIF encoding).
@@ -16,7 +16,7 @@
 //! starter scene (damper, stops, unilateral tyre) over a 100 mm bump with
 //! lift-off: event-locating rk45 on the rigid model, Newmark–Newton on `fe`.
 //!
-//! The first part (issue 9, item 4) times what `wishbone run` computes for
+//! The first part times what `wishbone run` computes for
 //! the thesis scene with 64 elements per arm (386 coordinates), each fast
 //! path against the dense method it replaces, measured in the same run:
 //! modal superposition against the complex LU per frequency, the lowest
@@ -205,7 +205,7 @@ fn cpu_s() -> f64 {
         .unwrap_or(f64::NAN)
 }
 
-/// Design-study throughput (issue 12): variants per second of
+/// Design-study throughput: variants per second of
 /// `wishbone::sweep` on 1 and 2 threads for the modes + frequency-response
 /// metrics (`modes,ride`) and for every group, rows streamed to a CSV file;
 /// then a ten times longer sweep, whose peak memory must stay where it was.
@@ -301,7 +301,7 @@ fn best_ms(reps: usize, mut f: impl FnMut()) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// Issue 9: the static figures (plotters) and animation frames (tiny-skia)
+/// The static figures (plotters) and animation frames (tiny-skia)
 /// of the thesis scene, without the viewer.
 fn presentation() {
     use wishbone::animate::{Settings, Subject, render};
@@ -474,7 +474,7 @@ fn nonlinear() {
     }
 }
 
-/// Issue 9, item 4: the analyses and simulations of `wishbone run` on the
+/// The analyses and simulations of `wishbone run` on the
 /// thesis scene with 64 elements per arm, old (dense) and new per unit of
 /// work, and the whole pipeline without the viewer.
 fn large_mesh() {

@@ -1,4 +1,4 @@
-//! Cost of the exact kinematics (issue 10, "Speed"): microseconds per solved
+//! Cost of the exact kinematics: microseconds per solved
 //! travel point of a bump sweep by continuation (Newton with the analytic
 //! 5×5 Jacobian from the neighbouring point), per point with the K&C outputs
 //! and motion ratios, and per isolated solve from the design position (what

@@ -538,7 +538,7 @@ const CASES: &[Case] = &[
         "damping.a2_s",
         "give both a1_per_s and a2_s, or neither",
     ),
-    // --- issue 11: damping model, damper tables, stops, tyre contact ----
+    // --- damping model, damper tables, stops, tyre contact ----
     thesis(
         "modes",
         &["--set", "damping={ model = \"skyhook\", ratio = 0.2 }"],
@@ -892,7 +892,7 @@ const CASES: &[Case] = &[
         "simulation.integrator",
         "must be `exact`, `rk45` or `newmark`, got `euler`",
     ),
-    // --- figures and animate flags (issue 9) ---------------------------------
+    // --- figures and animate flags ---------------------------------
     thesis(
         "figures",
         &["--format", "bmp"],

@@ -1,4 +1,4 @@
-//! The 3-D animation driven by the exact kinematics (issue 10, item 6),
+//! The 3-D animation driven by the exact kinematics,
 //! checked against the hardpoints as the scene files write them (read here
 //! with a TOML parser, not through the program): at every frame of every
 //! model's time response the drawn A-arm members keep their lengths, the

@@ -1,4 +1,4 @@
-//! Issue 11 through the real binary: a model that fails is reported in plain
+//! Through the real binary: a model that fails is reported in plain
 //! words while the others print (exit 4); the passenger-car starter scene
 //! from `wishbone init` gives a 1.2 Hz ride and an 11–12 Hz wheel hop; a
 //! bump road runs until settled and reports lift-off; sanity warnings name

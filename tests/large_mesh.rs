@@ -1,4 +1,4 @@
-//! Issue 9, item 4: a fine mesh (64 elements per arm, 386 coordinates) runs
+//! A fine mesh (64 elements per arm, 386 coordinates) runs
 //! the fast paths end to end; the results are cross-checked against an
 //! independent computation (the modal solve of the loaded model), and the
 //! recording stays under its size goal. Speed itself is in the benchmarks
@@ -59,7 +59,7 @@ fn the_viewer_follows_no_more_sweep_modes_than_are_kept() {
     const { assert!(wishbone::viz::paths::analysis::SWEEP_MODES <= SWEEP_MODES) };
 }
 
-/// `run --save` of the 64-element mesh writes at most 30 MB (issue 9).
+/// `run --save` of the 64-element mesh writes at most 30 MB.
 #[cfg(feature = "viz")]
 #[test]
 fn a_fine_mesh_recording_stays_under_30_mb() {

@@ -1,4 +1,4 @@
-//! Figures and animations that leave the viewer (issue 9), read back with
+//! Figures and animations that leave the viewer, read back with
 //! real decoders: an SVG parses (roxmltree) and its Bode curve's points are
 //! the numbers of `frf --json`; a PNG decodes at the requested size with
 //! non-trivial content; a GIF decodes with the expected frame count, size

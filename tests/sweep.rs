@@ -522,7 +522,10 @@ fn parquet_columns_carry_their_units() {
             .cloned()
     };
     assert_eq!(unit("comfort.fe.120kmh.a_w_m_s2").as_deref(), Some("m/s²"));
-    assert_eq!(unit("comfort.fe.120kmh.travel_rms_m").as_deref(), Some("m"));
+    assert_eq!(
+        unit("comfort.fe.120kmh.deflection_rms_m").as_deref(),
+        Some("m")
+    );
     assert_eq!(unit("modes.rigid.2.omega_rad_s").as_deref(), Some("rad/s"));
     assert_eq!(schema.metadata()["wishbone.variants"], "2");
 }

@@ -1,5 +1,5 @@
 //! `wishbone init [--template passenger-car|thesis] FILE`: writes a
-//! commented starter scene (issue 11). `passenger-car` is
+//! commented starter scene. `passenger-car` is
 //! `scenes/starter/passenger_car.toml` (one front corner of a 1500 kg car,
 //! every key with its unit, meaning and typical range); `thesis` is the
 //! embedded `scenes/thesis.toml` (every key cited to the thesis). An

@@ -1,4 +1,4 @@
-//! Isolation of failing models (issue 11): a model that cannot be solved
+//! Isolation of failing models: a model that cannot be solved
 //! (a buckled `fe_loaded`, a singular matrix) is reported with its reason
 //! while the others run and print. When some but not all models failed the
 //! command exits with [`EXIT_SOME_MODELS_FAILED`]; when all failed, with the

@@ -1,4 +1,4 @@
-//! The ride figures of `wishbone simulate` (issue 11): road holding
+//! The ride figures of `wishbone simulate`: road holding
 //! (dynamic tyre load RMS over the static load, lift-off), suspension
 //! travel against the travel to the stops, body acceleration RMS and VDV
 //! ([`crate::dynamics::ride_metrics`]), as a table and as JSON.
@@ -44,9 +44,9 @@ pub fn ride_json(r: &ResponseSummary, s: &WishboneScene) -> Value {
         "lift_off_s": r.lift_off.map(|l| l.0),
         "airborne_s": r.lift_off.map(|l| l.1).unwrap_or(0.0),
         "tire_contact": if s.tire_contact == crate::scene::TireContact::Unilateral { "unilateral" } else { "linear" },
-        "suspension_travel_rms_m": f.travel_rms_m,
-        "suspension_travel_max_bump_m": f.travel_max_bump_m,
-        "suspension_travel_max_rebound_m": f.travel_max_rebound_m,
+        "suspension_deflection_rms_m": f.deflection_rms_m,
+        "suspension_deflection_max_bump_m": f.deflection_max_bump_m,
+        "suspension_deflection_max_rebound_m": f.deflection_max_rebound_m,
         "bump_travel_m": s.stops.map(|t| t.bump.travel_m),
         "rebound_travel_m": s.stops.map(|t| t.rebound.travel_m),
         "body_acceleration_rms_m_s2": f.body_accel_rms_m_s2,
@@ -59,7 +59,7 @@ pub fn ride_json(r: &ResponseSummary, s: &WishboneScene) -> Value {
 pub fn print_ride(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::io::Result<()> {
     writeln!(
         out,
-        "\nRide and road holding (RMS over the whole run; travel at the damper, motion ratio {:.3})",
+        "\nRide and road holding (RMS over the whole run; suspension deflection at the damper, motion ratio {:.3})",
         damper_motion_ratio(s)
     )?;
     writeln!(
@@ -70,7 +70,7 @@ pub fn print_ride(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::
         "ΔF_t/F_0",
         "lift-off s",
         "airborne s",
-        "travel mm",
+        "defl. mm",
         "bump mm",
         "rebound mm",
         "a m/s²",
@@ -90,9 +90,9 @@ pub fn print_ride(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::
             f.tyre_load_rms_over_static,
             lift,
             air,
-            f.travel_rms_m * 1e3,
-            f.travel_max_bump_m * 1e3,
-            f.travel_max_rebound_m * 1e3,
+            f.deflection_rms_m * 1e3,
+            f.deflection_max_bump_m * 1e3,
+            f.deflection_max_rebound_m * 1e3,
             f.body_accel_rms_m_s2,
             f.body_vdv_m_s175
         )?;

@@ -6,10 +6,11 @@
 //! seat to the body; and the upright and the wheel moved rigidly by the
 //! upright's motion, so camber and half-track change show at any amplitude.
 
+use super::coil::helix;
 use super::exact_rig::{
     ExactRig, ExactState, chassis_at_design, exact_lines, upright_at_design, wheel_at_design,
 };
-use super::parts::{P3, Part, PartKind, Stroke, box_faces, helix, part};
+use super::parts::{COIL_SAMPLES_PER_TURN, P3, Part, PartKind, Stroke, box_faces, part};
 
 /// Segments of the tyre's edge circles.
 const TIRE_SEGMENTS: usize = 48;
@@ -56,7 +57,13 @@ pub fn exact_parts(rig: &ExactRig, st: &ExactState, road_m: Option<f64>) -> Vec<
     out.push(part(
         Spring,
         Line,
-        helix(seat, top, f.coil_radius_m, f.coil_turns),
+        helix(
+            seat,
+            top,
+            f.coil_radius_m,
+            f.coil_turns,
+            COIL_SAMPLES_PER_TURN,
+        ),
     ));
     if let Some(d) = lines.damper {
         out.push(part(Spring, Line, d.to_vec()));

@@ -1,4 +1,4 @@
-//! The exact-kinematic drawing of one suspension (issue 10): each frame the
+//! The exact-kinematic drawing of one suspension: each frame the
 //! wheel's vertical displacement relative to the body (wheel minus body
 //! coordinate of the model) drives the 3-D linkage of
 //! [`crate::kinematics`], continued from the previous frame

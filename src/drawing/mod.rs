@@ -12,9 +12,11 @@
 //! - [`mod@exact_rig`], [`mod@exact_parts`], [`exact_animation`]: the exact-kinematic
 //!   drawing of a state (the linkage solved for the wheel's travel relative
 //!   to the body), frame by frame, warning once where it is out of reach.
+//! - [`coil`]: the coil spring between its seats (viewer and CPU drawings).
 //! - [`caption`]: mode number, name, f, ξ, thesis value; overdamped modes.
 
 pub mod caption;
+pub mod coil;
 pub mod exact_animation;
 pub mod exact_parts;
 pub mod exact_rig;

@@ -5,6 +5,7 @@
 //! functions (eq 3.4), magnified off the chord between the true end
 //! displacements.
 
+use super::coil::helix;
 use super::rig::FrontRig;
 use crate::fe::layout::FrameLayout;
 use crate::model::ModelKind;
@@ -14,6 +15,9 @@ use std::f64::consts::TAU;
 
 /// A point in the vehicle frame, m.
 pub type P3 = [f64; 3];
+
+/// Polyline samples per coil turn of the drawn spring.
+pub const COIL_SAMPLES_PER_TURN: usize = 24;
 
 /// What a part is (it picks the colour and the stroke).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -227,23 +231,6 @@ fn ring(c: P3, r: f64, n: usize) -> Vec<P3> {
         .collect()
 }
 
-pub(crate) fn helix(bottom: P3, top: P3, radius_m: f64, turns: f64) -> Vec<P3> {
-    // Axis nearly vertical: coils in the x–y plane about it.
-    let n = ((turns * 24.0).ceil() as usize).max(2);
-    let mut out = vec![bottom];
-    for k in 0..=n {
-        let t = k as f64 / n as f64;
-        let (s, c) = (TAU * turns * t).sin_cos();
-        out.push([
-            bottom[0] + t * (top[0] - bottom[0]) + radius_m * s,
-            bottom[1] + t * (top[1] - bottom[1]) + radius_m * c,
-            bottom[2] + t * (top[2] - bottom[2]),
-        ]);
-    }
-    out.push(top);
-    out
-}
-
 /// A box's six faces as polygons.
 pub(crate) fn box_faces(lo: P3, hi: P3) -> Vec<Vec<P3>> {
     let c = |i: usize| -> P3 {
@@ -323,7 +310,13 @@ pub fn parts(rig: &FrontRig, st: &DrawnState, road_m: Option<f64>) -> Vec<Part> 
     out.push(part(
         Spring,
         Line,
-        helix(seat, top, rig.coil_radius_m, rig.coil_turns),
+        helix(
+            seat,
+            top,
+            rig.coil_radius_m,
+            rig.coil_turns,
+            COIL_SAMPLES_PER_TURN,
+        ),
     ));
     let a = *arm(
         rig.upper_inner_m,

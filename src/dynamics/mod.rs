@@ -10,7 +10,7 @@
 //! - [`observer`], [`channels`], [`steady_state`]: the streaming results.
 //! - [`simulate`](mod@simulate): the run loop.
 //! - [`damper`], [`nonlinear`]: the damper law, tyre lift-off, stops, and
-//!   the event-locating and Newton integrators for them (issue 11).
+//!   the event-locating and Newton integrators for them.
 //! - [`reference_models`]: hand-built systems for tests and benchmarks.
 
 pub mod channel;

@@ -1,6 +1,6 @@
-//! What engineers read off a ride run (issue 11): road holding as the RMS
+//! What engineers read off a ride run: road holding as the RMS
 //! of the dynamic tyre load over the static wheel load, the time and
-//! duration of lift-off, suspension travel RMS and maximum against the
+//! duration of lift-off, suspension deflection RMS and maximum against the
 //! travel to the stops, and body acceleration RMS and vibration dose value
 //! VDV = (∫ a⁴ dt)^¼ (ISO 2631-1:1997, eq 8; here of the unweighted body
 //! acceleration, m/s^1.75). Sums use the rectangle rule over the output
@@ -37,12 +37,12 @@ pub struct RideMetrics {
 pub struct RideSummary {
     /// RMS dynamic tyre load over the static wheel load.
     pub tyre_load_rms_over_static: f64,
-    /// Suspension travel RMS, m.
-    pub travel_rms_m: f64,
+    /// RMS of the suspension deflection channel, m.
+    pub deflection_rms_m: f64,
     /// Largest compression, m (≥ 0 unless it never compressed).
-    pub travel_max_bump_m: f64,
+    pub deflection_max_bump_m: f64,
     /// Largest extension, m, as a positive number.
-    pub travel_max_rebound_m: f64,
+    pub deflection_max_rebound_m: f64,
     /// Body acceleration RMS, m/s².
     pub body_accel_rms_m_s2: f64,
     /// Vibration dose value of the body acceleration, m/s^1.75.
@@ -74,9 +74,9 @@ impl RideMetrics {
         let n = self.samples.max(1) as f64;
         RideSummary {
             tyre_load_rms_over_static: (self.tyre_sq / n).sqrt() / self.static_load_n,
-            travel_rms_m: (self.travel_sq / n).sqrt(),
-            travel_max_bump_m: self.travel_max,
-            travel_max_rebound_m: -self.travel_min,
+            deflection_rms_m: (self.travel_sq / n).sqrt(),
+            deflection_max_bump_m: self.travel_max,
+            deflection_max_rebound_m: -self.travel_min,
             body_accel_rms_m_s2: (self.accel_sq / n).sqrt(),
             body_vdv_m_s175: (self.accel_4 * self.step_s).powf(0.25),
         }

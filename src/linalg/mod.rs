@@ -2,7 +2,7 @@
 //! with many elements per arm has a few hundred coordinates but only a few
 //! nonzeros per row, and the analyses need its lowest modes only. Dense
 //! O(n³) work per load factor or per frequency is what made a 64-element
-//! run take minutes (issue 9, item 4).
+//! run take minutes.
 //!
 //! | module | concept | follows |
 //! |---|---|---|

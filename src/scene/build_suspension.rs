@@ -1,5 +1,5 @@
-//! The suspension elements of a `double_wishbone` scene on each model
-//! (issue 11): the damper between body and wheel, the bump and rebound
+//! The suspension elements of a `double_wishbone` scene on each model:
+//! the damper between body and wheel, the bump and rebound
 //! stops and a unilateral tyre ([`crate::dynamics::nonlinear::elements`]).
 //!
 //! The damper and the stops act on the suspension line ℓ: for the rigid

@@ -1,5 +1,5 @@
-//! How long a run lasts when `simulation.duration_s` is left out (issue
-//! 11): a bump or step road runs until the wheel has passed the event and
+//! How long a run lasts when `simulation.duration_s` is left out: a bump or
+//! step road runs until the wheel has passed the event and
 //! the body mode has settled, five time constants 1/(ξ₁ω₁) of the rigid
 //! model's first mode (e^−5 < 1 % of the transient left); other roads run
 //! [`super::validate::DEFAULT_DURATION_S`].

@@ -1,4 +1,4 @@
-//! Plain-word advice for a model that cannot be solved (issue 11): which
+//! Plain-word advice for a model that cannot be solved: which
 //! link is past buckling, by how much, with 4 significant figures, and
 //! which key to change.
 

@@ -1,4 +1,4 @@
-//! Which car a `[reference]` block belongs to (issue 11): published natural
+//! Which car a `[reference]` block belongs to: published natural
 //! frequencies are shown only beside the car they were published for. The
 //! block may carry `inputs_digest`, a 64-bit FNV-1a hash of every number the
 //! frequencies depend on (quarter car, link section, elements per arm, arm

@@ -1,4 +1,4 @@
-//! Sanity warnings on a valid scene (issue 11): numbers that pass
+//! Sanity warnings on a valid scene: numbers that pass
 //! validation but are probably not what was meant. Each names the key to
 //! check; they go to stderr and `--quiet` silences them. Checked:
 //!

@@ -1,5 +1,5 @@
-//! Validation of `[damping]`, `[stops]` and `quarter_car.tire_contact`
-//! (issue 11): the thesis' Rayleigh damping (Section 3.3.4, eqs 3.36–3.39)
+//! Validation of `[damping]`, `[stops]` and `quarter_car.tire_contact`:
+//! the thesis' Rayleigh damping (Section 3.3.4, eqs 3.36–3.39)
 //! or a damper between body and wheel, the stops and the tyre contact.
 //!
 //! `[damping]` rules: `model = "rayleigh"` (default) takes either `ratio`

@@ -1,5 +1,5 @@
 //! The comfort–road-holding carpet of a sweep as plain data: one point per
-//! variant with its a_w, dynamic tire load RMS over static load and travel
+//! variant with its a_w, dynamic tire load RMS over static load and suspension
 //! RMS (one model, one speed), the parameter it is coloured by, and whether
 //! it is on the Pareto front. The viewer (`src/viz/sweep.rs`) and figures
 //! draw it; nothing here names a drawing library.
@@ -15,7 +15,7 @@ pub struct CarpetPoint {
     pub a_w_m_s2: f64,
     /// Dynamic tire load RMS over the static load.
     pub tire_load_ratio: f64,
-    /// Suspension travel RMS, m.
+    /// Suspension deflection RMS, m.
     pub travel_m: f64,
     /// The value of the colouring parameter.
     pub colour: f64,
@@ -62,7 +62,7 @@ impl CarpetSpec {
         let names = [
             a_w,
             format!("{stem}tire_load_rms_ratio"),
-            format!("{stem}travel_rms_m"),
+            format!("{stem}deflection_rms_m"),
         ];
         let metrics = names.clone().map(|n| {
             header
@@ -130,7 +130,7 @@ mod tests {
                         [
                             col(&format!("comfort.{m}.{v}.a_w_m_s2"), "m/s²"),
                             col(&format!("comfort.{m}.{v}.tire_load_rms_ratio"), "1"),
-                            col(&format!("comfort.{m}.{v}.travel_rms_m"), "m"),
+                            col(&format!("comfort.{m}.{v}.deflection_rms_m"), "m"),
                         ]
                     })
                 })

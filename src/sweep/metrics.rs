@@ -9,7 +9,7 @@
 //! |---|---|---|
 //! | `modes` | `modes.<model>.<i>.omega_rad_s`, `….damping_ratio` | eq 3.41 ([`crate::modal`]), eq 3.37 |
 //! | `ride` | `ride.<model>.frequency_hz` (mode 1), `ride.<model>.body_transmissibility` (\|X_body\| at ω₁) | eq 3.41, eq 3.40 |
-//! | `comfort` | `comfort.<model>.<V>kmh.a_w_m_s2`, `….tire_load_rms_ratio`, `….travel_rms_m` | ISO 2631-1, ISO 8608 ([`super::road_holding`]) |
+//! | `comfort` | `comfort.<model>.<V>kmh.a_w_m_s2`, `….tire_load_rms_ratio`, `….deflection_rms_m` | ISO 2631-1, ISO 8608 ([`super::road_holding`]) |
 //! | `buckling` | `buckling.<case>.lambda_cr`, `buckling.lambda_cr_min`, `buckling.max_load_ratio` | (K + λS₁)φ = 0 |
 //! | `kinematics` | `kinematics.<name>` at design: spring and damper motion ratio, wheel and ride rate, ride frequency, camber gain, bump steer, roll-centre height (the `kinematics --json` design values) | [`crate::kinematics::scene::design_metrics`] |
 //!
@@ -194,7 +194,7 @@ impl MetricGroup for Ride {
     }
 }
 
-/// a_w, dynamic tire load RMS / static load and travel RMS per model and speed.
+/// a_w, dynamic tire load RMS / static load and suspension deflection RMS per model and speed.
 struct Comfort {
     models: Vec<String>,
     speeds_kmh: Vec<f64>,
@@ -215,7 +215,10 @@ impl Comfort {
                     format!("comfort.{n}.{v}kmh.tire_load_rms_ratio"),
                     "1",
                 ));
-                columns.push(Column::new(format!("comfort.{n}.{v}kmh.travel_rms_m"), "m"));
+                columns.push(Column::new(
+                    format!("comfort.{n}.{v}kmh.deflection_rms_m"),
+                    "m",
+                ));
             }
         }
         Ok(Comfort {

@@ -3,8 +3,9 @@
 //! and the spring top's above, the lower ones' below), moved up or down by
 //! a label's height or sideways (pivots inboard, joints outboard) by half
 //! its width where it would overlap a name already placed in the front or
-//! the iso picture ([`crate::drawing::project`]), and never below the road. Label sizes are those of the viewer's text at the
-//! default framing, in metres of the scene.
+//! the iso picture ([`mod@crate::drawing::project`]), and never below the
+//! road. Label sizes are those of the viewer's text at the default framing,
+//! in metres of the scene.
 
 use super::geometry::P3;
 use crate::drawing::{View, project};

@@ -3,8 +3,8 @@
 //! and never feeds anything back into the physics.
 //!
 //! - [`paths`]: every entity path and timeline name.
-//! - [`geometry`]: pure drawing geometry (helix, A-arms, bent links, wheel,
-//!   body, road).
+//! - [`geometry`]: the static shapes (body box, road ribbon); the moving
+//!   parts come from [`crate::drawing`].
 //! - [`scene3d`]: the 3-D suspension drawn from the exact kinematics
 //!   ([`mod@crate::drawing::exact_rig`]) — static shapes moved by transforms.
 //! - [`labels`]: where the hardpoint names stand, clear of each other.

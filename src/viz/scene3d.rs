@@ -13,9 +13,10 @@
 //! the upper ones' and the spring top's above, the lower ones' below), so
 //! that no two overlap in the front or the iso view.
 
-use super::geometry::{Mesh, P3, body_box, helix, road_ribbon};
+use super::geometry::{Mesh, P3, body_box, road_ribbon};
 use super::labels::{Name, hardpoint_names};
 use super::paths::{join, part};
+use crate::drawing::coil::helix;
 use crate::drawing::exact_rig::{
     ExactRig, ExactState, chassis_at_design, exact_lines, member_point, p3, upright_at_design,
     wheel_at_design,

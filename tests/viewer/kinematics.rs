@@ -1,4 +1,4 @@
-//! The Kinematics tab (issue 10): the corner through bump travel logged on
+//! The Kinematics tab: the corner through bump travel logged on
 //! the sequence timeline `travel_mm`, and a screenshot of the tab alone in
 //! the real viewer.
 

@@ -1,4 +1,4 @@
-//! No display (issue 11): with `rerun` on PATH but no display, a plain
+//! No display: with `rerun` on PATH but no display, a plain
 //! `wishbone run` saves `wishbone.rrd` and says so on one line; an explicit
 //! `--spawn` fails at once with a clear error and leaves nothing.
 

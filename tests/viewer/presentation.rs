@@ -1,4 +1,4 @@
-//! The recording opens ready for a slide (issue 9), judged in screenshots of
+//! The recording opens ready for a slide, judged in screenshots of
 //! the real viewer region by region: the front view shows every model, the
 //! Mode shapes tab has every displayed mode's view non-empty, and the
 //! layout carries its cameras and legend settings in the blueprint.

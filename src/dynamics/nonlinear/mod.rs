@@ -1,4 +1,4 @@
-//! The nonlinear time response (issue 11): a unilateral tyre that lifts
+//! The nonlinear time response: a unilateral tyre that lifts
 //! off, progressive bump and rebound stops and a piecewise-linear damper
 //! ([`elements`]) on top of the linear equation of motion of thesis eq 3.40.
 //!
