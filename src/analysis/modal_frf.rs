@@ -285,7 +285,8 @@ impl<'a> ResponseSolver<'a> {
 mod tests {
     use super::*;
     use crate::analysis::frequency_response::log_grid;
-    use crate::scene::build::{SolvedModel, solve_scene};
+    use crate::model_id::ModelId;
+    use crate::scene::build::{SolvedModel, find, solve_scene};
 
     fn models(scene: &str, sets: &[&str]) -> Vec<SolvedModel> {
         let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
@@ -345,7 +346,7 @@ mod tests {
             worst_relative_difference(&self::models("thesis", &["links.elements_per_arm=12"]));
         eprintln!("thesis, 12 elements per arm: worst {worst:.2e}");
         assert!(worst < 1e-8);
-        let fe = models.iter().find(|m| m.model.name == "fe").unwrap();
+        let fe = find(&models, ModelId::Fe).unwrap();
         assert!(ResponseSolver::with_modes(&fe.model, &fe.modes).is_modal());
     }
 
@@ -374,7 +375,10 @@ mod tests {
     #[test]
     fn wrong_modes_are_refused_and_small_models_stay_dense() {
         let models = models("thesis", &["links.elements_per_arm=12"]);
-        let (fe, loaded) = (&models[1], &models[2]);
+        let (fe, loaded) = (
+            find(&models, ModelId::Fe).unwrap(),
+            find(&models, ModelId::FeLoaded).unwrap(),
+        );
         assert!(fe.model.dof_count() > DENSE_MAX_DOFS);
         assert!(ResponseSolver::modal(&fe.model, &fe.modes).is_some());
         assert!(ResponseSolver::modal(&fe.model, &loaded.modes).is_none());

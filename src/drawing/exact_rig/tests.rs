@@ -59,7 +59,7 @@ fn the_wheel_motion_carries_the_design_upright_onto_the_pose() {
 fn fe_bending_is_the_shape_function_deflection_off_the_chord() {
     let (s, models) = thesis();
     let rig = exact_rig(&s);
-    let fe = models.iter().find(|m| m.model.name == "fe").unwrap();
+    let fe = crate::scene::build::find(&models, crate::model_id::ModelId::Fe).unwrap();
     let layout = fe.layout.as_ref().unwrap();
     let q = DVector::from_fn(fe.model.dof_count(), |i, _| 1e-3 * ((i as f64) * 1.3).cos());
     let st = exact_state(&rig, fe, &mut rig.follower(), &q, 1.0, 20.0);
