@@ -66,7 +66,7 @@ pub fn run() {
 pub fn animation() {
     use wishbone::drawing::exact_rig::exact_lines;
     use wishbone::drawing::{ExactAnimation, drawn_state, exact_parts, exact_rig};
-    use wishbone::dynamics::{Observer, Sample, SimulationSpec, simulate};
+    use wishbone::dynamics::{Observer, Sample, simulate};
     use wishbone::scene::build::{road_input, solve_scene};
 
     struct Frames(Vec<nalgebra::DVector<f64>>, f64);
@@ -85,16 +85,7 @@ pub fn animation() {
         unreachable!()
     };
     let rig = exact_rig(s);
-    let c = &s.simulation;
-    let spec = SimulationSpec {
-        duration_s: c.duration_s,
-        output_hz: c.output_hz,
-        integrator: c.integrator,
-        rtol: c.relative_tolerance,
-        atol: c.absolute_tolerance,
-        max_steps: c.max_steps as u64,
-        initial: None,
-    };
+    let spec = s.simulation.spec();
     println!("3-D animation per frame (thesis, 80 km/h response at 50 frames/s):");
     for m in &models {
         let mut f = Frames(Vec::new(), 0.0);

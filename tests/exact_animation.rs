@@ -15,7 +15,7 @@ use std::collections::HashMap;
 use std::ops::ControlFlow;
 use wishbone::drawing::exact_rig::{ExactLines, exact_lines};
 use wishbone::drawing::{ExactAnimation, ExactRig, PartKind, exact_parts, exact_rig, exact_state};
-use wishbone::dynamics::{Observer, Sample, SimulationSpec, simulate};
+use wishbone::dynamics::{Observer, Sample, simulate};
 use wishbone::scene::build::{SolvedModel, road_input, solve_scene};
 use wishbone::scene::{SceneKind, WishboneScene, load};
 
@@ -66,16 +66,7 @@ impl Observer for Frames {
 
 /// The response of `m` to the scene's road at `speed_kmh`, at 50 Hz.
 fn response(s: &WishboneScene, m: &SolvedModel, speed_kmh: f64) -> Vec<DVector<f64>> {
-    let c = &s.simulation;
-    let spec = SimulationSpec {
-        duration_s: c.duration_s,
-        output_hz: c.output_hz,
-        integrator: c.integrator,
-        rtol: c.relative_tolerance,
-        atol: c.absolute_tolerance,
-        max_steps: c.max_steps as u64,
-        initial: None,
-    };
+    let spec = s.simulation.spec();
     let mut f = Frames(Vec::new(), 0.0);
     simulate(&m.model, &road_input(&s.road, speed_kmh), &spec, &mut f).unwrap();
     f.0

@@ -128,13 +128,13 @@ pub fn load_factor_grid(end: f64, points: usize) -> (Vec<f64>, Option<usize>) {
     (grid, unit)
 }
 
-/// Sweeps `case` on `model`: natural frequencies versus load factor up to
-/// λ_cr of (K + λS₁)φ = 0, with the buckling mode and each link's margin.
-pub fn sweep_case(
+/// The link forces of `case` and its geometric stiffness S₁ at λ = 1, once
+/// the settings are checked (at least one point).
+pub(crate) fn case_unit_load(
     model: &UnitLoadModel,
     case: &LoadCase,
     settings: SweepSettings,
-) -> Result<CaseSweep, AnalysisError> {
+) -> Result<(Vec<f64>, DMatrix<f64>), AnalysisError> {
     if settings.points == 0 {
         return Err(AnalysisError::InvalidParameter {
             name: "points",
@@ -144,19 +144,37 @@ pub fn sweep_case(
     }
     let forces: Vec<f64> = case.link_forces_n.iter().map(|(_, p)| *p).collect();
     let s1 = model.geometric_stiffness(&forces);
+    Ok((forces, s1))
+}
+
+/// Where a sweep ends: at λ_cr, or at the stable maximum for a case that
+/// never buckles.
+pub(crate) fn sweep_end(
+    buckling: Option<&Buckling>,
+    settings: SweepSettings,
+) -> Result<f64, AnalysisError> {
+    match buckling {
+        Some(b) => Ok(b.load_factor),
+        None if settings.stable_max_load_factor > 0.0 => Ok(settings.stable_max_load_factor),
+        None => Err(AnalysisError::InvalidParameter {
+            name: "stable_max_load_factor",
+            constraint: "stable_max_load_factor > 0",
+            value: settings.stable_max_load_factor,
+        }),
+    }
+}
+
+/// Sweeps `case` on `model`: natural frequencies versus load factor up to
+/// λ_cr of (K + λS₁)φ = 0, with the buckling mode and each link's margin.
+pub fn sweep_case(
+    model: &UnitLoadModel,
+    case: &LoadCase,
+    settings: SweepSettings,
+) -> Result<CaseSweep, AnalysisError> {
+    let (forces, s1) = case_unit_load(model, case, settings)?;
     let k = &model.elastic_stiffness;
     let buckling = linear_buckling(k, &s1)?;
-    let end = match &buckling {
-        Some(b) => b.load_factor,
-        None if settings.stable_max_load_factor > 0.0 => settings.stable_max_load_factor,
-        None => {
-            return Err(AnalysisError::InvalidParameter {
-                name: "stable_max_load_factor",
-                constraint: "stable_max_load_factor > 0",
-                value: settings.stable_max_load_factor,
-            });
-        }
-    };
+    let end = sweep_end(buckling.as_ref(), settings)?;
     let (load_factors, unit_load_index) = load_factor_grid(end, settings.points);
     // The modal solver resolves the low modes of a stiff FE model through the
     // inverse form (crate::modal); the plain Cholesky reduction loses digits there.

@@ -20,8 +20,8 @@ use nalgebra::DMatrix;
 use super::AnalysisError;
 use super::link_load_cases::{LoadCase, UnitLoadModel};
 use super::load_sweep::{
-    Buckling, CaseSweep, SweepSettings, ZERO_RELATIVE, link_utilisation, load_factor_grid,
-    sweep_case,
+    Buckling, CaseSweep, SweepSettings, ZERO_RELATIVE, case_unit_load, link_utilisation,
+    load_factor_grid, sweep_case, sweep_end,
 };
 use crate::linalg::skyline::{Skyline, SkylineCholesky, envelope};
 use crate::linalg::{DENSE_MAX_DOFS, lanczos, subspace};
@@ -78,15 +78,7 @@ pub fn sweep_case_lowest(
     settings: SweepSettings,
     modes: usize,
 ) -> Result<CaseSweep, AnalysisError> {
-    if settings.points == 0 {
-        return Err(AnalysisError::InvalidParameter {
-            name: "points",
-            constraint: "points ≥ 1",
-            value: 0.0,
-        });
-    }
-    let forces: Vec<f64> = case.link_forces_n.iter().map(|(_, p)| *p).collect();
-    let s1 = model.geometric_stiffness(&forces);
+    let (forces, s1) = case_unit_load(model, case, settings)?;
     let k = &model.elastic_stiffness;
     let first = envelope(&[k, &model.mass, &s1]);
     let (k_sky, m_sky, s_sky) = (
@@ -98,17 +90,7 @@ pub fn sweep_case_lowest(
         matrix: "elastic stiffness K",
     })?;
     let buckling = linear_buckling_lanczos(&k_factor, &s_sky);
-    let end = match &buckling {
-        Some(b) => b.load_factor,
-        None if settings.stable_max_load_factor > 0.0 => settings.stable_max_load_factor,
-        None => {
-            return Err(AnalysisError::InvalidParameter {
-                name: "stable_max_load_factor",
-                constraint: "stable_max_load_factor > 0",
-                value: settings.stable_max_load_factor,
-            });
-        }
-    };
+    let end = sweep_end(buckling.as_ref(), settings)?;
     let (load_factors, unit_load_index) = load_factor_grid(end, settings.points);
     let not_pd = || AnalysisError::NotPositiveDefinite {
         matrix: "K + λS below λ_cr",

@@ -15,7 +15,7 @@ use crate::drawing::{
     ExactAnimation, ExactRig, ExactState, FrontRig, ModeCaption, View, drawn_state, exact_parts,
     exact_rig, mode_captions, mode_scale, picture_bounds,
 };
-use crate::dynamics::{Observer, Sample, SimulationSpec, simulate};
+use crate::dynamics::{Observer, Sample, simulate};
 use crate::figures::modes::Fit;
 use crate::scene::WishboneScene;
 use crate::scene::build::{SolvedModel, road_input};
@@ -223,16 +223,7 @@ fn response_frames(
     set: &Settings,
     sink: &mut dyn FnMut(&[u8]) -> anyhow::Result<()>,
 ) -> anyhow::Result<usize> {
-    let c = &s.simulation;
-    let spec = SimulationSpec {
-        duration_s: c.duration_s,
-        output_hz: c.output_hz,
-        integrator: c.integrator,
-        rtol: c.relative_tolerance,
-        atol: c.absolute_tolerance,
-        max_steps: c.max_steps as u64,
-        initial: None,
-    };
+    let spec = s.simulation.spec();
     let road = road_input(&s.road, speed_kmh);
     let mut keep = AtFrames {
         period_s: 1.0 / set.fps,

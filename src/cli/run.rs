@@ -70,7 +70,7 @@ fn simulate_all(
     args: &RunArgs,
     stop: &mut StopCheck,
 ) -> anyhow::Result<usize> {
-    let spec = super::simulate::spec(&s.simulation);
+    let spec = s.simulation.spec();
     let mut frames = 0;
     for &v in &s.speeds_kmh {
         let road = road_input(&s.road, v);

@@ -11,9 +11,9 @@ use crate::dynamics::observer::{Fanout, Observer, Sample};
 use crate::dynamics::response::{ResponseSummary, run_response};
 use crate::dynamics::simulate::SimulationSpec;
 use crate::model_id::ModelId;
+use crate::scene::WishboneScene;
 use crate::scene::build::{SolvedModel, road_input};
 use crate::scene::build_suspension::static_wheel_load_n;
-use crate::scene::{SimulationSettings, WishboneScene};
 use anyhow::Context;
 use clap::Args;
 use serde_json::{Value, json};
@@ -89,19 +89,6 @@ fn toml_float(v: f64) -> String {
     }
 }
 
-/// The simulation spec of the scene settings.
-pub fn spec(s: &SimulationSettings) -> SimulationSpec {
-    SimulationSpec {
-        duration_s: s.duration_s,
-        output_hz: s.output_hz,
-        integrator: s.integrator,
-        rtol: s.relative_tolerance,
-        atol: s.absolute_tolerance,
-        max_steps: s.max_steps as u64,
-        initial: None,
-    }
-}
-
 /// The models named by `wanted` (all when empty), or an error naming the unknown one.
 pub fn select_models(
     file: &str,
@@ -133,7 +120,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     if let Some(file) = csv.as_mut() {
         write_csv_header(file.writer())?;
     }
-    let spec = spec(&s.simulation);
+    let spec = s.simulation.spec();
     let duration = |speed| crate::scene::durations::run_duration_s(&s, &models, speed);
     let total: u64 = s
         .speeds_kmh

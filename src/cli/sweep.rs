@@ -330,7 +330,7 @@ fn variant_response(
     simulate(
         &m.model,
         &road_input(&s.road, speed_kmh),
-        &super::simulate::spec(&s.simulation),
+        &s.simulation.spec(),
         &mut collect,
     )?;
     Ok(crate::viz::sweep::VariantResponse {

@@ -2,7 +2,7 @@
 //! one speed simulated with the scene's settings, every channel kept at up
 //! to [`MAX_POINTS`] evenly spaced output steps.
 
-use crate::dynamics::{ChannelSample, Observer, Sample, SimulationSpec, simulate};
+use crate::dynamics::{ChannelSample, Observer, Sample, simulate};
 use crate::scene::WishboneScene;
 use crate::scene::build::{SolvedModel, road_input};
 use std::ops::ControlFlow;
@@ -34,16 +34,7 @@ pub fn response(
     m: &SolvedModel,
     speed_kmh: f64,
 ) -> anyhow::Result<Vec<ChannelSample>> {
-    let c = &s.simulation;
-    let spec = SimulationSpec {
-        duration_s: c.duration_s,
-        output_hz: c.output_hz,
-        integrator: c.integrator,
-        rtol: c.relative_tolerance,
-        atol: c.absolute_tolerance,
-        max_steps: c.max_steps as u64,
-        initial: None,
-    };
+    let spec = s.simulation.spec();
     let steps = (spec.duration_s * spec.output_hz).round() as usize + 1;
     let mut keep = Keep {
         m,

@@ -28,7 +28,7 @@ pub use load::{THESIS_SCENE, load, load_embedded_thesis};
 
 use crate::coil_spring::CoilSpring;
 use crate::dynamics::road::RoadProfile;
-use crate::dynamics::simulate::IntegratorKind;
+use crate::dynamics::simulate::{IntegratorKind, SimulationSpec};
 use crate::fe::element::Section;
 use crate::fe::frame::Frame;
 use crate::fe::wishbone::{Hardpoints, LinkForces};
@@ -118,6 +118,21 @@ pub struct SimulationSettings {
     pub absolute_tolerance: f64,
     /// Step budget of the adaptive integrator.
     pub max_steps: usize,
+}
+
+impl SimulationSettings {
+    /// The integrator's spec of these settings, from rest.
+    pub fn spec(&self) -> SimulationSpec {
+        SimulationSpec {
+            duration_s: self.duration_s,
+            output_hz: self.output_hz,
+            integrator: self.integrator,
+            rtol: self.relative_tolerance,
+            atol: self.absolute_tolerance,
+            max_steps: self.max_steps as u64,
+            initial: None,
+        }
+    }
 }
 
 /// Viewer settings.
