@@ -81,7 +81,9 @@ pub fn render(
         })?;
     match subject {
         Subject::Mode { number, .. } => mode_frames(s, m, &rig, *number, set, sink),
-        Subject::Response { speed_kmh, .. } => response_frames(s, m, &rig, *speed_kmh, set, sink),
+        Subject::Response { speed_kmh, .. } => {
+            response_frames(s, models, m, &rig, *speed_kmh, set, sink)
+        }
     }
 }
 
@@ -217,13 +219,14 @@ impl Observer for AtFrames {
 
 fn response_frames(
     s: &WishboneScene,
+    models: &[SolvedModel],
     m: &SolvedModel,
     rig: &ExactRig,
     speed_kmh: f64,
     set: &Settings,
     sink: &mut dyn FnMut(&[u8]) -> anyhow::Result<()>,
 ) -> anyhow::Result<usize> {
-    let spec = s.simulation.spec();
+    let spec = crate::scene::durations::run_spec(s, models, speed_kmh);
     let road = road_input(&s.road, speed_kmh);
     let mut keep = AtFrames {
         period_s: 1.0 / set.fps,

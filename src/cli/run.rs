@@ -70,7 +70,6 @@ fn simulate_all(
     args: &RunArgs,
     stop: &mut StopCheck,
 ) -> anyhow::Result<usize> {
-    let spec = s.simulation.spec();
     let mut frames = 0;
     for &v in &s.speeds_kmh {
         let road = road_input(&s.road, v);
@@ -78,10 +77,7 @@ fn simulate_all(
             if stop.reason().is_some() {
                 return Ok(frames);
             }
-            let spec = crate::dynamics::SimulationSpec {
-                duration_s: crate::scene::durations::run_duration_s(s, models, v),
-                ..spec.clone()
-            };
+            let spec = crate::scene::durations::run_spec(s, models, v);
             let mut logger = RerunObserver::new(rec, s, m, i, v, &road, args.realtime);
             let mut pacer = Pacer {
                 start: Instant::now(),

@@ -9,7 +9,6 @@ use crate::dynamics::Channel;
 use crate::dynamics::channels::{ChannelSample, FIXED_CHANNEL_NAMES, link_column};
 use crate::dynamics::observer::{Fanout, Observer, Sample};
 use crate::dynamics::response::{ResponseSummary, run_response};
-use crate::dynamics::simulate::SimulationSpec;
 use crate::model_id::ModelId;
 use crate::scene::WishboneScene;
 use crate::scene::build::{SolvedModel, road_input};
@@ -147,10 +146,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
                 progress: &progress,
                 error: None,
             };
-            let run_spec = SimulationSpec {
-                duration_s: duration(speed),
-                ..spec.clone()
-            };
+            let run_spec = crate::scene::durations::run_spec(&s, &models, speed);
             let static_load =
                 static_wheel_load_n(&m.model, s.vehicle.gravity_m_s2).unwrap_or(f64::NAN);
             let mut check = steady::settling_check(&m.model, &road, run_spec.duration_s);

@@ -83,7 +83,7 @@ pub fn content<'a>(name: &str, inputs: &Inputs<'a>) -> anyhow::Result<Content<'a
         for m in inputs.models {
             let tag = format!("{}_{}kmh", m.model.name, v.round());
             if name == format!("displacements_{tag}") {
-                let run = time::response(s, m, v)?;
+                let run = time::response(s, inputs.models, m, v)?;
                 return Ok(Content::Chart(catalogue::displacements(
                     &m.model.name,
                     v,
@@ -91,7 +91,7 @@ pub fn content<'a>(name: &str, inputs: &Inputs<'a>) -> anyhow::Result<Content<'a
                 )));
             }
             if name == format!("body_motion_{tag}") {
-                let run = time::response(s, m, v)?;
+                let run = time::response(s, inputs.models, m, v)?;
                 return Ok(Content::Chart(catalogue::body_motion(
                     &m.model.name,
                     v,

@@ -31,10 +31,11 @@ impl Observer for Keep<'_> {
 /// The response of `m` at `speed_kmh` on the scene's road.
 pub fn response(
     s: &WishboneScene,
+    models: &[SolvedModel],
     m: &SolvedModel,
     speed_kmh: f64,
 ) -> anyhow::Result<Vec<ChannelSample>> {
-    let spec = s.simulation.spec();
+    let spec = crate::scene::durations::run_spec(s, models, speed_kmh);
     let steps = (spec.duration_s * spec.output_hz).round() as usize + 1;
     let mut keep = Keep {
         m,
@@ -45,4 +46,35 @@ pub fn response(
     simulate(&m.model, &road_input(&s.road, speed_kmh), &spec, &mut keep)
         .map_err(|e| anyhow::anyhow!("model `{}` at {speed_kmh} km/h: {e}", m.model.name))?;
     Ok(keep.out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::build::solve_scene;
+    use crate::scene::{SceneKind, durations};
+
+    /// On a bump road with no `simulation.duration_s` the figures cover the
+    /// same time as `run` and `simulate`: the bump's end plus five body-mode
+    /// time constants (durations::run_duration_s), not the 5 s default.
+    #[test]
+    fn a_bump_response_runs_until_it_has_settled_as_run_does() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenes/starter/passenger_car.toml");
+        let scene = crate::scene::load(&path, &[]).unwrap();
+        let models = solve_scene(&scene).unwrap();
+        let SceneKind::DoubleWishbone(s) = &scene.kind else {
+            panic!("a double wishbone scene")
+        };
+        let v = s.speeds_kmh[0];
+        let want = durations::run_duration_s(s, &models, v);
+        assert!(s.simulation.duration_auto && (want - s.simulation.duration_s).abs() > 0.5);
+        let rigid = crate::scene::build::find(&models, crate::model_id::ModelId::Rigid).unwrap();
+        let run = response(s, &models, rigid, v).unwrap();
+        let last = run.last().unwrap().time_s;
+        assert!(
+            (last - want).abs() <= 1.0 / s.simulation.output_hz * 50.0,
+            "{last} vs {want}"
+        );
+    }
 }

@@ -8,6 +8,7 @@ use super::WishboneScene;
 use super::build::SolvedModel;
 use super::validate::{DEFAULT_DURATION_S, MAX_DURATION_S};
 use crate::dynamics::road::RoadProfile;
+use crate::dynamics::simulate::SimulationSpec;
 
 /// Time constants of the body mode allowed for settling.
 pub const SETTLING_TIME_CONSTANTS: f64 = 5.0;
@@ -24,6 +25,16 @@ pub fn settling_s(models: &[SolvedModel]) -> f64 {
         return DEFAULT_DURATION_S;
     }
     (SETTLING_TIME_CONSTANTS / (xi * w)).max(1.0)
+}
+
+/// The integrator's spec of a run at `speed_kmh`: the scene's settings with
+/// the duration of [`run_duration_s`]. Every command that simulates the
+/// scene's road (`run`, `simulate`, `figures`, `animate`) runs this spec.
+pub fn run_spec(s: &WishboneScene, models: &[SolvedModel], speed_kmh: f64) -> SimulationSpec {
+    SimulationSpec {
+        duration_s: run_duration_s(s, models, speed_kmh),
+        ..s.simulation.spec()
+    }
 }
 
 /// The simulated time of a run at `speed_kmh`, s: the scene's duration, or
