@@ -463,6 +463,8 @@ fn bad_input_is_refused_with_the_flag_or_key_named() {
             vec!["load-sweep", "--stable-max-load-factor", "0"],
             "--stable-max-load-factor",
         ),
+        (vec!["load-sweep", "--modes", "0"], "--modes"),
+        (vec!["load-sweep", "--modes", "15"], "--modes"),
         (vec!["comfort", "--class", "Z"], "--class"),
         (vec!["comfort", "--speed-kmh=-80"], "--speed-kmh"),
         // speed 0 is refused by every command with the range of vehicle.speeds_kmh

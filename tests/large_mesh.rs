@@ -4,6 +4,8 @@
 //! recording stays under its size goal. Speed itself is in the benchmarks
 //! (`cargo bench --bench bench -- large_mesh`).
 
+use crate::util::{rel, run_json};
+use serde_json::Value;
 use wishbone::analysis::suite::{SWEEP_MODES, scene_analyses};
 use wishbone::scene::{SceneKind, build::solve_scene, load_embedded_thesis};
 
@@ -80,4 +82,65 @@ fn a_fine_mesh_recording_stays_under_30_mb() {
         .len();
     eprintln!("64 elements per arm: {:.1} MB", bytes as f64 / 1e6);
     assert!(bytes <= 30_000_000, "{bytes} bytes");
+}
+
+fn rows(case: &Value, key: &str) -> Vec<Vec<f64>> {
+    case[key]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            r.as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect()
+        })
+        .collect()
+}
+
+/// `load-sweep --modes N` keeps the lowest N frequencies of the full sweep:
+/// on the thesis mesh the dense rows cut to N, bit for bit; on 64 elements
+/// per arm the lowest-modes solvers against the full dense sweep of the
+/// same command, to the 1e-7 floor of the dense method on this mesh
+/// (see `sweep_case_lowest`'s tests) and λ_cr to 1e-8.
+#[test]
+fn load_sweep_modes_keeps_the_lowest_frequencies_of_the_full_sweep() {
+    for (sets, tolerance) in [
+        (&[][..], 0.0),
+        (&["--set", "links.elements_per_arm=64"][..], 1e-7),
+    ] {
+        let base = [
+            "load-sweep",
+            "--json",
+            "--quiet",
+            "--case",
+            "combined",
+            "--points",
+            "4",
+        ];
+        let mut full_args = base.to_vec();
+        full_args.extend_from_slice(sets);
+        let mut lowest_args = full_args.clone();
+        lowest_args.extend_from_slice(&["--modes", "3"]);
+        let (full, lowest) = (run_json(&full_args), run_json(&lowest_args));
+        let (full, lowest) = (&full["cases"][0], &lowest["cases"][0]);
+        for key in ["natural_frequencies_rad_s", "omega_squared_rad2_s2"] {
+            let (f, l) = (rows(full, key), rows(lowest, key));
+            assert_eq!(f.len(), l.len());
+            assert!(f[0].len() > 3);
+            for (f, l) in f.iter().zip(&l) {
+                assert_eq!(l.len(), 3, "{key}");
+                for (a, b) in f.iter().zip(l) {
+                    assert!(rel(*a, *b) <= tolerance, "{sets:?} {key}: {a} vs {b}");
+                }
+            }
+        }
+        let (a, b) = (
+            full["buckling_load_factor"].as_f64().unwrap(),
+            lowest["buckling_load_factor"].as_f64().unwrap(),
+        );
+        let tolerance = if tolerance == 0.0 { 0.0 } else { 1e-8 };
+        assert!(rel(a, b) <= tolerance, "λ_cr {sets:?}: {a} vs {b}");
+    }
 }

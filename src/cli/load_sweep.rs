@@ -6,10 +6,13 @@
 
 use super::SceneArgs;
 use super::analysis_args::{MAX_POINTS, OutputArgs, count, num, positive};
+use crate::analysis::link_load_cases::UnitLoadModel;
 use crate::analysis::link_load_cases::{
     LoadCase, frame_unit_load_model, wishbone_load_cases, wishbone_unit_load_model,
 };
 use crate::analysis::load_sweep::{CaseSweep, SweepSettings, sweep_case};
+use crate::analysis::load_sweep_lowest::sweep_case_shown;
+use crate::linalg::DENSE_MAX_DOFS;
 use crate::scene::{SceneError, SceneKind};
 use clap::Args;
 use serde_json::{Map, Value, json};
@@ -31,6 +34,12 @@ pub struct LoadSweepArgs {
     /// Where to stop a case whose links are all in tension (it never buckles).
     #[arg(long, default_value_t = crate::analysis::suite::SWEEP.stable_max_load_factor)]
     stable_max_load_factor: f64,
+    /// Keep only the lowest N natural frequencies per load factor (default:
+    /// all). On a model of more than 64 coordinates (a fine mesh) this takes
+    /// the lowest-modes solvers (subspace iteration, Lanczos for λ_cr), which
+    /// are hundreds of times faster than the full dense sweep.
+    #[arg(long, value_name = "N")]
+    modes: Option<usize>,
     #[command(flatten)]
     out: OutputArgs,
 }
@@ -71,9 +80,20 @@ pub fn run(args: &LoadSweepArgs) -> anyhow::Result<ExitCode> {
         .iter()
         .filter(|c| args.cases.is_empty() || args.cases.contains(&c.name))
         .collect();
+    let dofs = model.mass.nrows();
+    let modes = args
+        .modes
+        .map(|n| count("--modes", n, 1, dofs))
+        .transpose()?;
+    if modes.is_none() && dofs > DENSE_MAX_DOFS && !args.scene.quiet {
+        eprintln!(
+            "note: model `{model_name}` has {dofs} coordinates: the full sweep solves all {dofs} \
+             frequencies at every load factor; `--modes N` keeps the lowest N, much faster"
+        );
+    }
     let sweeps = chosen
         .iter()
-        .map(|c| sweep_case(&model, c, settings))
+        .map(|c| sweep(&model, c, settings, modes))
         .collect::<Result<Vec<_>, _>>()?;
     let labels = &model.dof_labels;
     args.out.emit(
@@ -82,6 +102,29 @@ pub fn run(args: &LoadSweepArgs) -> anyhow::Result<ExitCode> {
         |w| print_table(w, &model_name, &sweeps),
     )?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// One case's sweep: every frequency (dense), or the lowest `modes` ones
+/// (the lowest-modes solvers on a model of more than [`DENSE_MAX_DOFS`]
+/// coordinates, the dense rows cut to `modes` on a smaller one).
+fn sweep(
+    model: &UnitLoadModel,
+    case: &LoadCase,
+    settings: SweepSettings,
+    modes: Option<usize>,
+) -> Result<CaseSweep, crate::analysis::AnalysisError> {
+    let Some(n) = modes else {
+        return sweep_case(model, case, settings);
+    };
+    let mut s = sweep_case_shown(model, case, settings, n)?;
+    for row in s
+        .natural_frequencies_rad_s
+        .iter_mut()
+        .chain(s.omega_squared_rad2_per_s2.iter_mut())
+    {
+        row.truncate(n);
+    }
+    Ok(s)
 }
 
 fn dedup<'a>(names: &[&'a str]) -> Vec<&'a str> {
