@@ -176,6 +176,30 @@ fn every_figure_renders_as_svg() {
     }
 }
 
+/// A scene damped by its damper alone (the starter car: a₁ = a₂ = 0) has no
+/// Rayleigh ξ(ω) curve to draw: the figure is left out of the list, and
+/// asked for, it is refused with the reason.
+#[test]
+fn a_damper_scene_has_no_rayleigh_figure() {
+    let dir = tempfile::tempdir().unwrap();
+    let starter = crate::util::scene_path("starter/passenger_car.toml");
+    let starter = starter.to_str().unwrap();
+    let list = String::from_utf8(ok(dir.path(), &["figures", starter, "--only", "list"])).unwrap();
+    assert!(!list.lines().any(|n| n == "rayleigh"), "{list}");
+    assert!(list.lines().any(|n| n == "bode"), "{list}");
+    let out = run_in(
+        dir.path(),
+        &["figures", starter, "--only", "rayleigh", "--out", "r"],
+    );
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("no model of this scene has Rayleigh damping"),
+        "{err}"
+    );
+    assert!(!dir.path().join("r").exists());
+}
+
 #[test]
 fn a_mode_gif_loops_forever_with_one_frame_per_step() {
     let dir = tempfile::tempdir().unwrap();

@@ -86,6 +86,11 @@ pub fn run(args: &FiguresArgs) -> anyhow::Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     }
     if let Some(bad) = args.only.iter().find(|n| !all.contains(n)) {
+        anyhow::ensure!(
+            bad != "rayleigh",
+            "{file}: --only: `rayleigh`: no model of this scene has Rayleigh damping \
+             (a₁ = a₂ = 0; it is damped by its damper), so its ξ(ω) curve is zero: no figure"
+        );
         anyhow::bail!(
             "{file}: --only: unknown figure `{bad}`; the figures are: {}",
             all.join(", ")

@@ -17,6 +17,7 @@ pub mod time;
 
 use crate::analysis::suite::SceneAnalyses;
 use crate::drawing::{FrontRig, mode_captions};
+use crate::model::Rayleigh;
 use crate::scene::WishboneScene;
 use crate::scene::build::SolvedModel;
 use chart::Figure;
@@ -63,10 +64,18 @@ pub fn names(inputs: &Inputs) -> Vec<String> {
     if inputs.analyses.models.iter().all(|m| m.speed_map.is_some()) {
         out.push("speed_map".into());
     }
-    out.push("rayleigh".into());
+    if has_rayleigh_damping(inputs.models) {
+        out.push("rayleigh".into());
+    }
     out.push("comfort".into());
     out.push("kinematics".into());
     out
+}
+
+/// Whether any model has Rayleigh damping (a₁ or a₂ ≠ 0): a scene damped by
+/// its damper alone has a ξ(ω) curve of zeros, and no `rayleigh` figure.
+pub fn has_rayleigh_damping(models: &[SolvedModel]) -> bool {
+    models.iter().any(|m| m.model.damping != Rayleigh::NONE)
 }
 
 fn published<'a>(s: &'a WishboneScene, m: &SolvedModel) -> Option<&'a Vec<f64>> {

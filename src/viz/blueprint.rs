@@ -223,17 +223,20 @@ pub fn load_sweep(models: &[&str], one: Extent) -> Node {
     )
 }
 
-/// Damping curve and ride comfort.
-pub fn damping_and_comfort() -> Node {
+/// Damping curve (where a model has Rayleigh damping) and ride comfort.
+pub fn damping_and_comfort(rayleigh: bool) -> Node {
     let x = format!("{} (mHz)", an::FREQUENCY_MHZ);
-    let plots = vec![
-        plot("Rayleigh damping ratio ξ (–)", &x, an::RAYLEIGH.into()),
-        plot(
-            "W_k-weighted body acceleration PSD in dB re 1 (m/s²)²/Hz",
-            &x,
-            an::COMFORT_PSD.into(),
-        ),
-    ];
+    let mut plots = vec![plot(
+        "W_k-weighted body acceleration PSD in dB re 1 (m/s²)²/Hz",
+        &x,
+        an::COMFORT_PSD.into(),
+    )];
+    if rayleigh {
+        plots.insert(
+            0,
+            plot("Rayleigh damping ratio ξ (–)", &x, an::RAYLEIGH.into()),
+        );
+    }
     Node::horizontal(
         format!("Damping and comfort (timeline {})", an::FREQUENCY_MHZ),
         vec![
@@ -243,10 +246,13 @@ pub fn damping_and_comfort() -> Node {
     )
 }
 
-/// The static figures as images (visible on any timeline).
-pub fn figures() -> Node {
+/// The static figures as images (visible on any timeline): those of
+/// [`super::analyses::figures::SHOWN`] the scene has, without the Rayleigh
+/// curve where no model has Rayleigh damping.
+pub fn figures(rayleigh: bool) -> Node {
     let views = super::analyses::figures::SHOWN
         .iter()
+        .filter(|n| rayleigh || **n != "rayleigh")
         .map(|n| Node::view("2D", n.replace('_', " "), an::figure(n)))
         .collect();
     Node::grid("Figures (static, log axes)", views)
@@ -254,15 +260,15 @@ pub fn figures() -> Node {
 
 /// The "Analyses" tab: the static figures, then one sub-tab per abscissa;
 /// `active` picks the sub-tab shown first.
-pub fn analyses(models: &[&str], one: Extent, active: usize) -> Node {
+pub fn analyses(models: &[&str], one: Extent, active: usize, rayleigh: bool) -> Node {
     Node::tabs(
         "Analyses",
         vec![
-            figures(),
+            figures(rayleigh),
             frequency_response(),
             speed_map(),
             load_sweep(models, one),
-            damping_and_comfort(),
+            damping_and_comfort(rayleigh),
         ],
     )
     .with_active(active)
@@ -280,6 +286,8 @@ pub struct LayoutInput<'a> {
     pub all: Extent,
     /// Extent of one model.
     pub one: Extent,
+    /// Whether any model has Rayleigh damping (else no ξ(ω) curve is shown).
+    pub rayleigh: bool,
 }
 
 /// Which tab a recording opens on.
@@ -306,7 +314,7 @@ pub fn layout(input: &LayoutInput, open: Opening) -> Layout {
         vec![
             time,
             mode_views(&input.modes, input.one),
-            analyses(input.models, input.one, open.analyses_tab),
+            analyses(input.models, input.one, open.analyses_tab, input.rayleigh),
             super::kinematics::tab(),
             Node::view("TextDocument", "Frequencies, loads, scene", paths::TABLE),
         ],
@@ -355,6 +363,7 @@ pub fn layout_for(
             modes,
             all,
             one,
+            rayleigh: crate::figures::has_rayleigh_damping(models),
         },
         open,
     )

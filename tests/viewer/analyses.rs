@@ -67,3 +67,45 @@ fn a_screenshot_of_the_analyses_tab_shows_the_curves() {
         }
     }
 }
+
+/// A scene damped by its damper alone (the starter car, a₁ = a₂ = 0) logs
+/// no Rayleigh ξ(ω) curve and no Rayleigh figure (a curve of zeros says
+/// nothing); the thesis scene logs both.
+#[test]
+fn the_rayleigh_curve_is_logged_only_where_a_model_has_rayleigh_damping() {
+    let rerun = super::rerun_cli();
+    let dir = tempfile::tempdir().unwrap();
+    let rayleigh_rows = |scene: &str| {
+        let scene = if scene == "thesis" {
+            load_embedded_thesis(&[]).unwrap()
+        } else {
+            wishbone::scene::load(&crate::util::scene_path(scene), &[]).unwrap()
+        };
+        let SceneKind::DoubleWishbone(s) = scene.kind.clone() else {
+            panic!("wishbone scene")
+        };
+        let models = solve_scene(&scene).unwrap();
+        let a = scene_analyses(&s, &models).unwrap();
+        let rrd = dir.path().join("analyses.rrd");
+        let rec = rerun::RecordingStreamBuilder::new("wishbone_test")
+            .save(&rrd)
+            .unwrap();
+        log_analyses(&rec, &s, &models, &a).unwrap();
+        rec.flush_blocking().unwrap();
+        drop(rec);
+        let (ok, print) = super::rerun_out(&rerun, &["rrd", "print", "analyses.rrd"], dir.path());
+        assert!(ok, "rrd print failed: {print}");
+        let curve = super::rows_of(&print, "/analyses/rayleigh/rigid");
+        let figure = super::rows_of(&print, "/analyses/figures/rayleigh");
+        let bode = super::rows_of(&print, "/analyses/figures/bode");
+        (curve, figure, bode)
+    };
+    let (curve, figure, bode) = rayleigh_rows("thesis");
+    assert!(
+        curve > 0 && figure > 0 && bode > 0,
+        "thesis: {curve} {figure} {bode}"
+    );
+    let (curve, figure, bode) = rayleigh_rows("starter/passenger_car.toml");
+    assert_eq!((curve, figure), (0, 0), "starter");
+    assert!(bode > 0);
+}

@@ -4,7 +4,7 @@
 
 use crate::analysis::suite::SceneAnalyses;
 use crate::figures::output::png;
-use crate::figures::{Inputs, content};
+use crate::figures::{Inputs, content, names};
 use crate::scene::WishboneScene;
 use crate::scene::build::SolvedModel;
 use crate::viz::paths::analysis::figure;
@@ -28,8 +28,13 @@ pub fn log_figures(
         models,
         analyses: a,
     };
+    let available = names(&inputs);
     for name in SHOWN {
-        // A figure the scene cannot draw (no sine road: no speed map) is left out.
+        // A figure the scene cannot draw (no sine road: no speed map; no
+        // Rayleigh damping: no ξ(ω) curve) is left out.
+        if !available.iter().any(|n| n == name) {
+            continue;
+        }
         let Ok(c) = content(name, &inputs) else {
             continue;
         };

@@ -4,13 +4,18 @@
 
 use super::curves;
 use crate::analysis::suite::ModelAnalyses;
+use crate::model::Rayleigh;
 use crate::viz::paths::analysis::{FREQUENCY_MHZ, MARKS, RAYLEIGH, series};
 use crate::viz::series::model_colour;
 use rerun::{RecordingStream, RecordingStreamResult};
 use std::f64::consts::TAU;
 
-/// Logs the damping curve of every model (colours by position).
+/// Logs the damping curve of every model (colours by position); nothing
+/// where no model has Rayleigh damping (a curve of zeros says nothing).
 pub fn log_rayleigh(rec: &RecordingStream, models: &[ModelAnalyses]) -> RecordingStreamResult<()> {
+    if models.iter().all(|m| m.rayleigh.damping == Rayleigh::NONE) {
+        return Ok(());
+    }
     let mut at = Vec::new();
     for (i, m) in models.iter().enumerate() {
         let c = &m.rayleigh;
