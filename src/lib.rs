@@ -19,6 +19,7 @@
 //!
 //! | layer | module | what it is |
 //! |---|---|---|
+//! | data | [`atomic_file`] | files that appear whole or not at all (a temporary file beside the target, renamed) |
 //! | data | [`model`] | a linear model as the matrices of eq 3.40: M, K, S, Rayleigh C, road input r, output probes |
 //! | data | [`model_id`] | the models of the double wishbone template: rigid, fe, fe_loaded |
 //! | numerics | [`linalg`] | variable-band (skyline) matrices, subspace iteration and Lanczos for the lowest modes of large models |
@@ -80,6 +81,7 @@
 
 pub mod analysis;
 pub mod animate;
+pub mod atomic_file;
 pub mod cli;
 pub mod coil_spring;
 pub mod damping;

@@ -12,15 +12,10 @@ use std::process::{Child, Command, Stdio};
 pub const FFMPEG_FIX: &str = "MP4 output needs `ffmpeg` on PATH: install it (Debian/Ubuntu: `apt-get install ffmpeg`, macOS: `brew install ffmpeg`) or write a .gif instead";
 
 fn temp_beside(path: &Path, ext: &str) -> anyhow::Result<tempfile::NamedTempFile> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    tempfile::Builder::new()
-        .prefix(".wishbone-")
-        .suffix(&format!(".part.{ext}"))
-        .tempfile_in(dir)
-        .map_err(|e| anyhow::anyhow!("{}: cannot write there: {e}", dir.display()))
+    crate::atomic_file::temp_beside(path, ".wishbone-", &format!(".part.{ext}")).map_err(|e| {
+        let dir = crate::atomic_file::folder_of(path);
+        anyhow::anyhow!("{}: cannot write there: {e}", dir.display())
+    })
 }
 
 /// A GIF being written.

@@ -162,9 +162,8 @@ fn pair(v: Option<[f64; 2]>) -> Value {
 pub fn design_json(s: &WishboneScene, ctx: &Context) -> Value {
     let d = &s.kinematics;
     let m = &d.metrics;
-    let r = &s.rates;
     let anti_dive = 100.0 * ctx.wheelbase_m / ctx.cg_height_m * ctx.front_brake_fraction;
-    json!({
+    let mut design = json!({
         "camber_deg": deg(m.camber_rad),
         "toe_deg": deg(m.toe_rad),
         "caster_deg": deg(m.caster_rad),
@@ -181,14 +180,14 @@ pub fn design_json(s: &WishboneScene, ctx: &Context) -> Value {
         "front_brake_fraction": ctx.front_brake_fraction,
         "camber_gain_deg_per_m": deg(d.camber_gain_rad_per_m),
         "bump_steer_deg_per_m": deg(d.bump_steer_rad_per_m),
-        "spring_motion_ratio": r.spring_motion_ratio,
-        "damper_motion_ratio": r.damper_motion_ratio,
-        "spring_rate_n_per_m": r.spring_rate_n_per_m,
-        "wheel_rate_n_per_m": r.wheel_rate_n_per_m,
-        "tire_rate_n_per_m": r.tire_rate_n_per_m,
-        "ride_rate_n_per_m": r.ride_rate_n_per_m,
-        "ride_frequency_hz": r.ride_frequency_hz,
-    })
+    });
+    // The rates as in the `suspension` block of `modes --json` / `loads --json`.
+    if let (Value::Object(design), Value::Object(rates)) =
+        (&mut design, super::json::suspension(&s.rates))
+    {
+        design.extend(rates);
+    }
+    design
 }
 
 fn to_json(k: &Kinematics) -> Value {

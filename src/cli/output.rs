@@ -24,15 +24,9 @@ pub struct AtomicFile {
 impl AtomicFile {
     /// Starts writing `path`; fails at once if its directory is not writable.
     pub fn create(path: &Path) -> anyhow::Result<Self> {
-        let dir = match path.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p,
-            _ => Path::new("."),
-        };
-        let tmp = tempfile::Builder::new()
-            .prefix(".wishbone-")
-            .suffix(".part")
-            .tempfile_in(dir)
-            .with_context(|| {
+        let dir = crate::atomic_file::folder_of(path);
+        let tmp =
+            crate::atomic_file::temp_beside(path, ".wishbone-", ".part").with_context(|| {
                 format!(
                     "cannot write {}: directory {} does not exist or is not writable",
                     path.display(),

@@ -171,10 +171,7 @@ impl PendingFile {
     /// Reserves a temporary file next to `path`; fails naming `path` if its
     /// directory is missing or not writable.
     fn create(path: &Path) -> anyhow::Result<Self> {
-        let dir = match path.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p,
-            _ => Path::new("."),
-        };
+        let dir = crate::atomic_file::folder_of(path);
         let name = path
             .file_name()
             .with_context(|| format!("cannot save {}: not a file name", path.display()))?;
@@ -182,13 +179,7 @@ impl PendingFile {
             anyhow::bail!("cannot save {}: it is a directory", path.display());
         }
         let prefix = format!(".{}.", name.to_string_lossy());
-        let mut builder = tempfile::Builder::new();
-        builder.prefix(&prefix).suffix(".part");
-        // The mode a plain `File::create` gives (0666 less the umask), not tempfile's 0600.
-        #[cfg(unix)]
-        builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
-        let temp = builder
-            .tempfile_in(dir)
+        let temp = crate::atomic_file::temp_beside(path, &prefix, ".part")
             .map_err(|e| {
                 anyhow::anyhow!(
                     "cannot save {}: directory {} does not exist or is not writable ({})",

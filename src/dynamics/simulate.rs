@@ -252,15 +252,51 @@ fn check_spec(model: &Model, spec: &SimulationSpec) -> Result<u64, SimulationErr
     Ok(steps as u64)
 }
 
+/// `"{what} of dof {i} ({label})"`: a coordinate named for a message.
+fn dof_channel(dof_labels: &[String], what: &str, i: usize) -> String {
+    let label = dof_labels
+        .get(i)
+        .map(|l| format!(" ({l})"))
+        .unwrap_or_default();
+    format!("{what} of dof {i}{label}")
+}
+
+/// A Dormand–Prince error as the run's error, for the model `model_name`
+/// with coordinates `dof_labels` (the state is displacements, then
+/// velocities).
+pub(crate) fn dopri_error(
+    model_name: &str,
+    dof_labels: &[String],
+    e: DopriError,
+) -> SimulationError {
+    let model = model_name.to_string();
+    match e {
+        DopriError::StepBudgetExceeded { t_s, max_steps } => SimulationError::StepBudgetExceeded {
+            model,
+            t_s,
+            max_steps,
+        },
+        DopriError::StepSizeTooSmall { t_s, h_s } => {
+            SimulationError::StepSizeTooSmall { model, t_s, h_s }
+        }
+        DopriError::NonFinite { t_s, index } => {
+            let n = dof_labels.len();
+            let channel = if index < n {
+                dof_channel(dof_labels, "displacement", index)
+            } else {
+                dof_channel(dof_labels, "velocity", index - n)
+            };
+            SimulationError::NonFinite {
+                model,
+                t_s,
+                channel,
+            }
+        }
+    }
+}
+
 /// Finds the first non-finite entry of the sample, naming it.
 fn check_finite(model: &Model, s: &Sample) -> Result<(), SimulationError> {
-    let label = |i: usize| {
-        model
-            .dof_labels
-            .get(i)
-            .map(|l| format!(" ({l})"))
-            .unwrap_or_default()
-    };
     if !s.road_m.is_finite() {
         return Err(SimulationError::NonFinite {
             model: model.name.clone(),
@@ -277,7 +313,7 @@ fn check_finite(model: &Model, s: &Sample) -> Result<(), SimulationError> {
             return Err(SimulationError::NonFinite {
                 model: model.name.clone(),
                 t_s: s.t_s,
-                channel: format!("{what} of dof {i}{}", label(i)),
+                channel: dof_channel(&model.dof_labels, what, i),
             });
         }
     }
@@ -478,35 +514,7 @@ fn run_rk45(
     let mut dp = DormandPrince::new(2 * n, spec.rtol, spec.atol, spec.max_steps);
     let (mut q, mut qd, mut qdd) = (DVector::zeros(n), DVector::zeros(n), DVector::zeros(n));
     let mut t = 0.0;
-    let map_err = |e: DopriError| match e {
-        DopriError::StepBudgetExceeded { t_s, max_steps } => SimulationError::StepBudgetExceeded {
-            model: model.name.clone(),
-            t_s,
-            max_steps,
-        },
-        DopriError::StepSizeTooSmall { t_s, h_s } => SimulationError::StepSizeTooSmall {
-            model: model.name.clone(),
-            t_s,
-            h_s,
-        },
-        DopriError::NonFinite { t_s, index } => {
-            let (what, i) = if index < n {
-                ("displacement", index)
-            } else {
-                ("velocity", index - n)
-            };
-            let label = model
-                .dof_labels
-                .get(i)
-                .map(|l| format!(" ({l})"))
-                .unwrap_or_default();
-            SimulationError::NonFinite {
-                model: model.name.clone(),
-                t_s,
-                channel: format!("{what} of dof {i}{label}"),
-            }
-        }
-    };
+    let map_err = |e: DopriError| dopri_error(&model.name, &model.dof_labels, e);
     for k in 0..=steps {
         let t_k = k as f64 * h;
         let result = if k > 0 {

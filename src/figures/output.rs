@@ -109,14 +109,8 @@ pub fn encode_png(rgb: &[u8], size: (u32, u32)) -> anyhow::Result<Vec<u8>> {
 
 /// Writes `bytes` to `path` atomically (temporary file in the same folder, renamed).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".wishbone-")
-        .suffix(".part")
-        .tempfile_in(dir)
+    let dir = crate::atomic_file::folder_of(path);
+    let mut tmp = crate::atomic_file::temp_beside(path, ".wishbone-", ".part")
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", dir.display()))?;
     std::io::Write::write_all(&mut tmp, bytes)?;
     tmp.persist(path)

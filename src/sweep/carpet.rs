@@ -16,7 +16,7 @@ pub struct CarpetPoint {
     /// Dynamic tire load RMS over the static load.
     pub tire_load_ratio: f64,
     /// Suspension deflection RMS, m.
-    pub travel_m: f64,
+    pub deflection_rms_m: f64,
     /// The value of the colouring parameter.
     pub colour: f64,
     /// On the Pareto front.
@@ -96,7 +96,7 @@ impl CarpetSpec {
             id: r.id,
             a_w_m_s2: r.metrics[a],
             tire_load_ratio: r.metrics[t],
-            travel_m: r.metrics[s],
+            deflection_rms_m: r.metrics[s],
             colour: r.parameters[self.colour],
             pareto: r.pareto == Some(true),
         });
@@ -153,7 +153,7 @@ mod tests {
         assert_eq!(c.points.len(), 2);
         let p = c.points[1];
         assert_eq!(
-            (p.id, p.a_w_m_s2, p.tire_load_ratio, p.travel_m),
+            (p.id, p.a_w_m_s2, p.tire_load_ratio, p.deflection_rms_m),
             (2, 206.0, 207.0, 208.0)
         );
         assert_eq!((p.colour, p.pareto), (22.0, true));

@@ -60,21 +60,16 @@ impl SweepWriter {
             ),
             Some(p) => {
                 let format = Format::of(p).map_err(anyhow::Error::msg)?;
-                let dir = match p.parent() {
-                    Some(d) if !d.as_os_str().is_empty() => d,
-                    _ => Path::new("."),
-                };
-                let tmp = tempfile::Builder::new()
-                    .prefix(".wishbone-")
-                    .suffix(".part")
-                    .tempfile_in(dir)
-                    .with_context(|| {
+                let dir = crate::atomic_file::folder_of(p);
+                let tmp = crate::atomic_file::temp_beside(p, ".wishbone-", ".part").with_context(
+                    || {
                         format!(
                             "cannot write {}: directory {} does not exist or is not writable",
                             p.display(),
                             dir.display()
                         )
-                    })?;
+                    },
+                )?;
                 let handle = tmp.as_file().try_clone()?;
                 (
                     format,

@@ -102,7 +102,7 @@ mod tests {
         }
         let (tire_ref, defl_ref) = (var(&tire).sqrt(), var(&defl).sqrt());
         eprintln!(
-            "tire force RMS {:.2} N (Lyapunov {tire_ref:.2}), travel RMS {:.5} m ({defl_ref:.5})",
+            "tire force RMS {:.2} N (Lyapunov {tire_ref:.2}), deflection RMS {:.5} m ({defl_ref:.5})",
             rms(Channel::TireForce),
             rms(Channel::SuspensionDeflection)
         );

@@ -1,6 +1,6 @@
 //! The recording of a sweep (`wishbone sweep … --save sweep.rrd`): the carpet
 //! plot of comfort (a_w) against road holding (dynamic tire load RMS over
-//! static load) and against suspension travel RMS, one point per variant
+//! static load) and against suspension deflection RMS, one point per variant
 //! coloured by a varied key, the Pareto front drawn through its variants (red),
 //! the shown variant ringed in white,
 //! and the time response of one chosen variant on `sim_time`. The plots are
@@ -194,7 +194,7 @@ fn summary(carpet: &Carpet, response: Option<&VariantResponse>) -> String {
     let front = carpet.points.iter().filter(|p| p.pareto).count();
     let mut md = format!(
         "# Sweep carpet\n\n{} variants drawn (failed ones left out); colour: `{}`; {} on the Pareto front (red).\n\n\
-         | axis | column |\n|---|---|\n| a_w | `{}` |\n| dynamic tire load RMS / static load | `{}` |\n| travel RMS | `{}` |\n",
+         | axis | column |\n|---|---|\n| a_w | `{}` |\n| dynamic tire load RMS / static load | `{}` |\n| deflection RMS | `{}` |\n",
         carpet.points.len(),
         carpet.colour_by,
         front,
@@ -219,7 +219,7 @@ fn blueprint() -> Blueprint {
         Spatial2DView::new("a_w vs dynamic tire load")
             .with_origin("carpet/tire_load")
             .into(),
-        Spatial2DView::new("a_w vs suspension travel")
+        Spatial2DView::new("a_w vs suspension deflection")
             .with_origin("carpet/travel")
             .into(),
     ]);
@@ -253,14 +253,7 @@ pub fn save(
     carpet: &Carpet,
     response: Option<&VariantResponse>,
 ) -> anyhow::Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let tmp = tempfile::Builder::new()
-        .prefix(".wishbone-")
-        .suffix(".rrd.part")
-        .tempfile_in(dir)
+    let tmp = crate::atomic_file::temp_beside(path, ".wishbone-", ".rrd.part")
         .with_context(|| format!("cannot write {}", path.display()))?
         .into_temp_path();
     {
@@ -279,8 +272,8 @@ pub fn save(
             &rec,
             "carpet/travel",
             carpet,
-            |p| p.travel_m,
-            "suspension travel RMS, m",
+            |p| p.deflection_rms_m,
+            "suspension deflection RMS, m",
             response.map(|r| r.id),
         )?;
         rec.log_static(

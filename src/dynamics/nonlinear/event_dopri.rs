@@ -13,7 +13,7 @@ use super::{EnergyLedger, NonlinearReport, Plant, SwitchEvent};
 use crate::dynamics::dopri::{DopriError, DormandPrince};
 use crate::dynamics::observer::{Observer, Sample};
 use crate::dynamics::road::RoadInput;
-use crate::dynamics::simulate::{RunStats, SimulationError, SimulationSpec};
+use crate::dynamics::simulate::{RunStats, SimulationError, SimulationSpec, dopri_error};
 use nalgebra::DVector;
 
 /// The most switching events one run may have.
@@ -222,24 +222,6 @@ fn illinois(
 impl Plant<'_> {
     /// Maps a Dormand–Prince error to the run's error.
     pub fn map_err(&self, e: DopriError) -> SimulationError {
-        match e {
-            DopriError::StepBudgetExceeded { t_s, max_steps } => {
-                SimulationError::StepBudgetExceeded {
-                    model: self.model_name.clone(),
-                    t_s,
-                    max_steps,
-                }
-            }
-            DopriError::StepSizeTooSmall { t_s, h_s } => SimulationError::StepSizeTooSmall {
-                model: self.model_name.clone(),
-                t_s,
-                h_s,
-            },
-            DopriError::NonFinite { t_s, index } => SimulationError::NonFinite {
-                model: self.model_name.clone(),
-                t_s,
-                channel: format!("state {index}"),
-            },
-        }
+        dopri_error(&self.model_name, self.dof_labels, e)
     }
 }

@@ -110,6 +110,8 @@ pub fn road_rate(road: &RoadInput, t_s: f64) -> f64 {
 pub struct Plant<'a> {
     /// Model name, for messages.
     pub model_name: String,
+    /// Coordinate labels, for messages.
+    pub dof_labels: &'a [String],
     /// Number of coordinates.
     pub n: usize,
     /// The linear part.
@@ -147,6 +149,7 @@ impl<'a> Plant<'a> {
         e_w[outputs.wheel_dof] = 1.0;
         Ok(Plant {
             model_name: model.name.clone(),
+            dof_labels: &model.dof_labels,
             n,
             sys,
             elements,
