@@ -24,7 +24,8 @@
 //! factor, the batched exact integrator against the step-by-step loop.
 //!
 //! Run with `cargo bench --no-default-features --bench bench`
-//! (`-- large_mesh` for the first part alone).
+//! (`-- large_mesh` for the first part alone, `-- sweeps` for the design
+//! studies alone).
 
 mod kinematics;
 
@@ -395,6 +396,12 @@ fn presentation() {
 }
 
 fn main() {
+    // `cargo bench --bench bench -- sweeps`: the design-study throughput alone
+    // (the figures docs/design-studies.md sizes cluster studies with).
+    if std::env::args().any(|a| a == "sweeps") {
+        sweeps();
+        return;
+    }
     large_mesh();
     // `cargo bench --bench bench -- large_mesh` runs the part above only.
     if std::env::args().any(|a| a == "large_mesh") {

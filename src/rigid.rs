@@ -62,3 +62,67 @@ pub fn rigid_model(qc: &QuarterCar, damping: Rayleigh) -> Model {
         }),
     }
 }
+
+/// The quarter car's static sag under gravity from its unloaded length
+/// (the springs' free lengths), m: the closed forms of K·u = M·g for the
+/// rigid model (eq 3.30 at rest).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct StaticSag {
+    /// Wheel travel into bump relative to the body, m: m_c·g / (s²·k).
+    pub suspension_m: f64,
+    /// The spring's own compression, m: s times the suspension sag, m_c·g / (s·k).
+    pub spring_m: f64,
+    /// The tire's compression, m: (m_c + m_t)·g / k_t.
+    pub tire_m: f64,
+}
+
+/// The static sag of `qc` under `gravity_m_s2`.
+pub fn static_sag(qc: &QuarterCar, gravity_m_s2: f64) -> StaticSag {
+    let s = qc.spring_motion_ratio;
+    let body_n = qc.body_mass_kg * gravity_m_s2;
+    let suspension_m = body_n / (s * s * qc.spring_rate_n_per_m);
+    StaticSag {
+        suspension_m,
+        spring_m: s * suspension_m,
+        tire_m: (body_n + qc.wheel_mass_kg * gravity_m_s2) / qc.tire_rate_n_per_m,
+    }
+}
+
+#[cfg(test)]
+mod sag_tests {
+    use super::*;
+
+    /// The closed forms against the rigid model's own statics: the
+    /// displacements u = K⁻¹·(−M·g) (up positive) give the tire's
+    /// compression −u_wheel and the suspension's u_wheel − u_body (the body
+    /// sinks further than the wheel).
+    #[test]
+    fn static_sag_solves_the_rigid_models_statics() {
+        let qc = QuarterCar {
+            body_mass_kg: 750.0,
+            wheel_mass_kg: 50.0,
+            spring_rate_n_per_m: 3.2e5,
+            tire_rate_n_per_m: 3.5e5,
+            spring_seat_fraction: 0.5,
+            spring_on_upper_arm: false,
+            spring_motion_ratio: 0.6,
+        };
+        let g = 9.81;
+        let m = rigid_model(&qc, Rayleigh::NONE);
+        let weight = -(&m.mass * DVector::from_element(2, g));
+        let u = m.elastic_stiffness.clone().lu().solve(&weight).unwrap();
+        let sag = static_sag(&qc, g);
+        let rel = |a: f64, b: f64| ((a - b) / b).abs();
+        assert!(rel(sag.tire_m, -u[1]) < 1e-12, "{sag:?} {u}");
+        assert!(rel(sag.suspension_m, u[1] - u[0]) < 1e-12, "{sag:?} {u}");
+        // the spring's compression is the model's own suspension probe
+        let probe = m
+            .outputs
+            .as_ref()
+            .unwrap()
+            .suspension_deflection
+            .weights
+            .dot(&u);
+        assert!(rel(sag.spring_m, probe) < 1e-12, "{sag:?} {probe}");
+    }
+}

@@ -142,7 +142,7 @@ const CASES: &[Case] = &[
     bad(
         "wrong_type_bool",
         "elements.0.hinge_start",
-        "invalid type: string \"yes\", expected a boolean",
+        "expected true or false, got the text \"yes\" (without quotes)",
     ),
     bad(
         "wrong_type_table",
@@ -549,7 +549,7 @@ const CASES: &[Case] = &[
         "modes",
         &["--set", "damping.ratio=0.3"],
         "damping.ratio",
-        "pick one",
+        "Delete `damping.ratio` to keep the coefficients, or delete `damping.a1_per_s` and `damping.a2_s`",
     ),
     thesis(
         "modes",
@@ -957,7 +957,7 @@ const CASES: &[Case] = &[
         "modes",
         &["--set", "view.modes_per_model=2.5"],
         "view.modes_per_model",
-        "invalid type: floating point `2.5`, expected i64",
+        "expected a whole number (e.g. -3), got the number `2.5`",
     ),
     thesis(
         "simulate",
@@ -1006,7 +1006,7 @@ const CASES: &[Case] = &[
         "simulate",
         &["--set", "quarter_car.body_mass_kg=heavy"],
         "quarter_car.body_mass_kg",
-        "invalid type: string \"heavy\", expected f64",
+        "expected a number in SI units (e.g. -20000 or 1.5e5), got the text \"heavy\" (a number needs no quotes)",
     ),
     thesis(
         "loads",
@@ -1024,7 +1024,7 @@ const CASES: &[Case] = &[
         "modes",
         &["--set", "links.elements_per_arm=100000000000000000000"],
         "links.elements_per_arm",
-        "invalid type",
+        "a number out of range",
     ),
     Case {
         command: "modes",
@@ -1148,5 +1148,30 @@ fn every_file_of_the_corpus_has_a_case() {
             files.iter().any(|g| g == f),
             "CASES names tests/bad_scenes/{f}.toml, which does not exist"
         );
+    }
+}
+
+/// `--set key VALUE` with a space where the `=` goes: whether the value
+/// reads as a negative number, a scene path or an extra argument, the
+/// message says what was meant, exit 2.
+#[test]
+fn a_space_for_the_equals_sign_in_set_is_named() {
+    let scene = crate::util::scene_path("thesis.toml").display().to_string();
+    let key = "quarter_car.body_mass_kg";
+    let cases: [(Vec<&str>, &str); 4] = [
+        (vec!["modes", "--set", key, "-20000"], "-20000"),
+        (vec!["modes", "--set", key, "800"], "800"),
+        (vec!["modes", &scene, "--set", key, "-20000"], "-20000"),
+        (vec!["loads", "--set", key, "-2e4"], "-2e4"),
+    ];
+    for (args, value) in cases {
+        let (out, _dir) = crate::util::run(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains(&format!("did you mean --set {key}={value}?")),
+            "{args:?}: {err}"
+        );
+        assert!(!err.contains("panicked"), "{err}");
     }
 }

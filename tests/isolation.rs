@@ -142,3 +142,25 @@ fn sanity_warnings_name_the_key_and_quiet_silences_them() {
     ]);
     assert!(out.stderr.is_empty());
 }
+
+/// The thesis car's negative inner-wheel load (its own cornering case at
+/// 120 km/h) is said where loads are shown (`loads`), once, as the thesis'
+/// data; commands that show no loads (`modes`) do not repeat it.
+#[test]
+fn the_negative_wheel_load_warning_comes_once_where_loads_are_shown() {
+    let (out, _dir) = run(&["loads"]);
+    assert!(out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        stderr.matches("inner wheels load is").count(),
+        1,
+        "{stderr}"
+    );
+    assert!(stderr.contains("the thesis' own load case"), "{stderr}");
+    for command in ["modes", "frf"] {
+        let (out, _dir) = run(&[command]);
+        assert!(out.status.success());
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!stderr.contains("wheels load"), "{command}: {stderr}");
+    }
+}

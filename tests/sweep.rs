@@ -592,26 +592,6 @@ fn bad_vary_exits_2_naming_it() {
     }
 }
 
-/// The deploy files shard the way the local flow above does: the Slurm
-/// array's size is its SLURM_ARRAY_TASK_COUNT, the Indexed Job's
-/// completions are its `--shard-count`.
-#[test]
-fn the_deploy_files_shard_consistently() {
-    let root = crate::util::repo_root();
-    let sbatch = std::fs::read_to_string(root.join("deploy/slurm/sweep.sbatch")).unwrap();
-    assert!(sbatch.contains("#SBATCH --array=0-7"), "{sbatch}");
-    assert!(sbatch.contains("wishbone sweep") && !sbatch.contains("--shard "));
-    let job = std::fs::read_to_string(root.join("deploy/k8s/sweep-job.yaml")).unwrap();
-    let completions: Vec<&str> = job
-        .lines()
-        .filter_map(|l| l.trim().strip_prefix("completions:"))
-        .map(str::trim)
-        .collect();
-    assert_eq!(completions, ["8"]);
-    assert!(job.contains("completionMode: Indexed"));
-    assert!(job.contains("--shard-count 8"));
-}
-
 /// `--save` writes a recording the real viewer reads: both carpet panels
 /// with their variants and front, and the shown variant's time response
 /// (the thesis scene's 5 s at 1 kHz: 5001 samples per channel).

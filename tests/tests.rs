@@ -4,6 +4,7 @@
 mod analysis;
 mod bad_input;
 mod closed_form;
+mod cluster;
 mod determinism;
 mod exact_animation;
 mod fuzz;

@@ -1,12 +1,17 @@
 # A wishbone design study as a Kubernetes Indexed Job: 8 completions, each
 # pod computing one shard. `wishbone sweep` reads its index from
 # JOB_COMPLETION_INDEX (set by Kubernetes for Indexed Jobs); --shard-count
-# must equal `completions`. The shards land on a shared volume; merge them
-# afterwards with
+# must equal `completions`. The shards land on the volume `out` (a
+# ReadWriteMany claim named wishbone-sweep); merge them afterwards with
 #
 #   wishbone merge /out/sweep.parquet /out/part-*.parquet
 #
-# The image is any image with the `wishbone` binary on its PATH.
+# The image is built from deploy/container/Containerfile:
+#
+#   podman build -t wishbone:latest -f deploy/container/Containerfile .
+#
+# push it where the cluster pulls from and put that name in `image:`.
+# The study's size: WISHBONE_LHS below (the command line reads it).
 apiVersion: batch/v1
 kind: Job
 metadata:
@@ -19,17 +24,25 @@ spec:
   template:
     spec:
       restartPolicy: Never
+      securityContext:
+        runAsNonRoot: true
+        runAsUser: 10001
+        runAsGroup: 10001
+        fsGroup: 10001
       containers:
         - name: sweep
           image: wishbone:latest
+          env:
+            - name: WISHBONE_LHS
+              value: "100000"
           command: ["/bin/sh", "-c"]
           args:
             - >-
-              wishbone sweep
+              wishbone sweep scenes/thesis.toml
               --vary quarter_car.spring_rate_n_per_m=1.5e5:6e5
               --vary damping.a1_per_s=0.5:8
               --vary quarter_car.body_mass_kg=600:900
-              --lhs 100000 --seed 1
+              --lhs ${WISHBONE_LHS} --seed 1
               --pareto comfort.rigid.80kmh.a_w_m_s2,comfort.rigid.80kmh.tire_load_rms_ratio
               --threads 4
               --shard-count 8

@@ -110,6 +110,26 @@ pub fn suspension(r: &crate::kinematics::Rates) -> Value {
     })
 }
 
+/// The `static_sag` block of `modes --json` and `loads --json`.
+pub fn static_sag(s: &crate::scene::WishboneScene) -> Value {
+    serde_json::to_value(crate::rigid::static_sag(
+        &s.quarter_car,
+        s.vehicle.gravity_m_s2,
+    ))
+    .expect("plain numbers")
+}
+
+/// One line of `modes` and `loads`: the static sag under the car's weight.
+pub fn static_sag_line(s: &crate::scene::WishboneScene) -> String {
+    let sag = crate::rigid::static_sag(&s.quarter_car, s.vehicle.gravity_m_s2);
+    format!(
+        "Static sag under the corner's weight: suspension {:.1} mm at the wheel (the spring compresses {:.1} mm), tire {:.1} mm",
+        sag.suspension_m * 1e3,
+        sag.spring_m * 1e3,
+        sag.tire_m * 1e3
+    )
+}
+
 /// One line of `modes` and `loads`: the rates at design.
 pub fn suspension_line(r: &crate::kinematics::Rates) -> String {
     format!(

@@ -30,12 +30,13 @@ pub fn wishbone_scene(scene: &crate::scene::Scene, command: &str) -> anyhow::Res
 
 /// Runs the command.
 pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
-    let scene = args.scene.load()?;
+    let scene = args.scene.load_showing_loads()?;
     let s = wishbone_scene(&scene, "loads")?;
     let report = load_report(&s.vehicle, &s.joints, &s.speeds_kmh);
     let mut doc = json::loads(&report);
     doc["joint_geometry"] = json::joint_geometry(&s.joints, &s.joints_from_hardpoints);
     doc["suspension"] = json::suspension(&s.rates);
+    doc["static_sag"] = json::static_sag(&s);
     if let Some(at) = json::first_non_finite(&doc) {
         return Err(crate::scene::SceneError {
             file: scene.file.clone(),
@@ -130,5 +131,6 @@ fn print_geometry(out: &mut dyn Write, s: &WishboneScene) -> std::io::Result<()>
             used - drawn
         )?;
     }
-    writeln!(out, "{}", json::suspension_line(&s.rates))
+    writeln!(out, "{}", json::suspension_line(&s.rates))?;
+    writeln!(out, "{}", json::static_sag_line(s))
 }

@@ -123,7 +123,19 @@ enum Command {
 
 /// Parses the command line and runs the command.
 pub fn main() -> anyhow::Result<ExitCode> {
-    let cli = Cli::parse();
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let cli = match Cli::try_parse_from(&args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            // `--set key -20000`: clap sees `-20000` as an unknown flag
+            if let Some(hint) = scene_args::spaced_set_hint(&e, &args) {
+                let _ = e.print();
+                eprintln!("\n  hint: {hint}");
+                return Ok(ExitCode::from(2));
+            }
+            e.exit()
+        }
+    };
     let code = dispatch(cli).map_err(|mut e| {
         // a scene problem found after loading (e.g. by the modal solve) is
         // attributed to the `--set` that changed its key, like one found

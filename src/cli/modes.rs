@@ -48,6 +48,7 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
         let mut doc = json!({ "models": list });
         if let SceneKind::DoubleWishbone(s) = &scene.kind {
             doc["suspension"] = json::suspension(&s.rates);
+            doc["static_sag"] = json::static_sag(s);
         }
         output::print_json(&doc)?;
     } else {
@@ -55,6 +56,7 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
         writeln!(out, "{}", scene.title)?;
         if let SceneKind::DoubleWishbone(s) = &scene.kind {
             writeln!(out, "{}", json::suspension_line(&s.rates))?;
+            writeln!(out, "{}", json::static_sag_line(s))?;
         }
         for m in &models {
             print_model(out, m, reference(&scene, &m.model.name), args.all)?;

@@ -116,7 +116,7 @@ fn log_before_simulation(
 /// Runs the command.
 pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     sinks::install_ctrlc();
-    let scene = args.scene.load()?;
+    let scene = args.scene.load_showing_loads()?;
     let s = wishbone_scene(&scene, "run")?;
     // Before any simulation work: a bad --save path or an absent viewer fails here.
     let mut sinks = args.sinks.open()?;

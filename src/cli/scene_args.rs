@@ -9,6 +9,8 @@ use std::path::PathBuf;
 #[derive(Debug, Clone, Args)]
 pub struct SceneArgs {
     /// Scene file (TOML); the embedded thesis scene when left out.
+    // a negative number here is a `--set key -20000` slip, explained in `load`
+    #[arg(allow_negative_numbers = true)]
     pub scene: Option<PathBuf>,
     /// Override a scene value, e.g. `--set quarter_car.body_mass_kg=800` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
@@ -25,6 +27,17 @@ impl SceneArgs {
     /// Loads and validates the scene. A problem at a key that a `--set`
     /// changed is attributed to that `--set` (`FILE: --set k=v: KEY: …`).
     pub fn load(&self) -> Result<Scene, SceneError> {
+        self.load_warning(false)
+    }
+
+    /// [`Self::load`], with the load cases' warnings too (a negative wheel
+    /// load): for the commands that show the loads (`loads`, `run`).
+    pub fn load_showing_loads(&self) -> Result<Scene, SceneError> {
+        self.load_warning(true)
+    }
+
+    fn load_warning(&self, load_cases: bool) -> Result<Scene, SceneError> {
+        self.value_after_a_space()?;
         let all: Vec<String> = self.set.iter().chain(&self.flags).cloned().collect();
         let scene = match &self.scene {
             Some(path) => scene::load(path, &all),
@@ -33,11 +46,47 @@ impl SceneArgs {
         .map_err(|e| self.attribute(e))?;
         if !self.quiet {
             let mut pending = WARNINGS.lock().unwrap_or_else(|e| e.into_inner());
-            for w in scene::sanity::warnings(&scene) {
+            let mut all = scene::sanity::warnings(&scene);
+            if load_cases {
+                all.extend(scene::sanity::load_case_warnings(&scene));
+            }
+            for w in all {
                 pending.push(format!("warning: {}: {w}", scene.file));
             }
         }
         Ok(scene)
+    }
+
+    /// `--set key value` (a space for the `=`): the value lands where the
+    /// scene file goes. Said as such, before the file is looked for.
+    fn value_after_a_space(&self) -> Result<(), SceneError> {
+        let Some(bare) = self.set.iter().find(|o| !o.contains('=')) else {
+            return Ok(());
+        };
+        let value = self
+            .scene
+            .as_ref()
+            .filter(|p| !p.exists())
+            .map(|p| p.display().to_string());
+        let file = match (&self.scene, &value) {
+            (Some(p), None) => p.display().to_string(),
+            _ => crate::scene::load::EMBEDDED_NAME.to_string(),
+        };
+        let hint = match value {
+            Some(v) => format!(
+                "did you mean --set {}={v}? (`=` between key and value, no space)",
+                bare.trim()
+            ),
+            None => format!(
+                "write it as --set {}=VALUE (`=` between key and value, no space)",
+                bare.trim()
+            ),
+        };
+        Err(SceneError {
+            file,
+            key: "--set".into(),
+            problem: format!("{}: expected `dotted.key=value`; {hint}", bare.trim()),
+        })
     }
 
     fn attribute(&self, mut e: SceneError) -> SceneError {
@@ -80,6 +129,28 @@ pub fn print_warnings() {
     for w in pending.drain(..) {
         eprintln!("{w}");
     }
+}
+
+/// The hint for a clap error caused by `--set key VALUE` with a space where
+/// the `=` goes (the value then reads as an unknown flag, `-20000`, or an
+/// extra argument): "did you mean --set key=VALUE?".
+pub fn spaced_set_hint(e: &clap::Error, args: &[std::ffi::OsString]) -> Option<String> {
+    use clap::error::{ContextKind, ContextValue};
+    let ContextValue::String(invalid) = e.get(ContextKind::InvalidArg)? else {
+        return None;
+    };
+    let args: Vec<String> = args
+        .iter()
+        .map(|a| a.to_string_lossy().into_owned())
+        .collect();
+    args.windows(3).find_map(|w| {
+        (w[0] == "--set" && !w[1].contains('=') && w[2].starts_with(invalid.as_str())).then(|| {
+            format!(
+                "did you mean --set {}={}? (`=` between key and value, no space)",
+                w[1], w[2]
+            )
+        })
+    })
 }
 
 /// Why `--set road.profile=…` alone fails, and what to do instead.

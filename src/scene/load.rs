@@ -99,7 +99,7 @@ fn deserialize<T: DeserializeOwned>(file: &str, value: toml::Value) -> Result<T,
         let path = e.path().to_string();
         let mut key = if path == "." { String::new() } else { path };
         // toml's own message, without the "in `path`" it appends (the key says where)
-        let problem = e.into_inner().message().trim().to_string();
+        let problem = super::plain_words::type_problem(e.into_inner().message().trim());
         // `missing field `x`` is reported at the parent; name the missing key itself
         if let Some(field) = problem
             .strip_prefix("missing field `")

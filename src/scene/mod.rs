@@ -22,6 +22,7 @@ pub mod validate;
 pub mod validate_corner;
 pub mod validate_damping;
 pub mod validate_frame;
+pub mod validate_section;
 
 pub use error::SceneError;
 pub use load::{THESIS_SCENE, load, load_embedded_thesis};

@@ -33,12 +33,62 @@ pub fn sig4(v: f64) -> String {
     }
 }
 
-/// The warnings of `scene`, each one line naming the key.
+/// The warnings of `scene`, each one line naming the key; the load cases'
+/// warnings are [`load_case_warnings`], for the commands that show loads.
 pub fn warnings(scene: &Scene) -> Vec<String> {
     match &scene.kind {
         SceneKind::DoubleWishbone(s) => wishbone(s),
         SceneKind::Frame(_) => Vec::new(),
     }
+}
+
+/// Load cases with a negative wheel load (they cannot be driven), for the
+/// commands whose output they concern (`loads`, `run`). On the thesis' own
+/// car the warning says that the load case is the thesis' data, kept as
+/// published.
+pub fn load_case_warnings(scene: &Scene) -> Vec<String> {
+    let SceneKind::DoubleWishbone(s) = &scene.kind else {
+        return Vec::new();
+    };
+    // the thesis' load cases: its vehicle, speeds and joint levers as published
+    let thesis_car = matches!(
+        crate::scene::load_embedded_thesis(&[]).map(|t| t.kind),
+        Ok(SceneKind::DoubleWishbone(t))
+            if t.vehicle == s.vehicle && t.speeds_kmh == s.speeds_kmh && t.joints == s.joints
+    );
+    let mut out = Vec::new();
+    for &v in &s.speeds_kmh {
+        let l = loads_at(&s.vehicle, &s.joints, v);
+        let cases = [
+            ("braking, front axle", l.braking_level.front_n),
+            ("braking, rear axle", l.braking_level.rear_n),
+            ("cornering, inner wheels", l.cornering.inner_n),
+            ("downhill, front axle", l.downhill.front_n),
+            ("downhill, rear axle", l.downhill.rear_n),
+            (
+                "downhill braking, front axle",
+                l.downhill_braking.axles.front_n,
+            ),
+            (
+                "downhill braking, rear axle",
+                l.downhill_braking.axles.rear_n,
+            ),
+        ];
+        for (case, load) in cases {
+            if load < 0.0 {
+                let why = if thesis_car {
+                    " This is the thesis' own load case (Ch. 2 data, Table 4.2), kept as published; its joint and link forces are not those of a car on the road"
+                } else {
+                    ""
+                };
+                out.push(format!(
+                    "vehicle.speeds_kmh, vehicle.curve_radius_m: at {v} km/h the {case} load is {} kN, negative: the car cannot be driven like this (it would tip or slide first).{why}",
+                    sig4(load / 1e3)
+                ));
+            }
+        }
+    }
+    out
 }
 
 /// The rigid model's two frequencies, Hz (undamped).
@@ -121,32 +171,6 @@ fn wishbone(s: &WishboneScene) -> Vec<String> {
             sig4(s.section.youngs_modulus_pa)
         ));
     }
-    for &v in &s.speeds_kmh {
-        let l = loads_at(&s.vehicle, &s.joints, v);
-        let cases = [
-            ("braking, front axle", l.braking_level.front_n),
-            ("braking, rear axle", l.braking_level.rear_n),
-            ("cornering, inner wheels", l.cornering.inner_n),
-            ("downhill, front axle", l.downhill.front_n),
-            ("downhill, rear axle", l.downhill.rear_n),
-            (
-                "downhill braking, front axle",
-                l.downhill_braking.axles.front_n,
-            ),
-            (
-                "downhill braking, rear axle",
-                l.downhill_braking.axles.rear_n,
-            ),
-        ];
-        for (case, load) in cases {
-            if load < 0.0 {
-                out.push(format!(
-                    "vehicle.speeds_kmh, vehicle.curve_radius_m: at {v} km/h the {case} load is {} kN, negative: the car cannot be driven like this (it would tip or slide first)",
-                    sig4(load / 1e3)
-                ));
-            }
-        }
-    }
     let h = &s.hardpoints;
     if segments_cross(
         h.upper_inner_m,
@@ -204,14 +228,28 @@ mod tests {
     #[test]
     fn the_thesis_car_gives_the_curve_warning_only() {
         let scene = crate::scene::load_embedded_thesis(&[]).unwrap();
-        let w = warnings(&scene);
-        // ride 1.45 Hz, hop 12.8 Hz: no frequency warning; the cornering
-        // case at 120 km/h on R = 100 m unloads the inner wheels
-        assert!(w.iter().all(|l| !l.contains("frequency")), "{w:?}");
+        // ride 1.45 Hz, hop 12.8 Hz: no frequency warning, no other warning
+        assert_eq!(warnings(&scene), Vec::<String>::new());
+        // the cornering case at 120 km/h on R = 100 m unloads the inner
+        // wheels: inner load = m·g/2·(1 − 2h·a/(g·t))-like terms go negative
+        // (eqs 2.7–2.12); said once, as the thesis' own data
+        let w = load_case_warnings(&scene);
+        assert_eq!(w.len(), 1, "{w:?}");
         assert!(
-            w.iter()
-                .any(|l| l.contains("at 120 km/h the cornering, inner wheels load")),
+            w[0].contains("at 120 km/h the cornering, inner wheels load")
+                && w[0].contains("the thesis' own load case"),
             "{w:?}"
         );
+        // another car (a changed mass) gets the warning without the thesis note
+        let other =
+            crate::scene::load_embedded_thesis(&["vehicle.curve_radius_m=60".into()]).unwrap();
+        let w = load_case_warnings(&other);
+        assert!(
+            !w.is_empty(),
+            "a tighter curve unloads the inner wheels more"
+        );
+        for l in w {
+            assert!(!l.contains("thesis"), "{l}");
+        }
     }
 }

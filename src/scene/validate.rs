@@ -10,6 +10,8 @@ use crate::dynamics::iso8608::{Iso8608Class, Iso8608Road};
 /// Validates a parsed `double_wishbone` scene from `file`.
 pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
     let c = Checker { file: file.into() };
+    // a unit slip in the section first: it explains what else looks wrong
+    super::validate_section::link_section(&c, "links.section", &raw.links.section)?;
     let vehicle = vehicle(&c, &raw.vehicle)?;
     let speeds_kmh = speeds(&c, "vehicle.speeds_kmh", &raw.vehicle.speeds_kmh)?;
     let corner = super::validate_corner::corner(&c, &raw.hardpoints)?;

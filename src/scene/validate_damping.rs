@@ -71,7 +71,13 @@ pub fn rayleigh(c: &Checker, key: &str, d: &RawDamping) -> Result<DampingSpec, S
     match (ratio, explicit, reference) {
         (Some(_), Some(_), _) => Err(c.error(
             &k("ratio"),
-            "given together with a1_per_s and a2_s, which would override it: pick one (keep `ratio` for eq 3.39, or the coefficients; to report eq 3.39 beside them, name the ratio `reference_ratio`)",
+            format!(
+                "given together with a1_per_s and a2_s, which would override it: pick one by deleting the other. Delete `{ratio}` to keep the coefficients, or delete `{a1}` and `{a2}` to derive them from the ratio (eq 3.39); to report eq 3.39 beside the coefficients, rename `{ratio}` to `{reference}`",
+                ratio = k("ratio"),
+                a1 = k("a1_per_s"),
+                a2 = k("a2_s"),
+                reference = k("reference_ratio"),
+            ),
         )),
         (Some(_), None, Some(_)) => Err(c.error(
             &k("reference_ratio"),
