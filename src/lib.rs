@@ -32,6 +32,7 @@
 //! | physics | [`dynamics`] | roads, the damper, tyre contact and stops, linear and nonlinear time integration of the response (Section 3.5.2) |
 //! | physics | [`kinematics`] | the 3-D corner: exact linkage solution over bump, roll and steer, K&C outputs, motion ratios (docs/kinematics.md) |
 //! | input | [`scene`] | scene files: parse, validate, build the models |
+//! | input | [`hardpoints`] | hardpoint files of other tools (Adams/Car `.sub`, `name,x,y,z` tables) in and out: frames, units, the imported scene |
 //! | analyses | [`analysis`] | frequency response, speed map, load sweep to buckling, ride comfort |
 //! | studies | [`sweep`] | design studies over scene keys: grid / Latin hypercube, metric groups, shards, files, Pareto front |
 //! | presentation | [`drawing`] | the parts of a drawn suspension as plain 2-D polylines (front / iso), mode captions |
@@ -70,7 +71,7 @@
 //!
 //! ## The dependency rule
 //! The physics core (`model`, `linalg`, `vehicle`, `coil_spring`, `rigid`, `fe`,
-//! `modal`, `damping`, `dynamics`, `kinematics`, `scene`, `analysis`,
+//! `modal`, `damping`, `dynamics`, `kinematics`, `scene`, `hardpoints`, `analysis`,
 //! `sweep`) and the viewer-free presentation layer (`drawing`, `figures`,
 //! `animate`: plotters, tiny-skia, gif) use no viewer types.
 //! Only `viz` and the viewer parts of `cli` (`cli/run.rs`, the `run`
@@ -89,6 +90,7 @@ pub mod drawing;
 pub mod dynamics;
 pub mod fe;
 pub mod figures;
+pub mod hardpoints;
 pub mod kinematics;
 pub mod linalg;
 pub mod modal;

@@ -7,6 +7,7 @@ mod closed_form;
 mod determinism;
 mod exact_animation;
 mod fuzz;
+mod hardpoint_io;
 mod invariants;
 mod isolation;
 mod kinematics;

@@ -12,7 +12,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// The passenger-car starter scene.
-pub const PASSENGER_CAR_SCENE: &str = include_str!("../../scenes/starter/passenger_car.toml");
+pub const PASSENGER_CAR_SCENE: &str = crate::scene::load::PASSENGER_CAR_STARTER;
 
 /// Which starter scene.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

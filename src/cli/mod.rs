@@ -6,8 +6,10 @@
 mod analysis_args;
 mod animate;
 mod comfort;
+mod export;
 mod figures;
 mod frf;
+mod import;
 mod init;
 mod json;
 mod kinematics;
@@ -44,7 +46,7 @@ pub struct Cli {
     command: Option<Command>,
 }
 
-const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natural frequencies of the thesis scene\n  wishbone loads --json               # vehicle loads and link forces as JSON\n  wishbone modes scenes/reference/cantilever.toml --set elements.0.divisions=8\n  wishbone frf --json                 # frequency response and damping curve\n  wishbone load-sweep                 # load factors to buckling per load case\n  wishbone init my_car.toml           # a commented starter scene to edit\n\nScene keys: scenes/README.md (every key, unit, default and constraint).";
+const EXAMPLES: &str = "Examples:\n  wishbone modes                      # natural frequencies of the thesis scene\n  wishbone loads --json               # vehicle loads and link forces as JSON\n  wishbone modes scenes/reference/cantilever.toml --set elements.0.divisions=8\n  wishbone frf --json                 # frequency response and damping curve\n  wishbone load-sweep                 # load factors to buckling per load case\n  wishbone init my_car.toml           # a commented starter scene to edit\n  wishbone import adams front.sub --out front.toml  # a scene from Adams/Car hardpoints\n\nScene keys: scenes/README.md (every key, unit, default and constraint).";
 
 #[derive(Debug, Subcommand)]
 enum Command {
@@ -119,6 +121,16 @@ enum Command {
         after_help = "Example:\n  wishbone init my_car.toml\n  wishbone init --template thesis thesis_copy.toml\n\nEvery key is documented in scenes/README.md."
     )]
     Init(init::InitArgs),
+    /// A scene from another tool's hardpoints: an Adams/Car subsystem (.sub) or a name,x,y,z table, converted to ISO 8855 metres.
+    #[command(
+        after_help = "Example:\n  wishbone import adams front.sub --out front.toml\n  wishbone import csv points.csv --frame x-rearward,y-right,z-up --units mm --ground-z -105 --out car.toml\n\nThe frame, units, ground and missing points: docs/hardpoints.md."
+    )]
+    Import(import::ImportArgs),
+    /// The scene's hardpoints for another tool: an Adams/Car subsystem (.sub, x rearward, y right, mm) or a name,x,y,z table.
+    #[command(
+        after_help = "Example:\n  wishbone export adams scenes/passenger_car.toml --out front.sub\n  wishbone export csv scenes/passenger_car.toml --frame x-rearward,y-right,z-up --units mm --out points.csv"
+    )]
+    Export(export::ExportArgs),
 }
 
 /// Parses the command line and runs the command.
@@ -152,6 +164,8 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(Command::Figures(args)) => figures::run(&args),
         Some(Command::Animate(args)) => animate::run(&args),
         Some(Command::Init(args)) => init::run(&args),
+        Some(Command::Import(args)) => import::run(&args),
+        Some(Command::Export(args)) => export::run(&args),
         #[cfg(feature = "viz")]
         Some(Command::Run(args)) => run::run(&args),
         #[cfg(feature = "viz")]

@@ -9,6 +9,10 @@ use std::path::Path;
 /// `scenes/thesis.toml`, built into the binary: the default scene.
 pub const THESIS_SCENE: &str = include_str!("../../scenes/thesis.toml");
 
+/// `scenes/starter/passenger_car.toml`, built into the binary: the scene
+/// `wishbone init` writes, and the sections `wishbone import` fills in.
+pub const PASSENGER_CAR_STARTER: &str = include_str!("../../scenes/starter/passenger_car.toml");
+
 /// The name the embedded scene goes by in messages.
 pub const EMBEDDED_NAME: &str = "<embedded scenes/thesis.toml>";
 
@@ -99,7 +103,7 @@ fn deserialize<T: DeserializeOwned>(file: &str, value: toml::Value) -> Result<T,
         let path = e.path().to_string();
         let mut key = if path == "." { String::new() } else { path };
         // toml's own message, without the "in `path`" it appends (the key says where)
-        let problem = e.into_inner().message().trim().to_string();
+        let problem = super::suggest::with_suggestion(e.into_inner().message().trim());
         // `missing field `x`` is reported at the parent; name the missing key itself
         if let Some(field) = problem
             .strip_prefix("missing field `")

@@ -18,6 +18,7 @@ pub mod raw;
 pub mod raw_frame;
 pub mod reference_digest;
 pub mod sanity;
+pub mod suggest;
 pub mod validate;
 pub mod validate_corner;
 pub mod validate_damping;
@@ -213,6 +214,9 @@ pub struct WishboneScene {
     pub road: RoadProfile,
     /// Time response.
     pub simulation: SimulationSettings,
+    /// The sanity warnings `[warnings] allow` silences (names of
+    /// [`sanity::ALLOWABLE`]).
+    pub allowed_warnings: Vec<String>,
     /// Viewer.
     pub view: ViewSettings,
     /// Published values to show beside computed ones.

@@ -27,6 +27,16 @@ pub struct RawWishbone {
     pub view: RawView,
     #[serde(default)]
     pub reference: RawReference,
+    #[serde(default)]
+    pub warnings: RawWarnings,
+}
+
+/// `[warnings]`: sanity warnings the scene knows of and silences, by name.
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct RawWarnings {
+    #[serde(default)]
+    pub allow: Vec<String>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -10,7 +10,12 @@
 //! - the spring's static sag at the damper beyond the whole travel between
 //!   the stops;
 //! - a load case with a negative wheel load (it cannot be driven);
-//! - arms that cross in the suspension plane.
+//! - arms that cross in the suspension plane;
+//! - the frame of the hardpoints (docs/hardpoints.md): a `_front` pivot
+//!   behind its `_rear` one (x may point rearward), a contact patch off the
+//!   ground z = 0, `vehicle.track_m` more than 2 % off twice the contact
+//!   patch's y. These three can be silenced by name in the scene,
+//!   `[warnings] allow = [...]` ([`ALLOWABLE`]).
 
 use super::build_suspension::damper_motion_ratio;
 use super::{Scene, SceneKind, WishboneScene};
@@ -31,6 +36,79 @@ pub fn sig4(v: f64) -> String {
         let unit = 10f64.powi(-digits);
         format!("{:.0}", (v / unit).round() * unit)
     }
+}
+
+/// The warnings a scene may silence with `[warnings] allow = [...]`.
+pub const ALLOWABLE: [&str; 3] = [FRONT_BEHIND_REAR, GROUND_OFF_ORIGIN, TRACK_VS_CONTACT_PATCH];
+
+/// A `_front` pivot behind its `_rear` one.
+pub const FRONT_BEHIND_REAR: &str = "front_behind_rear";
+/// The contact patch not on the ground z = 0.
+pub const GROUND_OFF_ORIGIN: &str = "ground_off_origin";
+/// `vehicle.track_m` against twice the contact patch's y.
+pub const TRACK_VS_CONTACT_PATCH: &str = "track_vs_contact_patch";
+
+/// The largest height of the contact patch off z = 0 that passes, m.
+pub const GROUND_TOLERANCE_M: f64 = 1e-3;
+/// The largest relative difference of the track from twice the contact
+/// patch's y that passes.
+pub const TRACK_TOLERANCE: f64 = 0.02;
+
+/// `v` m in mm, rounded to the µm (so that 0.01 m is 10.00 mm, not 9.99999…).
+fn mm(v: f64) -> f64 {
+    (v * 1e6).round() / 1e3
+}
+
+/// The frame checks of the hardpoints: each `(name, warning)`.
+pub fn frame_warnings(s: &WishboneScene) -> Vec<(&'static str, String)> {
+    let c = &s.corner;
+    let mut out = Vec::new();
+    let silence = |name: &str| format!(" (if this is meant: [warnings] allow = [\"{name}\"])");
+    for (arm, front, rear) in [
+        ("lca", c.lca_front, c.lca_rear),
+        ("uca", c.uca_front, c.uca_rear),
+    ] {
+        if front.x < rear.x {
+            out.push((
+                FRONT_BEHIND_REAR,
+                format!(
+                    "hardpoints.{arm}_front_m, hardpoints.{arm}_rear_m: the front pivot is {} mm behind the rear one: x may point rearward (the scene's x points forward, ISO 8855; `wishbone import --frame x-rearward` converts a file whose x points rearward){}",
+                    sig4(mm(rear.x - front.x)),
+                    silence(FRONT_BEHIND_REAR)
+                ),
+            ));
+        }
+    }
+    let cp = c.contact_patch();
+    if cp.z.abs() > GROUND_TOLERANCE_M {
+        out.push((
+            GROUND_OFF_ORIGIN,
+            format!(
+                "hardpoints.wheel_center_m, hardpoints.tire_radius_m: the contact patch is {} mm {} the frame's origin: the ground must be z = 0 (`wishbone import --ground-z` moves a file's points onto it){}",
+                sig4(mm(cp.z.abs())),
+                if cp.z < 0.0 { "below" } else { "above" },
+                silence(GROUND_OFF_ORIGIN)
+            ),
+        ));
+    }
+    let track = s.vehicle.track_m;
+    let from_patch = 2.0 * cp.y;
+    let off = (track - from_patch) / track;
+    if off.abs() > TRACK_TOLERANCE {
+        out.push((
+            TRACK_VS_CONTACT_PATCH,
+            format!(
+                "vehicle.track_m, hardpoints.wheel_center_m: the track is {} m but twice the contact patch's y is {} m ({} % {}): y = 0 may not be the car's centreline{}",
+                sig4(track),
+                sig4(from_patch),
+                sig4(off.abs() * 100.0),
+                if off > 0.0 { "narrower" } else { "wider" },
+                silence(TRACK_VS_CONTACT_PATCH)
+            ),
+        ));
+    }
+    out.retain(|(name, _)| !s.allowed_warnings.iter().any(|a| a == name));
+    out
 }
 
 /// The warnings of `scene`, each one line naming the key.
@@ -159,6 +237,7 @@ fn wishbone(s: &WishboneScene) -> Vec<String> {
                 .into(),
         );
     }
+    out.extend(frame_warnings(s).into_iter().map(|(_, w)| w));
     out
 }
 

@@ -62,6 +62,7 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         inputs_digest: raw.reference.inputs_digest,
         withheld: None,
     };
+    let allowed_warnings = allowed(&c, &raw.warnings.allow)?;
     let mut scene = WishboneScene {
         vehicle,
         speeds_kmh,
@@ -83,6 +84,7 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         link_loads,
         road,
         simulation,
+        allowed_warnings,
         view,
         reference,
     };
@@ -92,6 +94,36 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         title: raw.title.unwrap_or_else(|| "double wishbone".into()),
         kind: SceneKind::DoubleWishbone(Box::new(scene)),
     })
+}
+
+/// `[warnings] allow`: names of [`super::sanity::ALLOWABLE`], each once.
+fn allowed(c: &Checker, names: &[String]) -> Result<Vec<String>, SceneError> {
+    let known = super::sanity::ALLOWABLE;
+    for (i, n) in names.iter().enumerate() {
+        if !known.contains(&n.as_str()) {
+            let hint = super::suggest::nearest(n, known.iter().copied())
+                .map(|s| format!("did you mean `{s}`? "))
+                .unwrap_or_default();
+            return Err(c.error(
+                &format!("warnings.allow[{i}]"),
+                format!(
+                    "`{n}` is not a warning that can be allowed: {hint}expected one of {}",
+                    known
+                        .iter()
+                        .map(|k| format!("`{k}`"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ));
+        }
+        if names[..i].contains(n) {
+            return Err(c.error(
+                &format!("warnings.allow[{i}]"),
+                format!("`{n}` is given twice"),
+            ));
+        }
+    }
+    Ok(names.to_vec())
 }
 
 fn vehicle(c: &Checker, v: &raw::RawVehicle) -> Result<Vehicle, SceneError> {
