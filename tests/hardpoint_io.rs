@@ -183,7 +183,7 @@ fn a_missing_point_is_refused_with_its_suggestion_and_nothing_written() {
         ],
     );
     assert!(
-        e.contains("hardpoints.spindle_inner_m: missing; suggested: on the wheel's spin axis 100 mm inboard of the wheel centre, [0.0, 0.68, 0.316] m: zero static camber and toe"),
+        e.contains("hardpoints.spindle_inner_m: missing; suggested: on the wheel's spin axis 100 mm inboard of the wheel centre, [0.0, 0.68, 0.316] m: the file's static camber_angle 0.0° on line 45, toe_angle 0.0° on line 46"),
         "{e}"
     );
     assert!(
@@ -218,6 +218,72 @@ fn a_missing_point_is_refused_with_its_suggestion_and_nothing_written() {
 }
 
 #[test]
+fn the_spindle_follows_the_files_static_camber_and_toe() {
+    let dir = tempfile::tempdir().unwrap();
+    let sub = std::fs::read_to_string(fixture("front_suspension.sub"))
+        .unwrap()
+        .replace(
+            "'camber_angle'          'left/right'      'real'       0.0",
+            "'camber_angle'          'left/right'      'real'       -1.5",
+        )
+        .replace(
+            "'toe_angle'             'left/right'      'real'       0.0",
+            "'toe_angle'             'left/right'      'real'       0.25",
+        );
+    std::fs::write(dir.path().join("aligned.sub"), sub).unwrap();
+    ok(
+        dir.path(),
+        &[
+            "import",
+            "adams",
+            "aligned.sub",
+            "--ground-z",
+            "-105",
+            "--fill-missing",
+            "--out",
+            "a.toml",
+        ],
+    );
+    let o = ok(dir.path(), &["kinematics", "--json", "a.toml"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let d = &v["design"];
+    assert!(
+        (d["camber_deg"].as_f64().unwrap() - -1.5).abs() < 1e-6,
+        "{d}"
+    );
+    assert!((d["toe_deg"].as_f64().unwrap() - 0.25).abs() < 1e-6, "{d}");
+    // the radius derived from --ground-z puts the cambered wheel on the ground
+    assert!(
+        d["contact_patch_m"][2].as_f64().unwrap().abs() < 1e-8,
+        "{d}"
+    );
+    // degrees are the default; radians are converted
+    let sub = std::fs::read_to_string(dir.path().join("aligned.sub"))
+        .unwrap()
+        .replace("'degrees'", "'radians'")
+        .replace("-1.5\n", "-0.02\n")
+        .replace("0.25\n", "0.004\n");
+    std::fs::write(dir.path().join("rad.sub"), sub).unwrap();
+    ok(
+        dir.path(),
+        &[
+            "import",
+            "adams",
+            "rad.sub",
+            "--ground-z",
+            "-105",
+            "--fill-missing",
+            "--out",
+            "r.toml",
+        ],
+    );
+    let o = ok(dir.path(), &["kinematics", "--json", "r.toml"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let camber = v["design"]["camber_deg"].as_f64().unwrap();
+    assert!((camber - (-0.02f64).to_degrees()).abs() < 1e-6, "{camber}");
+}
+
+#[test]
 fn without_a_ground_the_scene_warns_where_the_contact_patch_is() {
     let dir = tempfile::tempdir().unwrap();
     let sub = fixture("front_suspension.sub");
@@ -241,6 +307,13 @@ fn without_a_ground_the_scene_warns_where_the_contact_patch_is() {
         e.contains("the contact patch is 105.0 mm below the frame's origin"),
         "{e}"
     );
+    // the scene says so too, and the tyre is the starter's
+    let text = std::fs::read_to_string(dir.path().join("f.toml")).unwrap();
+    assert!(
+        text.contains("# WARNING: ") && text.contains("the ground is taken as z = 0"),
+        "{text}"
+    );
+    assert!(text.contains("tire_radius_m = 0.316                    # unloaded tyre radius, m: FROM THE STARTER SCENE"), "{text}");
     let o = ok(dir.path(), &["modes", "f.toml"]);
     assert!(stderr(&o).contains("hardpoints.wheel_center_m, hardpoints.tire_radius_m: the contact patch is 105.0 mm below the frame's origin"), "{}", stderr(&o));
 }

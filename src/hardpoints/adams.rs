@@ -7,7 +7,10 @@
 //! in single quotes. A hardpoint row is
 //! `'lca_front'  'left/right'  -200.0  -400.0  150.0` (name, symmetry, x, y,
 //! z), in Adams' global frame: x rearward, y right, z up, in `LENGTH` units.
-//! A `left/right` row gives the left point (y < 0). Other blocks are skipped.
+//! A `left/right` row gives the left point (y < 0). The `[PARAMETER]` table
+//! `{parameter_name symmetry type value}` is read for the static
+//! `camber_angle` and `toe_angle` (in `[UNITS] ANGLE`, degrees by default),
+//! from which the template builds the spin axis. Other blocks are skipped.
 
 use super::frame::{Frame, Units};
 use super::{ImportError, SourceTable, fmt_trim};
@@ -58,6 +61,10 @@ pub fn read(file: &str, text: &str) -> Result<SourceTable, ImportError> {
     let mut block = String::new();
     let mut header: Option<Vec<String>> = None;
     let mut hardpoint_blocks = 0;
+    let mut parameter_header: Option<Vec<String>> = None;
+    let mut degrees_per_unit = 1.0;
+    let mut camber: Option<(f64, usize)> = None;
+    let mut toe = None;
     let mut rows = 0;
     for (i, raw) in text.lines().enumerate() {
         let n = i + 1;
@@ -101,6 +108,76 @@ pub fn read(file: &str, text: &str) -> Result<SourceTable, ImportError> {
                     })?;
                     table.units = Some(units);
                 }
+                if let Some((k, v)) = line.split_once('=')
+                    && k.trim().eq_ignore_ascii_case("ANGLE")
+                {
+                    let v = v
+                        .split('$')
+                        .next()
+                        .unwrap_or("")
+                        .trim()
+                        .trim_matches(['\'', '"']);
+                    degrees_per_unit = match v.to_ascii_lowercase().as_str() {
+                        "degrees" | "degree" | "deg" => 1.0,
+                        "radians" | "radian" | "rad" => 180.0 / std::f64::consts::PI,
+                        _ => {
+                            return Err(err(
+                                n,
+                                "[UNITS] ANGLE",
+                                format!(
+                                    "`{v}` is not an angle unit: expected 'degrees' or 'radians'"
+                                ),
+                            ));
+                        }
+                    };
+                }
+            }
+            "PARAMETER" => {
+                if line.starts_with('{') {
+                    let inner = line.trim_start_matches('{').trim_end_matches('}');
+                    parameter_header = Some(
+                        inner
+                            .split_whitespace()
+                            .map(|c| c.to_ascii_lowercase())
+                            .collect::<Vec<_>>(),
+                    );
+                    continue;
+                }
+                let Some(cols) = &parameter_header else {
+                    continue;
+                };
+                let (Some(ni), Some(vi)) = (
+                    cols.iter().position(|c| c == "parameter_name"),
+                    cols.iter().position(|c| c == "value"),
+                ) else {
+                    continue;
+                };
+                let t = tokens(line).map_err(|p| err(n, "[PARAMETER]", p))?;
+                let (Some(name), Some(value)) = (t.get(ni), t.get(vi)) else {
+                    continue;
+                };
+                let lower = name.to_ascii_lowercase();
+                let stem = ["pvl_", "pvs_", "pvr_"]
+                    .iter()
+                    .find_map(|p| lower.strip_prefix(p))
+                    .unwrap_or(&lower);
+                let slot = match stem {
+                    "camber_angle" => &mut camber,
+                    "toe_angle" => &mut toe,
+                    _ => continue,
+                };
+                let v = value
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| {
+                        err(
+                            n,
+                            &format!("[PARAMETER] {name}"),
+                            format!("`{value}` is not a number"),
+                        )
+                    })?;
+                *slot = Some((v, n));
             }
             "HARDPOINT" => {
                 if line.starts_with('{') {
@@ -196,6 +273,8 @@ pub fn read(file: &str, text: &str) -> Result<SourceTable, ImportError> {
             "the block has no rows",
         ));
     }
+    table.camber_deg = camber.map(|(v, l)| (v * degrees_per_unit, l));
+    table.toe_deg = toe.map(|(v, l)| (v * degrees_per_unit, l));
     Ok(table)
 }
 

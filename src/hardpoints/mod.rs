@@ -221,6 +221,10 @@ pub struct SourceTable {
     pub tire_radius: Option<(f64, usize)>,
     /// Tyre width in the file's unit.
     pub tire_width: Option<(f64, usize)>,
+    /// Static camber, degrees (SAE: negative top inboard), and its line.
+    pub camber_deg: Option<(f64, usize)>,
+    /// Static toe, degrees (positive toe-in), and its line.
+    pub toe_deg: Option<(f64, usize)>,
 }
 
 impl SourceTable {
@@ -315,6 +319,9 @@ pub struct Imported {
     pub tire_radius_from: Option<String>,
     /// The tyre width, m, if given.
     pub tire_width_m: Option<f64>,
+    /// Static camber and toe, degrees, if the file gives them (Adams'
+    /// `camber_angle`, `toe_angle`), each with its line.
+    pub alignment_deg: Option<([f64; 2], String)>,
     /// What the conversion did and assumed, one line each (printed).
     pub notes: Vec<String>,
     /// Warnings (printed as `warning:`).
@@ -409,11 +416,7 @@ pub fn convert(table: &SourceTable, how: &Conversion) -> Result<Imported, Import
         Ground::FromTire => match (points.get("wheel_center"), radius_m) {
             (Some(w), Some(r)) => {
                 let wc = Point::from(*w);
-                let axis = points
-                    .get("spindle_inner")
-                    .map(|s| (wc - Point::from(*s)).normalize())
-                    .filter(|a| a.iter().all(|v| v.is_finite()))
-                    .unwrap_or_else(Point::y);
+                let axis = spin_axis_of(&points, table);
                 let cp = contact_patch(&wc, &axis, r);
                 notes.push(format!(
                     "the ground is under the tyre's contact patch (wheel centre less the {} mm radius): z = {} mm of the file's frame, now z = 0",
@@ -448,11 +451,7 @@ pub fn convert(table: &SourceTable, how: &Conversion) -> Result<Imported, Import
         (how.ground, radius_m, points.get("wheel_center"))
     {
         let wc = Point::from(*w);
-        let axis = points
-            .get("spindle_inner")
-            .map(|s| (wc - Point::from(*s)).normalize())
-            .filter(|a| a.iter().all(|v| v.is_finite()))
-            .unwrap_or_else(Point::y);
+        let axis = spin_axis_of(&points, table);
         let n = (1.0 - axis.z * axis.z).max(0.0).sqrt();
         let r = wc.z / n.max(1e-9);
         if (0.05..=2.0).contains(&r) {
@@ -488,9 +487,55 @@ pub fn convert(table: &SourceTable, how: &Conversion) -> Result<Imported, Import
         tire_radius_m: radius_m,
         tire_radius_from,
         tire_width_m: width_m,
+        alignment_deg: alignment(table),
         notes,
         warnings,
     })
+}
+
+/// The wheel's unit spin axis, outboard: from the spindle when the file
+/// gives one, else from the file's camber and toe, else level.
+fn spin_axis_of(points: &BTreeMap<&'static str, [f64; 3]>, table: &SourceTable) -> Point {
+    let from_spindle = points
+        .get("wheel_center")
+        .zip(points.get("spindle_inner"))
+        .map(|(w, s)| (Point::from(*w) - Point::from(*s)).normalize());
+    from_spindle
+        .filter(|a| a.iter().all(|v| v.is_finite()))
+        .or_else(|| alignment(table).map(|([c, t], _)| Point::from(spin_axis(c, t))))
+        .unwrap_or_else(Point::y)
+}
+
+/// The file's static camber and toe, degrees, and where they are.
+fn alignment(t: &SourceTable) -> Option<([f64; 2], String)> {
+    if t.camber_deg.is_none() && t.toe_deg.is_none() {
+        return None;
+    }
+    let at = |name: &str, v: Option<(f64, usize)>| {
+        v.map_or(format!("no {name} (0°)"), |(d, l)| {
+            format!("{name} {}° on line {l}", fmt_trim(d, 6))
+        })
+    };
+    Some((
+        [
+            t.camber_deg.map_or(0.0, |c| c.0),
+            t.toe_deg.map_or(0.0, |c| c.0),
+        ],
+        format!(
+            "{}, {}",
+            at("camber_angle", t.camber_deg),
+            at("toe_angle", t.toe_deg)
+        ),
+    ))
+}
+
+/// The unit spin axis of a left wheel, outboard, of camber γ and toe τ
+/// (SAE signs: camber negative top inboard, toe positive toe-in): the axis
+/// for which `wishbone kinematics` reports them, camber = −asin(s_z) and
+/// toe = atan2(s_x, s_y).
+pub fn spin_axis(camber_deg: f64, toe_deg: f64) -> [f64; 3] {
+    let (g, t) = (camber_deg.to_radians(), toe_deg.to_radians());
+    [t.sin() * g.cos(), t.cos() * g.cos(), -g.sin()]
 }
 
 /// A point the scene needs that the file lacks, and what to put there.
@@ -524,6 +569,18 @@ pub fn missing(imported: &Imported) -> Vec<Missing> {
         }
         let (suggestion, why) = match k.stem {
             "spindle_inner" => match get("wheel_center") {
+                Some(w) if imported.alignment_deg.is_some() => {
+                    let ([camber, toe], from) = imported.alignment_deg.clone().unwrap_or_default();
+                    let a = spin_axis(camber, toe);
+                    let s = [w[0] - 0.1 * a[0], w[1] - 0.1 * a[1], w[2] - 0.1 * a[2]];
+                    (
+                        Some(s),
+                        format!(
+                            "on the wheel's spin axis 100 mm inboard of the wheel centre, {}: the file's static {from} (read as camber − top inboard, toe + toe-in; `wishbone kinematics` shows what results)",
+                            mm(s)
+                        ),
+                    )
+                }
                 Some(w) => {
                     let s = [w[0], w[1] - 0.1, w[2]];
                     (
@@ -748,6 +805,19 @@ mod tests {
             .find(|m| m.stem == "spindle_inner")
             .unwrap();
         assert!(close(s.suggestion.unwrap(), [0.0, 0.68, 0.316]));
+    }
+
+    #[test]
+    fn the_spin_axis_has_the_camber_and_toe_asked_for() {
+        assert_eq!(spin_axis(0.0, 0.0), [0.0, 1.0, 0.0]);
+        // 1° of negative camber tips the axis' outboard end up by sin 1°
+        let a = spin_axis(-1.0, 0.0);
+        assert!((a[2] - 1f64.to_radians().sin()).abs() < 1e-15);
+        // toe-in turns it forward (x > 0) on the left wheel
+        let s = spin_axis(-1.5, 0.25);
+        assert!((-s[2].asin().to_degrees() - -1.5).abs() < 1e-12);
+        assert!((s[0].atan2(s[1]).to_degrees() - 0.25).abs() < 1e-12);
+        assert!((s.iter().map(|v| v * v).sum::<f64>() - 1.0).abs() < 1e-15);
     }
 
     #[test]

@@ -99,6 +99,12 @@ pub fn write(imported: &Imported, filled: &[Missing], from: &Provenance, starter
                 .join(", ")
         ));
     }
+    for w in &imported.warnings {
+        out.push_str(&format!(
+            "# WARNING: {}\n",
+            w.replace(|c: char| c.is_control(), "?")
+        ));
+    }
     for n in &imported.notes {
         out.push_str(&format!("# - {n}\n"));
     }
