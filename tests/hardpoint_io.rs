@@ -340,6 +340,21 @@ fn a_table_imports_in_its_frame_and_unit() {
     let t = dir.path().join("t.toml");
     assert_same(&points(&t), &points(&scene_path(PASSENGER_CAR)), 1e-12);
     assert!((scalar(&t, "hardpoints", "tire_radius_m") - 0.316).abs() < 1e-15);
+    // without --out the scene goes to stdout, the same scene
+    let o = ok(
+        dir.path(),
+        &[
+            "import",
+            "csv",
+            csv.to_str().unwrap(),
+            "--frame",
+            "x-rearward,y-right,z-up",
+            "--units",
+            "mm",
+        ],
+    );
+    std::fs::write(dir.path().join("stdout.toml"), &o.stdout).unwrap();
+    assert_same(&points(&dir.path().join("stdout.toml")), &points(&t), 0.0);
     // an x that is not flipped does not go through silently
     let o = ok(
         dir.path(),
@@ -640,6 +655,15 @@ fn an_unknown_key_suggests_the_nearest() {
     assert!(e.contains("did you mean `wheel_center_m`?"), "{e}");
     let e = refused(dir.path(), &["modes", "--set", "quarter_car.body_mass=400"]);
     assert!(e.contains("did you mean `body_mass_kg`?"), "{e}");
+    let text = std::fs::read_to_string(scene_path(PASSENGER_CAR))
+        .unwrap()
+        .replace(
+            "template = \"double_wishbone\"",
+            "template = \"double_wishbon\"",
+        );
+    std::fs::write(dir.path().join("template.toml"), text).unwrap();
+    let e = refused(dir.path(), &["modes", "template.toml"]);
+    assert!(e.contains("unknown template `double_wishbon`: expected `double_wishbone` or `frame`; did you mean `double_wishbone`?"), "{e}");
 }
 
 #[test]

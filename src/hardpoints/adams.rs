@@ -68,7 +68,7 @@ pub fn read(file: &str, text: &str) -> Result<SourceTable, ImportError> {
     let mut rows = 0;
     for (i, raw) in text.lines().enumerate() {
         let n = i + 1;
-        let line = raw.trim();
+        let line = raw.trim_start_matches('\u{feff}').trim();
         if line.is_empty() || line.starts_with('$') || line.starts_with('!') {
             continue;
         }
@@ -354,6 +354,15 @@ $------------------------------------------------------------------HARDPOINT
         assert_eq!((p.line, p.xyz), (11, [-200.0, -400.0, 150.0]));
         assert_eq!(t.points["lca_rear"].0.xyz, [180.0, -380.0, 165.0]);
         assert_eq!(t.ignored, ["drive_shaft_inr"]);
+    }
+
+    #[test]
+    fn windows_line_ends_and_a_byte_order_mark_read_the_same() {
+        let crlf = format!("\u{feff}{}", SUB.replace('\n', "\r\n"));
+        let t = read("f.sub", &crlf).unwrap();
+        assert_eq!(t.units, Some(Units::Mm));
+        assert_eq!(t.points["lca_rear"].0.xyz, [180.0, -380.0, 165.0]);
+        assert_eq!(t.camber_deg, Some((0.0, 16)));
     }
 
     #[test]

@@ -93,7 +93,12 @@ pub fn from_table(file: &str, mut table: toml::Table) -> Result<Scene, SceneErro
         "frame" => validate_frame::frame(file, deserialize::<raw_frame::RawFrame>(file, value)?),
         other => Err(error(
             "template",
-            format!("unknown template `{other}`: expected `double_wishbone` or `frame`"),
+            format!(
+                "unknown template `{other}`: expected `double_wishbone` or `frame`{}",
+                super::suggest::nearest(other, ["double_wishbone", "frame"])
+                    .map(|n| format!("; did you mean `{n}`?"))
+                    .unwrap_or_default()
+            ),
         )),
     }
 }
