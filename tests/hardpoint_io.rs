@@ -583,6 +583,31 @@ fn bad_files_name_the_file_the_line_and_the_problem() {
         ],
     );
     assert!(e.contains("--ground-z: `low` is not a length"), "{e}");
+    // a unit slip (mm read as m) gives a scene that does not load: refused
+    let csv = fixture("points_mm.csv");
+    let e = refused(
+        d,
+        &[
+            "import",
+            "csv",
+            csv.to_str().unwrap(),
+            "--frame",
+            "x-rearward,y-right",
+            "--units",
+            "m",
+            "--out",
+            "x.toml",
+        ],
+    );
+    assert!(
+        e.contains("the imported scene does not load, so nothing was written"),
+        "{e}"
+    );
+    assert!(
+        e.contains("must lie in [-10, 10]") && e.contains("lengths in m;"),
+        "{e}"
+    );
+    assert!(!d.join("x.toml").exists());
 }
 
 #[test]

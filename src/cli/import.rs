@@ -210,11 +210,12 @@ pub fn run(args: &ImportArgs) -> anyhow::Result<ExitCode> {
     // the scene must load as every command loads it
     let loaded = scene::load::parse(&name, &text, &[]).map_err(|e| {
         anyhow::anyhow!(
-            "{file}: the imported scene does not load, so nothing was written: {e}\n(the points are read as {}; check the frame, the unit and the point names)",
+            "{file}: the imported scene does not load, so nothing was written: {e}\n(the points are read as {}, lengths in {}; check the frame, the unit and the point names)",
             match kind {
                 "adams" => "Adams' frame x-rearward,y-right,z-up".to_string(),
                 _ => format!("--frame {}", frame.name()),
-            }
+            },
+            units.name()
         )
     })?;
     for w in &imported.warnings {
