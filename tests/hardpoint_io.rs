@@ -409,6 +409,10 @@ fn import_export_import_is_the_identity() {
     let text = std::fs::read_to_string(d.join("a.sub")).unwrap();
     assert!(text.contains(" LENGTH  =  'mm'"), "{text}");
     assert!(text.contains("'lca_front'"), "{text}");
+    assert!(
+        text.contains("[PARAMETER]") && text.contains("'camber_angle'"),
+        "{text}"
+    );
     ok(
         d,
         &[

@@ -73,6 +73,14 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<ExitCode> {
         Format::Adams => hardpoints::adams::write(
             &points,
             units,
+            Some({
+                // the design camber and toe as `wishbone kinematics` reports them
+                let a = c.spin_axis();
+                [
+                    -a.z.clamp(-1.0, 1.0).asin().to_degrees(),
+                    a.x.atan2(a.y).to_degrees(),
+                ]
+            }),
             &scene.file,
             &[
                 format!(

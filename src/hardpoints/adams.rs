@@ -280,9 +280,16 @@ pub fn read(file: &str, text: &str) -> Result<SourceTable, ImportError> {
 
 /// An Adams subsystem text with the points `(stem, ISO 8855 m)` as a
 /// `[HARDPOINT]` table in Adams' frame (x rearward, y right, z up) and
-/// `units`, the left side (`left/right` symmetry). `source` and `notes` go
+/// `units`, the left side (`left/right` symmetry), and the static camber and
+/// toe (degrees, SAE signs) as `[PARAMETER]` `camber_angle`, `toe_angle`. `source` and `notes` go
 /// into the header comments.
-pub fn write(points: &[(&str, [f64; 3])], units: Units, source: &str, notes: &[String]) -> String {
+pub fn write(
+    points: &[(&str, [f64; 3])],
+    units: Units,
+    alignment_deg: Option<[f64; 2]>,
+    source: &str,
+    notes: &[String],
+) -> String {
     let rule = |name: &str| format!("${name:->79}\n");
     let mut s = String::new();
     s.push_str(&rule("MDI_HEADER"));
@@ -319,6 +326,23 @@ pub fn write(points: &[(&str, [f64; 3])], units: Units, source: &str, notes: &[S
             fmt_trim(a[1], d),
             fmt_trim(a[2], d)
         ));
+    }
+    if let Some([camber, toe]) = alignment_deg {
+        s.push_str(&rule("PARAMETER"));
+        s.push_str("[PARAMETER]\n");
+        s.push_str(&format!(
+            "{{{:<24}{:<16}{:>8}{:>18}}}\n",
+            "parameter_name", "symmetry", "type", "value"
+        ));
+        for (name, v) in [("camber_angle", camber), ("toe_angle", toe)] {
+            s.push_str(&format!(
+                " {:<24}{:<16}{:>8}{:>18}\n",
+                format!("'{name}'"),
+                "'left/right'",
+                "'real'",
+                fmt_trim(v, 10)
+            ));
+        }
     }
     s
 }
@@ -406,8 +430,10 @@ $------------------------------------------------------------------HARDPOINT
             ("lca_front", [0.2, 0.4, 0.15]),
             ("wheel_center", [0.0, 0.78, 0.316]),
         ];
-        let text = write(&pts, Units::Mm, "x.toml", &[]);
+        let text = write(&pts, Units::Mm, Some([-1.25, 0.1]), "x.toml", &[]);
         let t = read("w.sub", &text).unwrap();
+        assert_eq!(t.camber_deg.map(|c| c.0), Some(-1.25));
+        assert_eq!(t.toe_deg.map(|c| c.0), Some(0.1));
         assert_eq!(t.units, Some(Units::Mm));
         assert_eq!(t.points["lca_front"].0.xyz, [-200.0, -400.0, 150.0]);
         assert_eq!(t.points["wheel_center"].0.xyz, [0.0, -780.0, 316.0]);
