@@ -8,6 +8,7 @@ mod cluster;
 mod determinism;
 mod exact_animation;
 mod fuzz;
+mod hardpoint_io;
 mod invariants;
 mod isolation;
 mod kinematics;

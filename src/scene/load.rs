@@ -9,6 +9,10 @@ use std::path::Path;
 /// `scenes/thesis.toml`, built into the binary: the default scene.
 pub const THESIS_SCENE: &str = include_str!("../../scenes/thesis.toml");
 
+/// `scenes/starter/passenger_car.toml`, built into the binary: the scene
+/// `wishbone init` writes, and the sections `wishbone import` fills in.
+pub const PASSENGER_CAR_STARTER: &str = include_str!("../../scenes/starter/passenger_car.toml");
+
 /// The name the embedded scene goes by in messages.
 pub const EMBEDDED_NAME: &str = "<embedded scenes/thesis.toml>";
 
@@ -89,7 +93,12 @@ pub fn from_table(file: &str, mut table: toml::Table) -> Result<Scene, SceneErro
         "frame" => validate_frame::frame(file, deserialize::<raw_frame::RawFrame>(file, value)?),
         other => Err(error(
             "template",
-            format!("unknown template `{other}`: expected `double_wishbone` or `frame`"),
+            format!(
+                "unknown template `{other}`: expected `double_wishbone` or `frame`{}",
+                super::suggest::nearest(other, ["double_wishbone", "frame"])
+                    .map(|n| format!("; did you mean `{n}`?"))
+                    .unwrap_or_default()
+            ),
         )),
     }
 }
@@ -99,7 +108,11 @@ fn deserialize<T: DeserializeOwned>(file: &str, value: toml::Value) -> Result<T,
         let path = e.path().to_string();
         let mut key = if path == "." { String::new() } else { path };
         // toml's own message, without the "in `path`" it appends (the key says where)
+<<<<<<< HEAD
         let problem = super::plain_words::type_problem(e.into_inner().message().trim());
+=======
+        let problem = super::suggest::with_suggestion(e.into_inner().message().trim());
+>>>>>>> hardpoint-io
         // `missing field `x`` is reported at the parent; name the missing key itself
         if let Some(field) = problem
             .strip_prefix("missing field `")
