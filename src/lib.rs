@@ -31,6 +31,7 @@
 //! | physics | [`damping`] | Rayleigh coefficients from damping ratios (Section 3.3.4) |
 //! | physics | [`dynamics`] | roads, the damper, tyre contact and stops, linear and nonlinear time integration of the response (Section 3.5.2) |
 //! | physics | [`kinematics`] | the 3-D corner: exact linkage solution over bump, roll and steer, K&C outputs, motion ratios (docs/kinematics.md) |
+//! | physics | [`multibody`] | the corner as a multibody system in minimal coordinates: statics with joint forces, linearisation, time response (docs/multibody.md) |
 //! | input | [`scene`] | scene files: parse, validate, build the models |
 //! | analyses | [`analysis`] | frequency response, speed map, load sweep to buckling, ride comfort |
 //! | studies | [`sweep`] | design studies over scene keys: grid / Latin hypercube, metric groups, shards, files, Pareto front |
@@ -70,7 +71,7 @@
 //!
 //! ## The dependency rule
 //! The physics core (`model`, `linalg`, `vehicle`, `coil_spring`, `rigid`, `fe`,
-//! `modal`, `damping`, `dynamics`, `kinematics`, `scene`, `analysis`,
+//! `modal`, `damping`, `dynamics`, `kinematics`, `multibody`, `scene`, `analysis`,
 //! `sweep`) and the viewer-free presentation layer (`drawing`, `figures`,
 //! `animate`: plotters, tiny-skia, gif) use no viewer types.
 //! Only `viz` and the viewer parts of `cli` (`cli/run.rs`, the `run`
@@ -94,6 +95,7 @@ pub mod linalg;
 pub mod modal;
 pub mod model;
 pub mod model_id;
+pub mod multibody;
 pub mod rigid;
 pub mod scene;
 pub mod sweep;

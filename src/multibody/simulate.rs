@@ -1,0 +1,308 @@
+//! The time response of the multibody corner (docs/multibody.md §8,
+//! eqs 17, 29): ẏ = (q̇, M⁻¹(Q − h)) with y = (z_b, s, ż_b, ṡ), integrated by
+//! the error-controlled Dormand–Prince 5(4) of [`crate::dynamics::dopri`],
+//! the linkage solved exactly at every evaluation by continuation from the
+//! last pose (so the constraints hold to the solver's 1e-12 m at every
+//! step: minimal coordinates have no drift). The run starts at the static
+//! equilibrium (plus an optional offset) and reports, at each output time,
+//! displacements from that equilibrium, the element forces, the wheel's
+//! camber, toe and half-track change and the joint forces.
+//!
+//! Leaving the reach: an evaluation at a travel the linkage cannot reach
+//! returns a huge, finite rate, so the integrator rejects the step and
+//! shrinks it; a trial step that only overshot is retried inside the reach.
+//! When the solution itself runs into the limit (a second failure within
+//! 1 ns of the first), the run stops with [`SimulationError::LeftReach`],
+//! which keeps every sample so far.
+//!
+//! The tyre force has a kink at lift-off (unilateral contact) and a table
+//! spring at its points: the error control takes them by shortening steps
+//! (no event location here).
+
+use super::error::ParamsError;
+use super::joints::{JointForces, joint_forces};
+use super::model::{Multibody, OutOfReach, RoadPoint};
+use super::motion::bump;
+use super::statics::{StaticEquilibrium, static_equilibrium};
+use crate::dynamics::dopri::{DopriError, DormandPrince};
+use crate::kinematics::metrics::metrics;
+use nalgebra::{DVector, Vector2};
+
+/// The road under the tyre as a function of time.
+pub trait RoadProfile {
+    /// Height above the design road plane and its rate at `t_s`.
+    fn at(&self, t_s: f64) -> RoadPoint;
+}
+
+impl<F: Fn(f64) -> RoadPoint> RoadProfile for F {
+    fn at(&self, t_s: f64) -> RoadPoint {
+        self(t_s)
+    }
+}
+
+/// A level road at the design height.
+pub fn flat_road(_t_s: f64) -> RoadPoint {
+    RoadPoint::default()
+}
+
+/// How to run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimSettings {
+    /// Simulated time, s.
+    pub duration_s: f64,
+    /// Output interval, s.
+    pub output_dt_s: f64,
+    /// Relative tolerance of the integrator.
+    pub rtol: f64,
+    /// Absolute tolerance (m, m/s).
+    pub atol: f64,
+    /// Most integrator steps (accepted + rejected) per output interval.
+    pub max_steps_per_output: u64,
+    /// Start offset from the static equilibrium: (Δq, q̇) in (z_b, s).
+    pub initial: Option<(Vector2<f64>, Vector2<f64>)>,
+}
+
+impl Default for SimSettings {
+    fn default() -> SimSettings {
+        SimSettings {
+            duration_s: 1.0,
+            output_dt_s: 1e-3,
+            rtol: 1e-9,
+            atol: 1e-12,
+            max_steps_per_output: 100_000,
+            initial: None,
+        }
+    }
+}
+
+/// One output instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time, s.
+    pub t_s: f64,
+    /// Road height, m.
+    pub road_m: f64,
+    /// Generalized coordinates (z_b, s), m.
+    pub q: Vector2<f64>,
+    /// Their rates, m/s.
+    pub qd: Vector2<f64>,
+    /// Their accelerations, m/s².
+    pub qdd: Vector2<f64>,
+    /// Body heave from the static equilibrium, m.
+    pub body_displacement_m: f64,
+    /// Wheel centre's vertical displacement from the static equilibrium, m.
+    pub wheel_displacement_m: f64,
+    /// Tyre force less its static load, compression + , N.
+    pub tire_force_n: f64,
+    /// Spring force along its line (total), compression + , N.
+    pub spring_force_n: f64,
+    /// Damper force along its line (total), compression + , N.
+    pub damper_force_n: f64,
+    /// Camber angle, deg.
+    pub camber_deg: f64,
+    /// Toe angle, deg, toe-in +.
+    pub toe_deg: f64,
+    /// Contact patch's lateral move from design, m.
+    pub half_track_change_m: f64,
+    /// The joint forces (see [`JointForces`]).
+    pub joints: JointForces,
+    /// Total energy (eq 15), J.
+    pub energy_j: f64,
+}
+
+/// Integrator counters.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RunStats {
+    /// Accepted steps.
+    pub accepted_steps: u64,
+    /// Rejected steps.
+    pub rejected_steps: u64,
+    /// Right-hand side evaluations.
+    pub rhs_evaluations: u64,
+}
+
+/// A finished (or stopped) run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Response {
+    /// The static equilibrium the run starts from and measures from.
+    pub equilibrium: StaticEquilibrium,
+    /// One sample per output time.
+    pub samples: Vec<Sample>,
+    /// Counters.
+    pub stats: RunStats,
+}
+
+/// Why a run stopped early; each keeps the samples so far.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimulationError {
+    /// No static equilibrium to start from, or bad parameters.
+    #[error(transparent)]
+    Params(#[from] ParamsError),
+    /// The motion runs out of the linkage's reach.
+    #[error(
+        "at t = {t_s:.6} s the wheel travel leaves the linkage's reach: it reached {reached_m:.6} m toward {target_m:.6} m ({reason}); the {} samples up to there are kept",
+        partial.samples.len()
+    )]
+    LeftReach {
+        /// When, s.
+        t_s: f64,
+        /// The travel asked for, m.
+        target_m: f64,
+        /// The furthest travel reached, m.
+        reached_m: f64,
+        /// Why the linkage stops there.
+        reason: String,
+        /// The run so far.
+        partial: Box<Response>,
+    },
+    /// The integrator gave up (step budget, step size, non-finite state).
+    #[error("the integration stopped at t = {t_s:.6} s: {reason}; the {} samples up to there are kept", partial.samples.len())]
+    Integrator {
+        /// When, s.
+        t_s: f64,
+        /// What happened.
+        reason: String,
+        /// The run so far.
+        partial: Box<Response>,
+    },
+}
+
+/// Runs `model` over `road` from its static equilibrium.
+pub fn simulate(
+    model: &Multibody,
+    road: &dyn RoadProfile,
+    settings: &SimSettings,
+) -> Result<Response, SimulationError> {
+    let eq = static_equilibrium(model)?;
+    let mut response = Response {
+        equilibrium: eq.clone(),
+        samples: Vec::new(),
+        stats: RunStats::default(),
+    };
+    let (dq, qd0) = settings
+        .initial
+        .unwrap_or((Vector2::zeros(), Vector2::zeros()));
+    let q0 = eq.q + dq;
+    let mut y = DVector::from_vec(vec![q0[0], q0[1], qd0[0], qd0[1]]);
+    let mut dp = DormandPrince::new(
+        4,
+        settings.rtol,
+        settings.atol,
+        settings.max_steps_per_output,
+    );
+    let mut tracker = model.tracker();
+    let design = metrics(
+        &model.geometry.linkage,
+        &crate::kinematics::solver::State::design(),
+        &bump(0.0),
+    );
+    let steps = (settings.duration_s / settings.output_dt_s).round() as u64;
+    let mut t = 0.0;
+    for k in 0..=steps {
+        let t_k = k as f64 * settings.output_dt_s;
+        let mut failure: Option<(f64, OutOfReach)> = None;
+        let mut terminal = false;
+        let r = {
+            let mut rhs = |tt: f64, yy: &DVector<f64>, dy: &mut DVector<f64>| {
+                let q = Vector2::new(yy[0], yy[1]);
+                let qd = Vector2::new(yy[2], yy[3]);
+                let qdd = tracker.motion(model, q[1]).ok().and_then(|m| {
+                    let f = model.forces(&m, &q, &qd, &road.at(tt));
+                    model.acceleration(&m, &f, qd[1])
+                });
+                match qdd {
+                    Some(a) => {
+                        dy[0] = qd[0];
+                        dy[1] = qd[1];
+                        dy[2] = a[0];
+                        dy[3] = a[1];
+                    }
+                    None => {
+                        let why = tracker.motion(model, q[1]).err().unwrap_or(OutOfReach {
+                            target_m: q[1],
+                            reached_m: q[1],
+                            reached_state: crate::kinematics::solver::State::design(),
+                            reason: "the mass matrix is singular".into(),
+                        });
+                        // the solution itself is at the limit: fail for good
+                        let again = failure
+                            .as_ref()
+                            .is_some_and(|(tf, _)| (tt - tf).abs() <= 1e-9);
+                        terminal |= again;
+                        failure = Some((tt, why));
+                        dy.fill(if again { f64::NAN } else { 1e20 });
+                    }
+                }
+            };
+            dp.max_steps = dp.accepted_steps + dp.rejected_steps + settings.max_steps_per_output;
+            if t < t_k {
+                dp.integrate_to(&mut rhs, &mut t, &mut y, t_k)
+            } else {
+                Ok(())
+            }
+        };
+        response.stats = RunStats {
+            accepted_steps: dp.accepted_steps,
+            rejected_steps: dp.rejected_steps,
+            rhs_evaluations: dp.rhs_evaluations,
+        };
+        if let Err(e) = r {
+            let partial = Box::new(response);
+            return Err(match failure {
+                Some((t_f, why)) if terminal || !matches!(e, DopriError::NonFinite { .. }) => {
+                    SimulationError::LeftReach {
+                        t_s: t_f,
+                        target_m: why.target_m,
+                        reached_m: why.reached_m,
+                        reason: why.reason,
+                        partial,
+                    }
+                }
+                _ => SimulationError::Integrator {
+                    t_s: t,
+                    reason: format!("{e:?}"),
+                    partial,
+                },
+            });
+        }
+        let q = Vector2::new(y[0], y[1]);
+        let qd = Vector2::new(y[2], y[3]);
+        let road_k = road.at(t_k);
+        let m = match tracker.motion(model, q[1]) {
+            Ok(m) => m,
+            Err(why) => {
+                return Err(SimulationError::LeftReach {
+                    t_s: t_k,
+                    target_m: why.target_m,
+                    reached_m: why.reached_m,
+                    reason: why.reason,
+                    partial: Box::new(response),
+                });
+            }
+        };
+        let f = model.forces(&m, &q, &qd, &road_k);
+        let qdd = model
+            .acceleration(&m, &f, qd[1])
+            .unwrap_or_else(|| Vector2::repeat(f64::NAN));
+        let joints = joint_forces(model, &m, &f, &qdd, qd[1]);
+        let km = metrics(&model.geometry.linkage, &m.state, &bump(q[1]));
+        response.samples.push(Sample {
+            t_s: t_k,
+            road_m: road_k.height_m,
+            q,
+            qd,
+            qdd,
+            body_displacement_m: q[0] - eq.q[0],
+            wheel_displacement_m: (q[0] + q[1]) - (eq.q[0] + eq.q[1]),
+            tire_force_n: f.tire_n - eq.tire_force_n,
+            spring_force_n: f.spring_n,
+            damper_force_n: f.damper_n,
+            camber_deg: km.camber_rad.to_degrees(),
+            toe_deg: km.toe_rad.to_degrees(),
+            half_track_change_m: km.contact_patch.y - design.contact_patch.y,
+            joints,
+            energy_j: model.energy_j(&m, &q, &qd, road_k.height_m),
+        });
+    }
+    Ok(response)
+}

@@ -1,0 +1,152 @@
+//! The time response: energy conserved by the conservative model, joint
+//! forces that balance every part in motion, the damped run settles back
+//! to the equilibrium, and a run that leaves the linkage's reach stops with
+//! the samples so far.
+
+use super::{car_params, conservative_params};
+use crate::multibody::model::{Multibody, RoadPoint};
+use crate::multibody::simulate::{SimSettings, SimulationError, flat_road, simulate};
+use nalgebra::{Vector2, Vector3};
+
+#[test]
+fn energy_is_conserved_without_damping_or_road_input() {
+    let model = Multibody::new(&conservative_params()).unwrap();
+    let settings = SimSettings {
+        duration_s: 10.0,
+        output_dt_s: 0.01,
+        rtol: 1e-12,
+        atol: 1e-14,
+        max_steps_per_output: 1_000_000,
+        initial: Some((Vector2::new(0.02, -0.03), Vector2::new(0.1, 0.6))),
+    };
+    let r = simulate(&model, &flat_road, &settings).unwrap();
+    let eq = &r.equilibrium;
+    let rest = model.energy_j(&eq.motion, &eq.q, &Vector2::zeros(), 0.0);
+    let e0 = r.samples[0].energy_j;
+    // relative to the energy of the motion (above the equilibrium's)
+    let scale = e0 - rest;
+    assert!(scale > 1.0, "the motion has {scale} J");
+    let worst = r
+        .samples
+        .iter()
+        .map(|s| (s.energy_j - e0).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= 1e-8 * scale,
+        "energy drift {worst:e} J of {scale} J"
+    );
+    assert_eq!(r.samples.len(), 1001);
+    // it moved: the wheel travels through tens of mm
+    let span = r
+        .samples
+        .iter()
+        .map(|s| s.q[1])
+        .fold(f64::NEG_INFINITY, f64::max)
+        - r.samples
+            .iter()
+            .map(|s| s.q[1])
+            .fold(f64::INFINITY, f64::min);
+    assert!(span > 0.02, "{span}");
+}
+
+#[test]
+fn joint_forces_balance_every_part_in_motion() {
+    let params = car_params();
+    let model = Multibody::new(&params).unwrap();
+    // a 40 mm, 0.1 s cosine bump under the tyre
+    let road = |t: f64| {
+        let (t0, d, h) = (0.05, 0.1, 0.04);
+        if (t0..t0 + d).contains(&t) {
+            let w = 2.0 * std::f64::consts::PI / d;
+            RoadPoint {
+                height_m: 0.5 * h * (1.0 - (w * (t - t0)).cos()),
+                rate_m_per_s: 0.5 * h * w * (w * (t - t0)).sin(),
+            }
+        } else {
+            RoadPoint::default()
+        }
+    };
+    let settings = SimSettings {
+        duration_s: 0.4,
+        ..SimSettings::default()
+    };
+    let r = simulate(&model, &road, &settings).unwrap();
+    let g = params.gravity_m_s2;
+    let mut peak: f64 = 0.0;
+    for s in &r.samples {
+        let j = &s.joints;
+        assert!(j.residual < 1e-6, "t {}: residual {}", s.t_s, j.residual);
+        // the body: m_b z̈_b = forces on it − m_b g (vertical guide)
+        let spring_top = model.motion_at(s.q[1]).unwrap();
+        let on_body = -(j.lca_front_n + j.lca_rear_n + j.uca_front_n + j.uca_rear_n)
+            + spring_top.spring.unit * s.spring_force_n
+            + spring_top.damper.unit * s.damper_force_n
+            + j.tierod_unit * j.tierod_n;
+        let net = on_body.z - params.body_mass_kg * (g + s.qdd[0]);
+        assert!(net.abs() < 1e-6, "t {}: body off by {net} N", s.t_s);
+        peak = peak.max(j.lca_outer_n.norm());
+        let tire = r.equilibrium.tire_force_n + s.tire_force_n;
+        assert!(tire >= 0.0);
+        // the upright's force balance with its acceleration
+        let m = spring_top.parts[2];
+        let a = Vector3::z() * s.qdd[0] + m.com.v * s.qdd[1] + m.com.a * s.qd[1] * s.qd[1];
+        let sum = j.lca_outer_n + j.uca_outer_n - j.tierod_unit * j.tierod_n
+            + Vector3::z() * (tire - m.mass_kg * g)
+            - a * m.mass_kg;
+        assert!(sum.amax() < 1e-6, "t {}: upright off by {sum:?}", s.t_s);
+    }
+    // the bump loads the lower ball joint beyond its static load
+    assert!(peak > 1.2 * r.equilibrium.joint_forces.lca_outer_n.norm());
+    // and the damped corner settles back toward its equilibrium
+    let last = r.samples.last().unwrap();
+    assert!(last.body_displacement_m.abs() < 0.01 && last.wheel_displacement_m.abs() < 0.01);
+}
+
+#[test]
+fn a_run_that_leaves_the_linkages_reach_stops_and_keeps_its_samples() {
+    // the body dropped onto the wheel at 6 m/s drives the arms far into bump
+    let model = Multibody::new(&car_params()).unwrap();
+    let settings = SimSettings {
+        duration_s: 1.0,
+        initial: Some((Vector2::zeros(), Vector2::new(-6.0, 6.0))),
+        ..SimSettings::default()
+    };
+    // how far the linkage reaches in bump, from the kinematics alone
+    let limit = crate::kinematics::follow::Follower::new(model.geometry.linkage)
+        .follow(2.0)
+        .clamp
+        .expect("2 m of bump is out of reach")
+        .reached_m;
+    match simulate(&model, &flat_road, &settings) {
+        Err(e @ SimulationError::LeftReach { .. }) => {
+            let msg = e.to_string();
+            let SimulationError::LeftReach {
+                t_s,
+                reached_m,
+                reason,
+                partial,
+                ..
+            } = e
+            else {
+                unreachable!()
+            };
+            assert!(
+                (reached_m - limit).abs() < 1e-3,
+                "reached {reached_m}, reach {limit}"
+            );
+            assert!(t_s > 0.0 && t_s < 0.5, "{t_s}");
+            assert!(
+                !reason.is_empty() && msg.contains("leaves the linkage's reach"),
+                "{msg}"
+            );
+            // every sample so far is kept, up to the stop
+            assert!(partial.samples.len() > 5);
+            let last = partial.samples.last().unwrap();
+            assert!(last.t_s <= t_s && last.q[1] > 0.5 * limit && last.q[1] <= limit);
+            for (k, s) in partial.samples.iter().enumerate() {
+                assert_eq!(s.t_s, k as f64 * settings.output_dt_s);
+            }
+        }
+        other => panic!("expected LeftReach, got {other:?}"),
+    }
+}

@@ -1,0 +1,112 @@
+//! Tests of the multibody corner against closed forms and second methods
+//! (docs/multibody.md §10): the test corners and parameter sets shared by
+//! the test files.
+
+mod dynamics;
+mod errors;
+mod kinematic;
+mod linear;
+mod statics;
+
+use super::params::{MultibodyParams, Part, Spring, TireContact, combine};
+use super::spring::SpringLaw;
+use crate::kinematics::corner::{Corner, Point, SpringArm};
+use nalgebra::Matrix3;
+
+pub(super) fn p(x: f64, y: f64, z: f64) -> Point {
+    Point::new(x, y, z)
+}
+
+/// Equal, parallel, level arms of length 0.4 m about x-axes and a tie rod
+/// parallel to them (the thesis-like parallelogram): the upright translates.
+/// Spring vertical at fraction `f` along the lower arm (motion ratio f).
+pub(super) fn parallelogram(f: f64) -> Corner {
+    Corner {
+        lca_front: p(0.15, 0.3, 0.2),
+        lca_rear: p(-0.15, 0.3, 0.2),
+        lca_outer: p(0.0, 0.7, 0.2),
+        uca_front: p(0.15, 0.3, 0.5),
+        uca_rear: p(-0.15, 0.3, 0.5),
+        uca_outer: p(0.0, 0.7, 0.5),
+        tierod_inner: p(-0.15, 0.3, 0.35),
+        tierod_outer: p(-0.15, 0.7, 0.35),
+        spring_lower: p(0.0, 0.3 + 0.4 * f, 0.2),
+        spring_upper: p(0.0, 0.3 + 0.4 * f, 0.6),
+        damper_lower: p(0.05, 0.3 + 0.4 * f, 0.2),
+        damper_upper: p(0.05, 0.3 + 0.4 * f, 0.6),
+        spring_arm: SpringArm::Lower,
+        wheel_center: p(0.0, 0.8, 0.3),
+        spindle_inner: p(0.0, 0.7, 0.3),
+        tire_radius_m: 0.3,
+        tire_width_m: 0.2,
+    }
+}
+
+/// A 3-D corner: inclined, swept pivot axes, caster, KPI, a tie rod ahead
+/// of the axle, spring and damper on the lower arm (as in the kinematics tests).
+pub(super) fn car() -> Corner {
+    Corner {
+        lca_front: p(0.20, 0.36, 0.17),
+        lca_rear: p(-0.18, 0.38, 0.19),
+        lca_outer: p(0.005, 0.73, 0.13),
+        uca_front: p(0.10, 0.45, 0.52),
+        uca_rear: p(-0.14, 0.47, 0.54),
+        uca_outer: p(-0.02, 0.67, 0.50),
+        tierod_inner: p(0.13, 0.38, 0.20),
+        tierod_outer: p(0.14, 0.70, 0.17),
+        spring_lower: p(0.0, 0.56, 0.15),
+        spring_upper: p(0.0, 0.53, 0.62),
+        damper_lower: p(0.0, 0.58, 0.15),
+        damper_upper: p(-0.01, 0.55, 0.64),
+        spring_arm: SpringArm::Lower,
+        wheel_center: p(0.0, 0.78, 0.31),
+        spindle_inner: p(0.0, 0.70, 0.312),
+        tire_radius_m: 0.31,
+        tire_width_m: 0.215,
+    }
+}
+
+/// A progressive spring table (rising rate), free length from equilibrium.
+pub(super) fn progressive() -> SpringLaw {
+    SpringLaw::Table {
+        deflection_m: vec![0.0, 0.03, 0.06, 0.09, 0.12],
+        force_n: vec![0.0, 1200.0, 2700.0, 4500.0, 7200.0],
+    }
+}
+
+/// The 3-D corner with masses: slender-rod arms of 1.4 kg/m per leg, an
+/// upright of a 30 kg wheel disc plus a 6 kg knuckle offset inboard and up
+/// (so its inertia has products and its centre is off the wheel centre),
+/// 400 kg body, the progressive spring, 250 kN/m tyre, gravity.
+pub(super) fn car_params() -> MultibodyParams {
+    let c = car();
+    let mut params =
+        MultibodyParams::with_defaults(&c, 400.0, 30.0, 1.4, 30_000.0, 250_000.0, 9.81);
+    let disc = Part::wheel_disc(&c, 30.0);
+    let knuckle = p(0.0, 0.70, 0.36);
+    let brick = Matrix3::from_diagonal(&nalgebra::Vector3::new(0.04, 0.03, 0.02));
+    params.upright = combine(&[
+        (disc.mass_kg, disc.com_m, disc.inertia_kg_m2.tensor()),
+        (6.0, knuckle, brick),
+    ]);
+    params.spring = Spring {
+        law: progressive(),
+        free_length_m: None,
+    };
+    params.damper_n_s_per_m = 3000.0;
+    params.tire_damping_n_s_per_m = 150.0;
+    params.tire_contact = TireContact::Unilateral;
+    params
+}
+
+/// The same without any damping and with linear contact (conservative).
+pub(super) fn conservative_params() -> MultibodyParams {
+    let mut params = car_params();
+    params.damper_n_s_per_m = 0.0;
+    params.tire_damping_n_s_per_m = 0.0;
+    params.tire_contact = TireContact::Linear;
+    params.spring.law = SpringLaw::Linear {
+        rate_n_per_m: 45_000.0,
+    };
+    params
+}
