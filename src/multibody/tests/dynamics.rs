@@ -150,3 +150,84 @@ fn a_run_that_leaves_the_linkages_reach_stops_and_keeps_its_samples() {
         other => panic!("expected LeftReach, got {other:?}"),
     }
 }
+
+#[test]
+fn small_amplitude_response_equals_the_rigid_models() {
+    // The massless parallelogram without gravity or preload over a 0.1 mm
+    // cosine bump: the rigid 2-DOF model (body x₁, wheel x₂, wheel rate k f²,
+    // damper c f² between them, tyre k_t to the road) integrated here to the
+    // same tolerance; the multibody's body and wheel-centre displacements
+    // agree with it to 1e-6 of their peaks (the linkage's nonlinearity is
+    // O((s/ℓ)²) ≈ 1e-7 at this amplitude).
+    let f = 0.6;
+    let c = super::parallelogram(f);
+    let (mb, mw, k, kt, cd) = (350.0, 45.0, 28_000.0, 210_000.0, 1500.0);
+    let mut params =
+        crate::multibody::params::MultibodyParams::with_defaults(&c, mb, mw, 0.0, k, kt, 0.0);
+    params.lower_arm = crate::multibody::params::Part::massless(c.lca_outer);
+    params.upper_arm = crate::multibody::params::Part::massless(c.uca_outer);
+    params.damper_n_s_per_m = cd;
+    let model = Multibody::new(&params).unwrap();
+    let (t0, d, h) = (0.02, 0.05, 1e-4);
+    let w = 2.0 * std::f64::consts::PI / d;
+    let height = move |t: f64| {
+        if (t0..t0 + d).contains(&t) {
+            (
+                0.5 * h * (1.0 - (w * (t - t0)).cos()),
+                0.5 * h * w * (w * (t - t0)).sin(),
+            )
+        } else {
+            (0.0, 0.0)
+        }
+    };
+    let road = move |t: f64| {
+        let (height_m, rate_m_per_s) = height(t);
+        RoadPoint {
+            height_m,
+            rate_m_per_s,
+        }
+    };
+    let settings = SimSettings {
+        duration_s: 0.5,
+        rtol: 1e-12,
+        atol: 1e-16,
+        ..SimSettings::default()
+    };
+    let r = simulate(&model, &road, &settings).unwrap();
+    let (kw, cw) = (k * f * f, cd * f * f);
+    let mut rigid = |t: f64, y: &nalgebra::DVector<f64>, dy: &mut nalgebra::DVector<f64>| {
+        let u = height(t).0;
+        let spring = kw * (y[1] - y[0]) + cw * (y[3] - y[2]);
+        dy[0] = y[2];
+        dy[1] = y[3];
+        dy[2] = spring / mb;
+        dy[3] = (-spring + kt * (u - y[1])) / mw;
+    };
+    let mut dp = crate::dynamics::dopri::DormandPrince::new(4, 1e-12, 1e-16, 1_000_000);
+    let (mut t, mut y) = (0.0, nalgebra::DVector::zeros(4));
+    let (mut worst, mut peak) = ([0.0f64; 2], [0.0f64; 2]);
+    for s in &r.samples {
+        if s.t_s > t {
+            dp.integrate_to(&mut rigid, &mut t, &mut y, s.t_s).unwrap();
+        }
+        for (i, (mbd, rig)) in [
+            (s.body_displacement_m, y[0]),
+            (s.wheel_displacement_m, y[1]),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            worst[i] = worst[i].max((mbd - rig).abs());
+            peak[i] = peak[i].max(rig.abs());
+        }
+    }
+    for i in 0..2 {
+        assert!(peak[i] > 1e-5, "{peak:?}");
+        assert!(
+            worst[i] <= 1e-6 * peak[i],
+            "dof {i}: {} of {}",
+            worst[i],
+            peak[i]
+        );
+    }
+}

@@ -10,7 +10,15 @@ use nalgebra::Vector3;
 
 #[test]
 fn joint_forces_on_the_upright_tyre_force_and_its_weight_sum_to_zero() {
-    for params in [car_params(), conservative_params()] {
+    let mut upper = car_params();
+    // the spring and damper on the upper arm instead
+    let c = &mut upper.corner;
+    c.spring_arm = crate::kinematics::SpringArm::Upper;
+    c.spring_lower = super::p(-0.02, 0.60, 0.51);
+    c.spring_upper = super::p(-0.02, 0.55, 0.80);
+    c.damper_lower = super::p(-0.03, 0.61, 0.51);
+    c.damper_upper = super::p(-0.03, 0.56, 0.82);
+    for params in [car_params(), conservative_params(), upper] {
         let model = Multibody::new(&params).unwrap();
         let eq = static_equilibrium(&model).unwrap();
         let j = &eq.joint_forces;
