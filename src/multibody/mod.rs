@@ -22,7 +22,7 @@
 //! | [`joints`] | the force at every joint from Newton–Euler on each part (eqs 18–21) |
 //! | [`statics`] | the static equilibrium under gravity (eqs 22–24) |
 //! | [`linear`] | M, C, K at rest, natural frequencies, damping ratios, mode shapes (eqs 25–28) |
-//! | [`simulate`] | the time response over a road (eq 29) |
+//! | [`simulate`] | the time response over a road, tyre lift-off located (eqs 29–30) |
 //!
 //! Not modelled (docs/multibody.md §9): lateral and longitudinal tyre
 //! forces; the tyre's vertical force acts on the vertical line through the

@@ -179,7 +179,8 @@ impl Multibody {
         h * (sd * sd)
     }
 
-    /// The element forces and generalized forces at q, q̇ (eqs 12–14).
+    /// The element forces and generalized forces at q, q̇ (eqs 12–14), the
+    /// unilateral tyre's contact decided by the state.
     pub fn forces(
         &self,
         m: &Motion,
@@ -187,24 +188,61 @@ impl Multibody {
         qd: &Vector2<f64>,
         road: &RoadPoint,
     ) -> ElementForces {
+        self.forces_in_contact(m, q, qd, road, None)
+    }
+
+    /// Whether the unilateral tyre presses on the road at this state:
+    /// compressed and pushing (the linear contact always is).
+    pub fn in_contact(&self, q: &Vector2<f64>, qd: &Vector2<f64>, road: &RoadPoint) -> bool {
+        self.params.tire_contact == TireContact::Linear || self.contact_value(q, qd, road) > 0.0
+    }
+
+    /// The tyre's compression and its force as a linear spring-damper.
+    fn tire_linear(&self, q: &Vector2<f64>, qd: &Vector2<f64>, road: &RoadPoint) -> (f64, f64) {
+        let p = &self.params;
+        let delta = road.height_m - q[0] - q[1];
+        let rate = road.rate_m_per_s - qd[0] - qd[1];
+        (
+            delta,
+            p.tire_rate_n_per_m * delta + p.tire_damping_n_s_per_m * rate,
+        )
+    }
+
+    /// The event value of the unilateral contact (eq 30),
+    /// P = min(k_t δ_t, k_t δ_t + c_t δ̇_t), N: the tyre presses on the road
+    /// where P > 0 (compressed and pushing), it lifts off where the linear
+    /// force would pull, and lands where it is compressed and pushes again.
+    pub fn contact_value(&self, q: &Vector2<f64>, qd: &Vector2<f64>, road: &RoadPoint) -> f64 {
+        let (delta, force) = self.tire_linear(q, qd, road);
+        (self.params.tire_rate_n_per_m * delta).min(force)
+    }
+
+    /// As [`Multibody::forces`] with the unilateral tyre's contact frozen
+    /// (`Some(true)`: the linear force even where it pulls, `Some(false)`: none),
+    /// so that each stretch between lift-off and landing is smooth.
+    pub fn forces_in_contact(
+        &self,
+        m: &Motion,
+        q: &Vector2<f64>,
+        qd: &Vector2<f64>,
+        road: &RoadPoint,
+        contact: Option<bool>,
+    ) -> ElementForces {
         let p = &self.params;
         let g = p.gravity_m_s2;
         let spring_deflection_m = self.free_length_m - m.spring.length_m;
         let spring_n = p.spring.law.force_n(spring_deflection_m);
         // compression rate −L̇ = −L′ṡ
         let damper_n = -p.damper_n_s_per_m * m.damper.rate * qd[1];
-        let tire_deflection_m = road.height_m - q[0] - q[1];
-        let tire_rate = road.rate_m_per_s - qd[0] - qd[1];
-        let linear = p.tire_rate_n_per_m * tire_deflection_m + p.tire_damping_n_s_per_m * tire_rate;
+        let (tire_deflection_m, linear) = self.tire_linear(q, qd, road);
         let tire_n = match p.tire_contact {
             TireContact::Linear => linear,
-            TireContact::Unilateral => {
-                if tire_deflection_m > 0.0 {
-                    linear.max(0.0)
-                } else {
-                    0.0
-                }
-            }
+            TireContact::Unilateral => match contact {
+                Some(true) => linear,
+                Some(false) => 0.0,
+                None if tire_deflection_m > 0.0 => linear.max(0.0),
+                None => 0.0,
+            },
         };
         let lifted: f64 = m.parts.iter().map(|p| p.mass_kg * p.com.v.z).sum();
         let generalized_n = Vector2::new(

@@ -15,14 +15,18 @@
 //! 1 ns of the first), the run stops with [`SimulationError::LeftReach`],
 //! which keeps every sample so far.
 //!
-//! The tyre force has a kink at lift-off (unilateral contact) and a table
-//! spring at its points: the error control takes them by shortening steps
-//! (no event location here).
+//! Lift-off and landing of the unilateral tyre are located in time (eq 30):
+//! the contact is frozen over each stretch so the right-hand side is smooth;
+//! where the event value changes sign over an output interval, bisection on
+//! the integrated solution finds the instant to 1e-12 s and the integration
+//! restarts there with the contact switched. A spring table's kinks are
+//! taken by the error control (shorter steps).
 
 use super::error::ParamsError;
 use super::joints::{JointForces, joint_forces};
-use super::model::{Multibody, OutOfReach, RoadPoint};
+use super::model::{Multibody, OutOfReach, RoadPoint, Tracker};
 use super::motion::bump;
+use super::params::TireContact;
 use super::statics::{StaticEquilibrium, static_equilibrium};
 use crate::dynamics::dopri::{DopriError, DormandPrince};
 use crate::kinematics::metrics::metrics;
@@ -121,6 +125,18 @@ pub struct RunStats {
     pub rhs_evaluations: u64,
 }
 
+/// The most lift-offs and landings within one output interval.
+pub const MAX_EVENTS_PER_OUTPUT: usize = 100;
+
+/// A lift-off or landing of the unilateral tyre.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactEvent {
+    /// When, s (to 1e-12 s).
+    pub t_s: f64,
+    /// True at lift-off, false at landing.
+    pub lifted: bool,
+}
+
 /// A finished (or stopped) run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Response {
@@ -128,6 +144,8 @@ pub struct Response {
     pub equilibrium: StaticEquilibrium,
     /// One sample per output time.
     pub samples: Vec<Sample>,
+    /// The unilateral tyre's lift-offs and landings, located in time.
+    pub events: Vec<ContactEvent>,
     /// Counters.
     pub stats: RunStats,
 }
@@ -167,6 +185,85 @@ pub enum SimulationError {
     },
 }
 
+/// Watches the evaluations for poses out of the linkage's reach.
+#[derive(Debug, Default)]
+struct ReachWatch {
+    /// The last failing evaluation: when, and why.
+    failure: Option<(f64, OutOfReach)>,
+    /// A second failure within 1 ns of the first: the solution is at the limit.
+    terminal: bool,
+}
+
+/// One integration of the frozen-contact equations from `*t` to `t_end`.
+#[allow(clippy::too_many_arguments)]
+fn advance(
+    model: &Multibody,
+    road: &dyn RoadProfile,
+    tracker: &mut Tracker,
+    contact: bool,
+    dp: &mut DormandPrince,
+    t: &mut f64,
+    y: &mut DVector<f64>,
+    t_end: f64,
+    watch: &mut ReachWatch,
+) -> Result<(), DopriError> {
+    if *t >= t_end {
+        return Ok(());
+    }
+    let mut rhs = |tt: f64, yy: &DVector<f64>, dy: &mut DVector<f64>| {
+        let q = Vector2::new(yy[0], yy[1]);
+        let qd = Vector2::new(yy[2], yy[3]);
+        let solved = tracker.motion(model, q[1]);
+        let qdd = match &solved {
+            Ok(m) => {
+                let f = model.forces_in_contact(m, &q, &qd, &road.at(tt), Some(contact));
+                model.acceleration(m, &f, qd[1])
+            }
+            Err(_) => None,
+        };
+        match qdd {
+            Some(a) => {
+                dy[0] = qd[0];
+                dy[1] = qd[1];
+                dy[2] = a[0];
+                dy[3] = a[1];
+            }
+            None => {
+                let why = solved.err().unwrap_or(OutOfReach {
+                    target_m: q[1],
+                    reached_m: q[1],
+                    reached_state: crate::kinematics::solver::State::design(),
+                    reason: "the mass matrix is singular".into(),
+                });
+                let again = watch
+                    .failure
+                    .as_ref()
+                    .is_some_and(|(tf, _)| (tt - tf).abs() <= 1e-9);
+                watch.terminal |= again;
+                watch.failure = Some((tt, why));
+                // huge but finite: the step is rejected and shrunk; NaN: stop
+                dy.fill(if again { f64::NAN } else { 1e20 });
+            }
+        }
+    };
+    dp.integrate_to(&mut rhs, t, y, t_end)
+}
+
+/// Whether the frozen contact still holds at a state vector: the event
+/// value of eq 30 on the side of the mode (≥ 0 in contact, ≤ 0 lifted).
+fn mode_holds(
+    model: &Multibody,
+    road: &dyn RoadProfile,
+    t: f64,
+    y: &DVector<f64>,
+    contact: bool,
+) -> bool {
+    let q = Vector2::new(y[0], y[1]);
+    let qd = Vector2::new(y[2], y[3]);
+    let v = model.contact_value(&q, &qd, &road.at(t));
+    if contact { v >= 0.0 } else { v <= 0.0 }
+}
+
 /// Runs `model` over `road` from its static equilibrium.
 pub fn simulate(
     model: &Multibody,
@@ -177,6 +274,7 @@ pub fn simulate(
     let mut response = Response {
         equilibrium: eq.clone(),
         samples: Vec::new(),
+        events: Vec::new(),
         stats: RunStats::default(),
     };
     let (dq, qd0) = settings
@@ -184,12 +282,18 @@ pub fn simulate(
         .unwrap_or((Vector2::zeros(), Vector2::zeros()));
     let q0 = eq.q + dq;
     let mut y = DVector::from_vec(vec![q0[0], q0[1], qd0[0], qd0[1]]);
-    let mut dp = DormandPrince::new(
-        4,
-        settings.rtol,
-        settings.atol,
-        settings.max_steps_per_output,
-    );
+    let unilateral = model.params.tire_contact == TireContact::Unilateral;
+    let mut contact = model.in_contact(&q0, &qd0, &road.at(0.0));
+    let new_dp = || {
+        DormandPrince::new(
+            4,
+            settings.rtol,
+            settings.atol,
+            settings.max_steps_per_output,
+        )
+    };
+    let mut dp = new_dp();
+    let mut done = RunStats::default();
     let mut tracker = model.tracker();
     let design = metrics(
         &model.geometry.linkage,
@@ -200,56 +304,87 @@ pub fn simulate(
     let mut t = 0.0;
     for k in 0..=steps {
         let t_k = k as f64 * settings.output_dt_s;
-        let mut failure: Option<(f64, OutOfReach)> = None;
-        let mut terminal = false;
-        let r = {
-            let mut rhs = |tt: f64, yy: &DVector<f64>, dy: &mut DVector<f64>| {
-                let q = Vector2::new(yy[0], yy[1]);
-                let qd = Vector2::new(yy[2], yy[3]);
-                let qdd = tracker.motion(model, q[1]).ok().and_then(|m| {
-                    let f = model.forces(&m, &q, &qd, &road.at(tt));
-                    model.acceleration(&m, &f, qd[1])
-                });
-                match qdd {
-                    Some(a) => {
-                        dy[0] = qd[0];
-                        dy[1] = qd[1];
-                        dy[2] = a[0];
-                        dy[3] = a[1];
-                    }
-                    None => {
-                        let why = tracker.motion(model, q[1]).err().unwrap_or(OutOfReach {
-                            target_m: q[1],
-                            reached_m: q[1],
-                            reached_state: crate::kinematics::solver::State::design(),
-                            reason: "the mass matrix is singular".into(),
-                        });
-                        // the solution itself is at the limit: fail for good
-                        let again = failure
-                            .as_ref()
-                            .is_some_and(|(tf, _)| (tt - tf).abs() <= 1e-9);
-                        terminal |= again;
-                        failure = Some((tt, why));
-                        dy.fill(if again { f64::NAN } else { 1e20 });
-                    }
-                }
-            };
+        let mut watch = ReachWatch::default();
+        let events_before = response.events.len();
+        let mut r = Ok(());
+        while t < t_k {
+            let (t0, y0, dp0) = (t, y.clone(), dp.clone());
             dp.max_steps = dp.accepted_steps + dp.rejected_steps + settings.max_steps_per_output;
-            if t < t_k {
-                dp.integrate_to(&mut rhs, &mut t, &mut y, t_k)
-            } else {
-                Ok(())
+            r = advance(
+                model,
+                road,
+                &mut tracker,
+                contact,
+                &mut dp,
+                &mut t,
+                &mut y,
+                t_k,
+                &mut watch,
+            );
+            if r.is_err() || !unilateral || mode_holds(model, road, t, &y, contact) {
+                break;
             }
-        };
+            // the contact switched within (t0, t]: locate it by bisection on
+            // the integrated solution to 1e-12 s, restart there switched
+            let (mut lo, mut hi) = (t0, t);
+            let mut at_hi = (y.clone(), dp.clone());
+            while hi - lo > 1e-12 * hi.max(1.0) {
+                let mid = 0.5 * (lo + hi);
+                let (mut tt, mut yy, mut d) = (t0, y0.clone(), dp0.clone());
+                let rr = advance(
+                    model,
+                    road,
+                    &mut tracker,
+                    contact,
+                    &mut d,
+                    &mut tt,
+                    &mut yy,
+                    mid,
+                    &mut watch,
+                );
+                if rr.is_err() {
+                    break;
+                }
+                if !mode_holds(model, road, mid, &yy, contact) {
+                    hi = mid;
+                    at_hi = (yy, d);
+                } else {
+                    lo = mid;
+                }
+            }
+            done.accepted_steps += at_hi.1.accepted_steps;
+            done.rejected_steps += at_hi.1.rejected_steps;
+            done.rhs_evaluations += at_hi.1.rhs_evaluations;
+            t = hi;
+            y = at_hi.0;
+            contact = !contact;
+            response.events.push(ContactEvent {
+                t_s: hi,
+                lifted: !contact,
+            });
+            if response.events.len() - events_before > MAX_EVENTS_PER_OUTPUT {
+                response.stats = done;
+                return Err(SimulationError::Integrator {
+                    t_s: hi,
+                    reason: format!(
+                        "the tyre lifts off and lands more than {MAX_EVENTS_PER_OUTPUT} times in one output interval (chattering)"
+                    ),
+                    partial: Box::new(response),
+                });
+            }
+            dp = new_dp();
+        }
         response.stats = RunStats {
-            accepted_steps: dp.accepted_steps,
-            rejected_steps: dp.rejected_steps,
-            rhs_evaluations: dp.rhs_evaluations,
+            accepted_steps: done.accepted_steps + dp.accepted_steps,
+            rejected_steps: done.rejected_steps + dp.rejected_steps,
+            rhs_evaluations: done.rhs_evaluations + dp.rhs_evaluations,
         };
         if let Err(e) = r {
             let partial = Box::new(response);
-            return Err(match failure {
-                Some((t_f, why)) if terminal || !matches!(e, DopriError::NonFinite { .. }) => {
+            return Err(match watch.failure {
+                Some((t_f, why))
+                    if watch.terminal || !matches!(e, DopriError::NonFinite { .. }) =>
+                {
                     SimulationError::LeftReach {
                         t_s: t_f,
                         target_m: why.target_m,
@@ -280,7 +415,7 @@ pub fn simulate(
                 });
             }
         };
-        let f = model.forces(&m, &q, &qd, &road_k);
+        let f = model.forces_in_contact(&m, &q, &qd, &road_k, Some(contact));
         let qdd = model
             .acceleration(&m, &f, qd[1])
             .unwrap_or_else(|| Vector2::repeat(f64::NAN));

@@ -231,3 +231,53 @@ fn small_amplitude_response_equals_the_rigid_models() {
         );
     }
 }
+
+#[test]
+fn the_tyre_lifts_off_and_lands_at_located_instants_and_energy_is_kept() {
+    // the conservative corner on a unilateral tyre, the wheel thrown up at
+    // 3 m/s: it leaves the road and lands again; the tyre's energy ½k_tδ²
+    // (δ > 0) is smooth enough at δ = 0 that, with each switch located, the
+    // total energy still holds to 1e-8 of the motion's
+    let mut params = conservative_params();
+    params.tire_contact = crate::multibody::params::TireContact::Unilateral;
+    let model = Multibody::new(&params).unwrap();
+    let settings = SimSettings {
+        duration_s: 2.0,
+        output_dt_s: 0.002,
+        rtol: 1e-12,
+        atol: 1e-14,
+        max_steps_per_output: 1_000_000,
+        initial: Some((Vector2::zeros(), Vector2::new(0.0, 3.0))),
+    };
+    let r = simulate(&model, &flat_road, &settings).unwrap();
+    assert!(r.events.len() >= 2, "{:?}", r.events);
+    for (i, e) in r.events.iter().enumerate() {
+        assert_eq!(e.lifted, i % 2 == 0, "lift-offs and landings alternate");
+    }
+    let eq = &r.equilibrium;
+    let rest = model.energy_j(&eq.motion, &eq.q, &Vector2::zeros(), 0.0);
+    let e0 = r.samples[0].energy_j;
+    let worst = r
+        .samples
+        .iter()
+        .map(|s| (s.energy_j - e0).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= 1e-8 * (e0 - rest),
+        "drift {worst:e} J of {} J",
+        e0 - rest
+    );
+    // off the road the tyre carries nothing, on it never pulls
+    let airborne = r
+        .samples
+        .iter()
+        .filter(|s| s.q[0] + s.q[1] > 0.0)
+        .inspect(|s| assert_eq!(s.tire_force_n + eq.tire_force_n, 0.0))
+        .count();
+    assert!(airborne > 0);
+    assert!(
+        r.samples
+            .iter()
+            .all(|s| s.tire_force_n + eq.tire_force_n >= 0.0)
+    );
+}
