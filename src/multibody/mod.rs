@@ -24,6 +24,17 @@
 //! | [`linear`] | M, C, K at rest, natural frequencies, damping ratios, mode shapes (eqs 25–28) |
 //! | [`simulate`] | the time response over a road, tyre lift-off located (eqs 29–30) |
 //!
+//! Entry points for the integration into the scene and commands:
+//! [`MultibodyParams::with_defaults`] (from a kinematics [`crate::kinematics::Corner`]
+//! and quarter-car data) or the struct filled from `[multibody]`;
+//! [`Multibody::new`] validates it ([`ParamsError`] names the key);
+//! [`static_equilibrium`] (the `static_equilibrium` JSON block: travel,
+//! spring length and force, tyre load, joint forces; a free length with no
+//! equilibrium in reach is a [`ParamsError::NoEquilibrium`]);
+//! [`linear::linearise`] and [`linear::Linearised::modes`] (M, C, K for
+//! `modes`, `frf`, …); [`simulate::simulate`] (the time response, with
+//! [`simulate::SimulationError::LeftReach`] keeping the samples so far).
+//!
 //! Not modelled (docs/multibody.md §9): lateral and longitudinal tyre
 //! forces; the tyre's vertical force acts on the vertical line through the
 //! wheel centre; the rack is fixed to the body; bushings are rigid.

@@ -352,9 +352,11 @@ pub fn simulate(
                     lo = mid;
                 }
             }
-            done.accepted_steps += at_hi.1.accepted_steps;
-            done.rejected_steps += at_hi.1.rejected_steps;
-            done.rhs_evaluations += at_hi.1.rhs_evaluations;
+            // the work up to the switch, and the overshoot past it
+            let d = &at_hi.1;
+            done.accepted_steps += d.accepted_steps + dp.accepted_steps - dp0.accepted_steps;
+            done.rejected_steps += d.rejected_steps + dp.rejected_steps - dp0.rejected_steps;
+            done.rhs_evaluations += d.rhs_evaluations + dp.rhs_evaluations - dp0.rhs_evaluations;
             t = hi;
             y = at_hi.0;
             contact = !contact;

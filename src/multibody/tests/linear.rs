@@ -3,7 +3,7 @@
 //! differences of the generalized forces, the damping ratios against the
 //! one-mode closed form.
 
-use super::{car_params, parallelogram};
+use super::{car_params, parallelogram, thesis};
 use crate::multibody::linear::{finite_difference, linearise};
 use crate::multibody::model::Multibody;
 use crate::multibody::params::{MultibodyParams, Part};
@@ -23,9 +23,13 @@ fn rigid_two_dof(mb: f64, mw: f64, kw: f64, kt: f64) -> [f64; 2] {
 
 #[test]
 fn massless_parallelogram_without_gravity_has_the_rigid_models_frequencies() {
-    for f in [0.5, 0.7] {
-        let c = parallelogram(f);
-        let (mb, mw, k, kt) = (350.0, 45.0, 28_000.0, 210_000.0);
+    // the thesis corner with Table 4.4's quarter car (motion ratio 0.5),
+    // and a parallelogram with its spring at 0.7 of the arm
+    let cases = [
+        (thesis(), 0.5, (750.0, 50.0, 340e3, 235e3)),
+        (parallelogram(0.7), 0.7, (350.0, 45.0, 28_000.0, 210_000.0)),
+    ];
+    for (c, f, (mb, mw, k, kt)) in cases {
         let mut params = MultibodyParams::with_defaults(&c, mb, mw, 0.0, k, kt, 0.0);
         params.lower_arm = Part::massless(c.lca_outer);
         params.upper_arm = Part::massless(c.uca_outer);

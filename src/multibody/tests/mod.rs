@@ -42,6 +42,32 @@ pub(super) fn parallelogram(f: f64) -> Corner {
     }
 }
 
+/// The thesis corner (scenes/thesis.toml's hardpoints): level, equal,
+/// parallel 0.4 m arms, the upright's ball joints 58 mm apart laterally
+/// (an inclined kingpin), the spring vertical at the middle of the lower arm
+/// (motion ratio 0.5, eq 3.26); the damper on the spring's line.
+pub(super) fn thesis() -> Corner {
+    Corner {
+        lca_front: p(0.180, 0.300, 0.26567),
+        lca_rear: p(-0.180, 0.300, 0.26567),
+        lca_outer: p(0.0, 0.700, 0.26567),
+        uca_front: p(0.180, 0.242, 0.51384),
+        uca_rear: p(-0.180, 0.242, 0.51384),
+        uca_outer: p(0.0, 0.642, 0.51384),
+        tierod_inner: p(-0.150, 0.300, 0.390),
+        tierod_outer: p(-0.150, 0.700, 0.390),
+        spring_lower: p(0.0, 0.500, 0.26567),
+        spring_upper: p(0.0, 0.500, 0.760),
+        damper_lower: p(0.0, 0.500, 0.26567),
+        damper_upper: p(0.0, 0.500, 0.760),
+        spring_arm: SpringArm::Lower,
+        wheel_center: p(0.0, 0.79668, 0.330),
+        spindle_inner: p(0.0, 0.700, 0.330),
+        tire_radius_m: 0.330,
+        tire_width_m: 0.2,
+    }
+}
+
 /// A 3-D corner: inclined, swept pivot axes, caster, KPI, a tie rod ahead
 /// of the axle, spring and damper on the lower arm (as in the kinematics tests).
 pub(super) fn car() -> Corner {
