@@ -6,6 +6,7 @@ mod dynamics;
 mod errors;
 mod kinematic;
 mod linear;
+mod params;
 mod statics;
 
 use super::params::{MultibodyParams, Part, Spring, TireContact, combine};
