@@ -5,6 +5,7 @@
 use super::{car_params, conservative_params};
 use crate::multibody::model::Multibody;
 use crate::multibody::motion::UPRIGHT;
+use crate::multibody::params::{MultibodyParams, Part};
 use crate::multibody::statics::static_equilibrium;
 use nalgebra::Vector3;
 
@@ -114,4 +115,53 @@ fn a_longer_free_length_sits_the_corner_higher_with_the_same_spring_force_balanc
     let lifted: f64 = m.parts.iter().map(|p| p.mass_kg * p.com.v.z).sum();
     let balance = g * (model.total_mass_kg() - lifted) + eq.spring_force_n * m.spring.rate;
     assert!(balance.abs() < 1e-7, "{balance}");
+}
+
+#[test]
+fn thesis_corner_joint_forces_match_the_planar_closed_form() {
+    // Massless level arms, the spring vertical at the middle of the lower
+    // arm, the upright's mass at the wheel centre, everything in the plane
+    // x = 0 but the tie rod (at x = −0.15, along y). Then:
+    // - the upper arm, level and massless, takes no vertical force at A;
+    // - the lower arm about its axis: F_s·ℓ/2 = F_B,z·ℓ, and the upright's
+    //   vertical balance F_t = m_u g + F_s/2 with F_t = g(m_b + m_u):
+    //   F_s = 2 g m_b, the arm pushes the upright down with g m_b at B;
+    // - the tie rod is the only force off x = 0 along y: no moment about z
+    //   leaves it slack, τ = 0;
+    // - moments about the x axis through B: h_A·F_A,y = (W − B)_y·g m_b;
+    //   F_B,y = −F_A,y;
+    // - every revolute reaction splits half and half (all loads at x = 0,
+    //   midway between the pivots).
+    let c = super::thesis();
+    let (mb, mw, g) = (750.0, 50.0, 9.81);
+    let mut params = MultibodyParams::with_defaults(&c, mb, mw, 0.0, 340e3, 235e3, g);
+    params.lower_arm = Part::massless(c.lca_outer);
+    params.upper_arm = Part::massless(c.uca_outer);
+    let model = Multibody::new(&params).unwrap();
+    let eq = static_equilibrium(&model).unwrap();
+    let j = &eq.joint_forces;
+    let tol = 1e-9 * g * (mb + mw);
+    assert!((eq.spring_force_n - 2.0 * g * mb).abs() < tol);
+    let h_a = c.uca_outer.z - c.lca_outer.z;
+    let f_ay = (c.wheel_center.y - c.lca_outer.y) * g * mb / h_a;
+    let close = |got: &Vector3<f64>, want: Vector3<f64>, what: &str| {
+        assert!((got - want).amax() < tol, "{what}: {got:?} vs {want:?}");
+    };
+    close(&j.uca_outer_n, Vector3::new(0.0, f_ay, 0.0), "A");
+    close(&j.lca_outer_n, Vector3::new(0.0, -f_ay, -g * mb), "B");
+    assert!(j.tierod_n.abs() < tol, "tie rod {}", j.tierod_n);
+    close(
+        &j.uca_front_n,
+        Vector3::new(0.0, f_ay / 2.0, 0.0),
+        "uca_front",
+    );
+    close(
+        &j.uca_rear_n,
+        Vector3::new(0.0, f_ay / 2.0, 0.0),
+        "uca_rear",
+    );
+    // the lower arm: B's reaction and the spring's push, F_s ẑ − (−F_B)
+    let lower = Vector3::new(0.0, -f_ay, g * mb) / 2.0;
+    close(&j.lca_front_n, lower, "lca_front");
+    close(&j.lca_rear_n, lower, "lca_rear");
 }
