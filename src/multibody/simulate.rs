@@ -12,7 +12,7 @@
 //! returns a huge, finite rate, so the integrator rejects the step and
 //! shrinks it; a trial step that only overshot is retried inside the reach.
 //! When the solution itself runs into the limit (a second failure within
-//! 1 ns of the first), the run stops with [`SimulationError::LeftReach`],
+//! 1 ns of the first, from another trial step), the run stops with [`SimulationError::LeftReach`],
 //! which keeps every sample so far.
 //!
 //! Lift-off and landing of the unilateral tyre are located in time (eq 30):
@@ -185,12 +185,17 @@ pub enum SimulationError {
     },
 }
 
+/// Beyond this (m, m/s) a state is taken as made of a failed stage's rates.
+const SANE_STATE: f64 = 1e6;
+
 /// Watches the evaluations for poses out of the linkage's reach.
 #[derive(Debug, Default)]
 struct ReachWatch {
     /// The last failing evaluation: when, and why.
     failure: Option<(f64, OutOfReach)>,
-    /// A second failure within 1 ns of the first: the solution is at the limit.
+    /// A second failure within 1 ns of the first, each from a sane state (so
+    /// from two trial steps, the step shrunk to nanoseconds): the solution is
+    /// at the limit.
     terminal: bool,
 }
 
@@ -235,12 +240,18 @@ fn advance(
                     reached_state: crate::kinematics::solver::State::design(),
                     reason: "the mass matrix is singular".into(),
                 });
-                let again = watch
-                    .failure
-                    .as_ref()
-                    .is_some_and(|(tf, _)| (tt - tf).abs() <= 1e-9);
+                // a stage after a failed one sees the huge rates in its
+                // state: only a failure from a sane state counts
+                let sane = yy.iter().all(|v| v.abs() < SANE_STATE);
+                let again = sane
+                    && watch
+                        .failure
+                        .as_ref()
+                        .is_some_and(|(tf, _)| (tt - tf).abs() <= 1e-9);
                 watch.terminal |= again;
-                watch.failure = Some((tt, why));
+                if sane {
+                    watch.failure = Some((tt, why));
+                }
                 // huge but finite: the step is rejected and shrunk; NaN: stop
                 dy.fill(if again { f64::NAN } else { 1e20 });
             }
