@@ -281,3 +281,27 @@ fn the_tyre_lifts_off_and_lands_at_located_instants_and_energy_is_kept() {
             .all(|s| s.tire_force_n + eq.tire_force_n >= 0.0)
     );
 }
+
+#[test]
+fn a_run_that_comes_close_to_the_reach_completes() {
+    // dropped at 3 m/s the body drives the wheel to within a few percent of
+    // the reach; coarse tolerances (long trial steps that overshoot it)
+    // must not stop the run
+    let model = Multibody::new(&car_params()).unwrap();
+    let limit = crate::kinematics::follow::Follower::new(model.geometry.linkage)
+        .follow(2.0)
+        .clamp
+        .expect("2 m of bump is out of reach")
+        .reached_m;
+    let settings = SimSettings {
+        duration_s: 0.5,
+        output_dt_s: 0.01,
+        rtol: 1e-6,
+        atol: 1e-9,
+        initial: Some((Vector2::zeros(), Vector2::new(-3.0, 3.0))),
+        ..SimSettings::default()
+    };
+    let r = simulate(&model, &flat_road, &settings).expect("within reach");
+    let peak = r.samples.iter().map(|s| s.q[1]).fold(f64::MIN, f64::max);
+    assert!(peak > 0.9 * limit && peak < limit, "peak {peak} of {limit}");
+}
