@@ -23,10 +23,14 @@
 //! modes by subspace iteration against the dense eigenproblem per load
 //! factor, the batched exact integrator against the step-by-step loop.
 //!
+//! The multibody part (`multibody.rs`) times the multibody corner's static
+//! solve, linearisation and a simulated second over a bump.
+//!
 //! Run with `cargo bench --no-default-features --bench bench`
-//! (`-- large_mesh` for the first part alone).
+//! (`-- large_mesh` for the first part alone, `-- multibody` for the multibody part).
 
 mod kinematics;
+mod multibody;
 
 use nalgebra::DVector;
 use std::hint::black_box;
@@ -395,6 +399,11 @@ fn presentation() {
 }
 
 fn main() {
+    // `cargo bench --bench bench -- multibody` runs the multibody part only.
+    if std::env::args().any(|a| a == "multibody") {
+        multibody::run();
+        return;
+    }
     large_mesh();
     // `cargo bench --bench bench -- large_mesh` runs the part above only.
     if std::env::args().any(|a| a == "large_mesh") {
@@ -402,6 +411,7 @@ fn main() {
     }
     kinematics::run();
     kinematics::animation();
+    multibody::run();
     presentation();
     sweeps();
     analyses();
