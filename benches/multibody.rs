@@ -38,7 +38,7 @@ pub fn run() {
         q.tire_rate_n_per_m,
         s.vehicle.gravity_m_s2,
     );
-    params.damper_n_s_per_m = 2500.0;
+    params.damper = wishbone::dynamics::damper::DamperLaw::Linear(2500.0);
     let model = Multibody::new(&params).unwrap();
     println!("multibody corner (passenger car, minimal coordinates, exact linkage):");
     let statics = mean_ms(200, || {

@@ -61,7 +61,8 @@ pub fn linearise(model: &Multibody, eq: &StaticEquilibrium) -> Linearised {
     let ks = law.rate_n_per_m(eq.forces.spring_deflection_m);
     // eq 26: −∂Q_s/∂s
     let k_ss = kt + ks * sp.rate * sp.rate - eq.forces.spring_n * sp.curvature_per_m + g * curved;
-    let c_ss = ct + p.damper_n_s_per_m * m.damper.rate * m.damper.rate;
+    // a table damper: the mean of its bump and rebound slopes at rest
+    let c_ss = ct + p.damper.linear_coefficient() * m.damper.rate * m.damper.rate;
     Linearised {
         mass: model.mass_matrix(m),
         damping: Matrix2::new(ct, ct, ct, c_ss),

@@ -232,8 +232,8 @@ impl Multibody {
         let g = p.gravity_m_s2;
         let spring_deflection_m = self.free_length_m - m.spring.length_m;
         let spring_n = p.spring.law.force_n(spring_deflection_m);
-        // compression rate −L̇ = −L′ṡ
-        let damper_n = -p.damper_n_s_per_m * m.damper.rate * qd[1];
+        // the damper's compression speed −L̇ = −L′ṡ
+        let damper_n = p.damper.force_and_slope(-m.damper.rate * qd[1]).0;
         let (tire_deflection_m, linear) = self.tire_linear(q, qd, road);
         let tire_n = match p.tire_contact {
             TireContact::Linear => linear,

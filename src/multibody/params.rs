@@ -1,7 +1,7 @@
 //! The multibody corner's input (docs/multibody.md §1): the hardpoints (a
 //! [`Corner`] of the kinematics), the three moving parts' masses, centres of
 //! mass and inertia tensors, the sprung body's mass, the spring law and its
-//! free length, the damper rate, the tyre and gravity; their defaults
+//! free length, the damper law, the tyre and gravity; their defaults
 //! (arms as slender rods, one per leg; the upright as the wheel's mass at the
 //! wheel centre with a disc's inertia) and their validation.
 //!
@@ -13,6 +13,7 @@
 
 use super::error::ParamsError;
 use super::spring::SpringLaw;
+use crate::dynamics::damper::{DamperBranch, DamperLaw};
 use crate::kinematics::corner::{Corner, Point, check};
 use nalgebra::{Matrix3, Vector3};
 
@@ -218,6 +219,72 @@ pub fn combine(pieces: &[(f64, Point, Matrix3<f64>)]) -> Part {
     }
 }
 
+/// Checks the damper law: a finite rate ≥ 0, or two branches of at least one
+/// point each, speeds > 0 strictly increasing, forces ≥ 0 and not falling.
+pub fn validate_damper(law: &DamperLaw) -> Result<(), ParamsError> {
+    match law {
+        DamperLaw::Linear(c) => {
+            if !(c.is_finite() && *c >= 0.0) {
+                return Err(ParamsError::OutOfRange {
+                    field: "damper.rate_n_s_per_m".into(),
+                    value: *c,
+                    problem: "the damper rate must be a finite number ≥ 0".into(),
+                });
+            }
+        }
+        DamperLaw::Table { bump, rebound } => {
+            for (name, b) in [("bump", bump), ("rebound", rebound)] {
+                check_branch(name, b)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+fn check_branch(name: &str, b: &DamperBranch) -> Result<(), ParamsError> {
+    let table = |col: &str, problem: String| ParamsError::Table {
+        field: format!("damper.{name}.{col}"),
+        problem,
+    };
+    let (v, f) = (&b.velocity_m_s, &b.force_n);
+    if v.is_empty() || v.len() != f.len() {
+        return Err(table(
+            "force_n",
+            format!(
+                "the branch needs as many forces as speeds, at least one: {} speeds, {} forces",
+                v.len(),
+                f.len()
+            ),
+        ));
+    }
+    for i in 0..v.len() {
+        let (prev_v, prev_f) = if i == 0 {
+            (0.0, 0.0)
+        } else {
+            (v[i - 1], f[i - 1])
+        };
+        if !(v[i].is_finite() && v[i] > prev_v) {
+            return Err(table(
+                "velocity_m_s",
+                format!(
+                    "not monotonic: entry {i} ({}) must be greater than {prev_v} (speeds > 0, strictly increasing)",
+                    v[i]
+                ),
+            ));
+        }
+        if !(f[i].is_finite() && f[i] >= prev_f) {
+            return Err(table(
+                "force_n",
+                format!(
+                    "not monotonic: entry {i} ({}) must be at least {prev_f} (forces ≥ 0, not falling with speed)",
+                    f[i]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The spring: its law and free length.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Spring {
@@ -253,8 +320,9 @@ pub struct MultibodyParams {
     pub upright: Part,
     /// The spring.
     pub spring: Spring,
-    /// Linear damper rate along the damper's line, N·s/m (≥ 0).
-    pub damper_n_s_per_m: f64,
+    /// The damper's force against its compression speed along its line
+    /// (the `[damping]` law: linear, or bump and rebound tables).
+    pub damper: DamperLaw,
     /// Tyre vertical rate, N/m (> 0).
     pub tire_rate_n_per_m: f64,
     /// Tyre vertical damping, N·s/m (≥ 0).
@@ -302,7 +370,7 @@ impl MultibodyParams {
                 },
                 free_length_m: None,
             },
-            damper_n_s_per_m: 0.0,
+            damper: DamperLaw::Linear(0.0),
             tire_rate_n_per_m,
             tire_damping_n_s_per_m: 0.0,
             tire_contact: TireContact::Linear,
@@ -346,7 +414,7 @@ impl MultibodyParams {
         if let Some(l0) = self.spring.free_length_m {
             positive("spring.free_length_m", l0, true)?;
         }
-        positive("damper_n_s_per_m", self.damper_n_s_per_m, false)?;
+        validate_damper(&self.damper)?;
         positive("tire_rate_n_per_m", self.tire_rate_n_per_m, true)?;
         positive("tire_damping_n_s_per_m", self.tire_damping_n_s_per_m, false)?;
         positive("gravity_m_s2", self.gravity_m_s2, false)?;

@@ -166,7 +166,7 @@ fn small_amplitude_response_equals_the_rigid_models() {
         crate::multibody::params::MultibodyParams::with_defaults(&c, mb, mw, 0.0, k, kt, 0.0);
     params.lower_arm = crate::multibody::params::Part::massless(c.lca_outer);
     params.upper_arm = crate::multibody::params::Part::massless(c.uca_outer);
-    params.damper_n_s_per_m = cd;
+    params.damper = crate::dynamics::damper::DamperLaw::Linear(cd);
     let model = Multibody::new(&params).unwrap();
     let (t0, d, h) = (0.02, 0.05, 1e-4);
     let w = 2.0 * std::f64::consts::PI / d;
@@ -287,7 +287,9 @@ fn a_run_that_comes_close_to_the_reach_completes() {
     // dropped at 3 m/s the body drives the wheel to within a few percent of
     // the reach; coarse tolerances (long trial steps that overshoot it)
     // must not stop the run
-    let model = Multibody::new(&car_params()).unwrap();
+    let mut params = car_params();
+    params.damper = crate::dynamics::damper::DamperLaw::Linear(3000.0);
+    let model = Multibody::new(&params).unwrap();
     let limit = crate::kinematics::follow::Follower::new(model.geometry.linkage)
         .follow(2.0)
         .clamp

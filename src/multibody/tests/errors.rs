@@ -2,6 +2,7 @@
 //! a free length that leaves no equilibrium says how far the search got.
 
 use super::{car_params, progressive};
+use crate::dynamics::damper::{DamperBranch, DamperLaw};
 use crate::multibody::error::ParamsError;
 use crate::multibody::model::Multibody;
 use crate::multibody::params::Inertia;
@@ -32,8 +33,8 @@ fn negative_masses_and_rates_are_rejected_with_their_key() {
         "tire_rate_n_per_m"
     );
     assert_eq!(
-        error_of(|p| p.damper_n_s_per_m = -5.0).field(),
-        "damper_n_s_per_m"
+        error_of(|p| p.damper = DamperLaw::Linear(-5.0)).field(),
+        "damper.rate_n_s_per_m"
     );
     assert_eq!(error_of(|p| p.gravity_m_s2 = -9.81).field(), "gravity_m_s2");
     assert_eq!(
@@ -139,4 +140,27 @@ fn a_free_length_with_no_equilibrium_in_reach_says_how_far_it_got() {
 fn bad_hardpoints_are_rejected_with_the_point() {
     let e = error_of(|p| p.corner.uca_rear = p.corner.uca_front);
     assert_eq!(e.field(), "uca_rear_m");
+}
+
+#[test]
+fn damper_tables_must_rise_with_speed() {
+    let branch = |v: Vec<f64>, f: Vec<f64>| DamperBranch {
+        velocity_m_s: v,
+        force_n: f,
+    };
+    let e = error_of(|p| {
+        p.damper = DamperLaw::Table {
+            bump: branch(vec![0.1, 0.5], vec![200.0, 500.0]),
+            rebound: branch(vec![0.2, 0.1], vec![300.0, 900.0]),
+        }
+    });
+    assert_eq!(e.field(), "damper.rebound.velocity_m_s");
+    assert!(e.to_string().contains("not monotonic"), "{e}");
+    let e = error_of(|p| {
+        p.damper = DamperLaw::Table {
+            bump: branch(vec![0.1, 0.5], vec![200.0, 150.0]),
+            rebound: branch(vec![0.1], vec![300.0]),
+        }
+    });
+    assert_eq!(e.field(), "damper.bump.force_n");
 }

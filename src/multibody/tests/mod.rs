@@ -11,6 +11,7 @@ mod statics;
 
 use super::params::{MultibodyParams, Part, Spring, TireContact, combine};
 use super::spring::SpringLaw;
+use crate::dynamics::damper::{DamperBranch, DamperLaw};
 use crate::kinematics::corner::{Corner, Point, SpringArm};
 use nalgebra::Matrix3;
 
@@ -120,7 +121,17 @@ pub(super) fn car_params() -> MultibodyParams {
         law: progressive(),
         free_length_m: None,
     };
-    params.damper_n_s_per_m = 3000.0;
+    // a digressive damper: bump softer than rebound, flattening with speed
+    params.damper = DamperLaw::Table {
+        bump: DamperBranch {
+            velocity_m_s: vec![0.1, 0.5],
+            force_n: vec![250.0, 600.0],
+        },
+        rebound: DamperBranch {
+            velocity_m_s: vec![0.1, 0.5],
+            force_n: vec![450.0, 1200.0],
+        },
+    };
     params.tire_damping_n_s_per_m = 150.0;
     params.tire_contact = TireContact::Unilateral;
     params
@@ -129,7 +140,7 @@ pub(super) fn car_params() -> MultibodyParams {
 /// The same without any damping and with linear contact (conservative).
 pub(super) fn conservative_params() -> MultibodyParams {
     let mut params = car_params();
-    params.damper_n_s_per_m = 0.0;
+    params.damper = DamperLaw::Linear(0.0);
     params.tire_damping_n_s_per_m = 0.0;
     params.tire_contact = TireContact::Linear;
     params.spring.law = SpringLaw::Linear {
