@@ -39,8 +39,9 @@
 //! forces; the tyre's vertical force acts on the vertical line through the
 //! wheel centre; the rack is fixed to the body; bushings are rigid.
 //!
-//! This module uses only `kinematics`, `dynamics::dopri` and nalgebra; no
-//! command, viewer or drawing types.
+//! This module uses only `kinematics`, `dynamics::dopri` (the integrator),
+//! `dynamics::damper` (the damper law) and nalgebra; no command, scene,
+//! viewer or drawing types.
 
 pub mod error;
 pub mod joints;
