@@ -1,6 +1,8 @@
 //! The force at every joint from Newton–Euler on each part, given the
 //! motion and the accelerations (docs/multibody.md §5, eqs 18–21).
 //!
+//! The stops act along the damper's line with the damper.
+//!
 //! Unknowns: the forces the arms exert on the upright at the ball joints,
 //! F_B (`lca_outer`) and F_A (`uca_outer`), and the tie rod's tension τ
 //! (a massless two-force link: it pulls the upright toward the rack with
@@ -83,7 +85,7 @@ pub fn joint_forces(
     let tire = Vector3::z() * f.tire_n;
     // element forces on the arm carrying the seats: −F·ê at the seat
     let spring_on_arm = -m.spring.unit * f.spring_n;
-    let damper_on_arm = -m.damper.unit * f.damper_n;
+    let damper_on_arm = -m.damper.unit * (f.damper_n + f.stop_n);
     let on_upper = model.params.corner.spring_arm == crate::kinematics::SpringArm::Upper;
     let loads = |arm: usize| -> Vec<(Vector3<f64>, Vector3<f64>)> {
         if (arm == UPPER_ARM) == on_upper {

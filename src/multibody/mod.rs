@@ -22,7 +22,7 @@
 //! | [`joints`] | the force at every joint from Newton–Euler on each part (eqs 18–21) |
 //! | [`statics`] | the static equilibrium under gravity (eqs 22–24) |
 //! | [`linear`] | M, C, K at rest, natural frequencies, damping ratios, mode shapes (eqs 25–28) |
-//! | [`simulate`] | the time response over a road, tyre lift-off located (eqs 29–30) |
+//! | [`simulate`] | the time response over a road, tyre lift-off and stop contacts located (eqs 29–30) |
 //!
 //! Entry points for the integration into the scene and commands:
 //! [`MultibodyParams::with_defaults`] (from a kinematics [`crate::kinematics::Corner`]
@@ -40,7 +40,8 @@
 //! wheel centre; the rack is fixed to the body; bushings are rigid.
 //!
 //! This module uses only `kinematics`, `dynamics::dopri` (the integrator),
-//! `dynamics::damper` (the damper law) and nalgebra; no command, scene,
+//! `dynamics::damper` (the damper law), `dynamics::nonlinear::elements`
+//! (the stop law) and nalgebra; no command, scene,
 //! viewer or drawing types.
 
 pub mod error;

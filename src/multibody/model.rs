@@ -2,12 +2,14 @@
 //! (docs/multibody.md §3–4): the mass matrix from the velocity Jacobians,
 //! M(s) = Σ Jᵀ diag(m, I) J (eq 10), the quadratic velocity terms from their
 //! derivatives along s (eq 11), the generalized forces of gravity, the
-//! spring and the damper along their 3-D lines and the tyre (eqs 12–14), and
-//! the total energy (eq 15) the conservative model keeps.
+//! spring, the damper and its stops along their 3-D lines and the tyre
+//! (eqs 12–14), the total energy (eq 15) the conservative model keeps, and
+//! the switching elements' event values (eq 30).
 
 use super::error::ParamsError;
 use super::motion::{Geometry, Motion};
 use super::params::{MultibodyParams, TireContact};
+use crate::dynamics::nonlinear::elements::Stop;
 use crate::kinematics::follow::Follower;
 use nalgebra::{Matrix2, Vector2};
 
@@ -23,7 +25,18 @@ pub struct Multibody {
     pub free_length_m: f64,
     /// Whether L₀ was not given and comes from the design-pose equilibrium (eq 16).
     pub free_length_from_equilibrium: bool,
+    /// The damper's length at the static equilibrium, m: where the stops'
+    /// travels start.
+    pub damper_reference_m: f64,
 }
+
+/// Which switching elements are engaged, frozen between events:
+/// [tyre in contact, bump stop, rebound stop] ([`ELEMENT_NAMES`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Mode(pub [bool; 3]);
+
+/// The switching elements' names.
+pub const ELEMENT_NAMES: [&str; 3] = ["tyre", "bump_stop", "rebound_stop"];
 
 /// The element forces of one state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,6 +47,8 @@ pub struct ElementForces {
     pub spring_deflection_m: f64,
     /// Damper force along its line, compression + , N.
     pub damper_n: f64,
+    /// Bump less rebound stop force along the damper's line, compression + , N.
+    pub stop_n: f64,
     /// Tyre vertical force, compression + , N.
     pub tire_n: f64,
     /// Tyre deflection u − z_b − s, m.
@@ -112,6 +127,7 @@ impl Multibody {
             geometry,
             free_length_m: 0.0,
             free_length_from_equilibrium: params.spring.free_length_m.is_none(),
+            damper_reference_m: (params.corner.damper_upper - params.corner.damper_lower).norm(),
         };
         model.free_length_m = match params.spring.free_length_m {
             Some(l0) => l0,
@@ -127,6 +143,11 @@ impl Multibody {
                 m.spring.length_m + params.spring.law.deflection_for_m(force)
             }
         };
+        if params.stops.is_some() {
+            // the stops' travels start at the equilibrium (they are clear of it)
+            let eq = super::statics::static_equilibrium(&model)?;
+            model.damper_reference_m = eq.motion.damper.length_m;
+        }
         Ok(model)
     }
 
@@ -188,13 +209,7 @@ impl Multibody {
         qd: &Vector2<f64>,
         road: &RoadPoint,
     ) -> ElementForces {
-        self.forces_in_contact(m, q, qd, road, None)
-    }
-
-    /// Whether the unilateral tyre presses on the road at this state:
-    /// compressed and pushing (the linear contact always is).
-    pub fn in_contact(&self, q: &Vector2<f64>, qd: &Vector2<f64>, road: &RoadPoint) -> bool {
-        self.params.tire_contact == TireContact::Linear || self.contact_value(q, qd, road) > 0.0
+        self.forces_in_mode(m, q, qd, road, None)
     }
 
     /// The tyre's compression and its force as a linear spring-damper.
@@ -217,16 +232,56 @@ impl Multibody {
         (self.params.tire_rate_n_per_m * delta).min(force)
     }
 
-    /// As [`Multibody::forces`] with the unilateral tyre's contact frozen
-    /// (`Some(true)`: the linear force even where it pulls, `Some(false)`: none),
-    /// so that each stretch between lift-off and landing is smooth.
-    pub fn forces_in_contact(
+    /// The event values of the switching elements (eq 30), each engaged
+    /// where its value is positive: the tyre's P (always 1 for the linear contact), the bump stop's
+    /// penetration e_b = (L_d* − L_d) − travel, the rebound stop's
+    /// e_r = (L_d − L_d*) − travel (L_d* the damper's length at rest; −1
+    /// without stops).
+    pub fn event_values(
         &self,
         m: &Motion,
         q: &Vector2<f64>,
         qd: &Vector2<f64>,
         road: &RoadPoint,
-        contact: Option<bool>,
+    ) -> [f64; 3] {
+        let tire = match self.params.tire_contact {
+            TireContact::Linear => 1.0,
+            TireContact::Unilateral => self.contact_value(q, qd, road),
+        };
+        let compression = self.damper_reference_m - m.damper.length_m;
+        match &self.params.stops {
+            Some(st) => [
+                tire,
+                compression - st.bump.travel_m,
+                -compression - st.rebound.travel_m,
+            ],
+            None => [tire, -1.0, -1.0],
+        }
+    }
+
+    /// The elements engaged at a state.
+    pub fn mode_at(
+        &self,
+        m: &Motion,
+        q: &Vector2<f64>,
+        qd: &Vector2<f64>,
+        road: &RoadPoint,
+    ) -> Mode {
+        let v = self.event_values(m, q, qd, road);
+        Mode([v[0] > 0.0, v[1] > 0.0, v[2] > 0.0])
+    }
+
+    /// As [`Multibody::forces`] with the switching elements frozen
+    /// (`Some(mode)`: an engaged element's force law holds even a little past
+    /// its switching point, a disengaged one gives nothing), so that each
+    /// stretch between events is smooth.
+    pub fn forces_in_mode(
+        &self,
+        m: &Motion,
+        q: &Vector2<f64>,
+        qd: &Vector2<f64>,
+        road: &RoadPoint,
+        mode: Option<Mode>,
     ) -> ElementForces {
         let p = &self.params;
         let g = p.gravity_m_s2;
@@ -237,22 +292,37 @@ impl Multibody {
         let (tire_deflection_m, linear) = self.tire_linear(q, qd, road);
         let tire_n = match p.tire_contact {
             TireContact::Linear => linear,
-            TireContact::Unilateral => match contact {
-                Some(true) => linear,
-                Some(false) => 0.0,
+            TireContact::Unilateral => match mode {
+                Some(Mode([true, ..])) => linear,
+                Some(_) => 0.0,
                 None if tire_deflection_m > 0.0 => linear.max(0.0),
                 None => 0.0,
             },
         };
+        let stop_n = match &p.stops {
+            None => 0.0,
+            Some(st) => {
+                let v = self.event_values(m, q, qd, road);
+                let law = |stop: &Stop, e: f64, on: Option<bool>| match on {
+                    Some(true) => stop.rate_n_per_m * e + stop.cubic_n_per_m3 * e.powi(3),
+                    Some(false) => 0.0,
+                    None => stop.force_and_slope(e).0,
+                };
+                // bump pushes the ends apart, rebound pulls them together
+                law(&st.bump, v[1], mode.map(|md| md.0[1]))
+                    - law(&st.rebound, v[2], mode.map(|md| md.0[2]))
+            }
+        };
         let lifted: f64 = m.parts.iter().map(|p| p.mass_kg * p.com.v.z).sum();
         let generalized_n = Vector2::new(
             -g * self.total_mass_kg() + tire_n,
-            -g * lifted + tire_n + spring_n * m.spring.rate + damper_n * m.damper.rate,
+            -g * lifted + tire_n + spring_n * m.spring.rate + (damper_n + stop_n) * m.damper.rate,
         );
         ElementForces {
             spring_n,
             spring_deflection_m,
             damper_n,
+            stop_n,
             tire_n,
             tire_deflection_m,
             generalized_n,
@@ -284,11 +354,18 @@ impl Multibody {
             .spring
             .law
             .energy_j(self.free_length_m - m.spring.length_m);
+        let stops = match &p.stops {
+            Some(st) => {
+                let v = self.event_values(m, q, qd, &RoadPoint::default());
+                st.bump.energy(v[1]) + st.rebound.energy(v[2])
+            }
+            None => 0.0,
+        };
         let dt = road_m - q[0] - q[1];
         let tire = match p.tire_contact {
             TireContact::Unilateral if dt <= 0.0 => 0.0,
             _ => 0.5 * p.tire_rate_n_per_m * dt * dt,
         };
-        kinetic + gravity + spring + tire
+        kinetic + gravity + spring + stops + tire
     }
 }

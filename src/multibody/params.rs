@@ -14,6 +14,7 @@
 use super::error::ParamsError;
 use super::spring::SpringLaw;
 use crate::dynamics::damper::{DamperBranch, DamperLaw};
+use crate::dynamics::nonlinear::elements::Stops;
 use crate::kinematics::corner::{Corner, Point, check};
 use nalgebra::{Matrix3, Vector3};
 
@@ -323,6 +324,9 @@ pub struct MultibodyParams {
     /// The damper's force against its compression speed along its line
     /// (the `[damping]` law: linear, or bump and rebound tables).
     pub damper: DamperLaw,
+    /// Bump and rebound stops on the damper's length, their travel from
+    /// the static equilibrium (the `[stops]` table); `None`: no stops.
+    pub stops: Option<Stops>,
     /// Tyre vertical rate, N/m (> 0).
     pub tire_rate_n_per_m: f64,
     /// Tyre vertical damping, N·s/m (≥ 0).
@@ -371,6 +375,7 @@ impl MultibodyParams {
                 free_length_m: None,
             },
             damper: DamperLaw::Linear(0.0),
+            stops: None,
             tire_rate_n_per_m,
             tire_damping_n_s_per_m: 0.0,
             tire_contact: TireContact::Linear,
@@ -415,6 +420,21 @@ impl MultibodyParams {
             positive("spring.free_length_m", l0, true)?;
         }
         validate_damper(&self.damper)?;
+        if let Some(st) = &self.stops {
+            for (name, stop) in [("bump", &st.bump), ("rebound", &st.rebound)] {
+                positive(&format!("stops.{name}.travel_m"), stop.travel_m, true)?;
+                positive(
+                    &format!("stops.{name}.rate_n_per_m"),
+                    stop.rate_n_per_m,
+                    false,
+                )?;
+                positive(
+                    &format!("stops.{name}.cubic_n_per_m3"),
+                    stop.cubic_n_per_m3,
+                    false,
+                )?;
+            }
+        }
         positive("tire_rate_n_per_m", self.tire_rate_n_per_m, true)?;
         positive("tire_damping_n_s_per_m", self.tire_damping_n_s_per_m, false)?;
         positive("gravity_m_s2", self.gravity_m_s2, false)?;

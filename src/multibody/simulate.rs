@@ -15,16 +15,17 @@
 //! 1 ns of the first, from another trial step), the run stops with [`SimulationError::LeftReach`],
 //! which keeps every sample so far.
 //!
-//! Lift-off and landing of the unilateral tyre are located in time (eq 30):
-//! the contact is frozen over each stretch so the right-hand side is smooth;
-//! where the event value changes sign over an output interval, bisection on
-//! the integrated solution finds the instant to 1e-12 s and the integration
-//! restarts there with the contact switched. A spring table's kinks are
+//! Lift-off and landing of the unilateral tyre and the stops' contacts are
+//! located in time (eq 30): which elements are engaged is frozen over each
+//! stretch so the right-hand side is smooth; where an event value leaves
+//! its side over an output interval, bisection on the integrated solution
+//! finds the instant to 1e-12 s and the integration restarts there with the
+//! element switched. A spring table's and a damper table's kinks are
 //! taken by the error control (shorter steps).
 
 use super::error::ParamsError;
 use super::joints::{JointForces, joint_forces};
-use super::model::{Multibody, OutOfReach, RoadPoint, Tracker};
+use super::model::{ELEMENT_NAMES, Mode, Multibody, OutOfReach, RoadPoint, Tracker};
 use super::motion::bump;
 use super::params::TireContact;
 use super::statics::{StaticEquilibrium, static_equilibrium};
@@ -102,6 +103,8 @@ pub struct Sample {
     pub spring_force_n: f64,
     /// Damper force along its line (total), compression + , N.
     pub damper_force_n: f64,
+    /// Bump less rebound stop force along the damper's line, compression + , N.
+    pub stop_force_n: f64,
     /// Camber angle, deg.
     pub camber_deg: f64,
     /// Toe angle, deg, toe-in +.
@@ -125,16 +128,19 @@ pub struct RunStats {
     pub rhs_evaluations: u64,
 }
 
-/// The most lift-offs and landings within one output interval.
+/// The most switches within one output interval.
 pub const MAX_EVENTS_PER_OUTPUT: usize = 100;
 
-/// A lift-off or landing of the unilateral tyre.
+/// A switch of the unilateral tyre (landing: engaged, lift-off: not) or
+/// of a stop (contact: engaged).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ContactEvent {
+pub struct SwitchEvent {
     /// When, s (to 1e-12 s).
     pub t_s: f64,
-    /// True at lift-off, false at landing.
-    pub lifted: bool,
+    /// `tyre`, `bump_stop` or `rebound_stop`.
+    pub element: &'static str,
+    /// Engaged from here on.
+    pub engaged: bool,
 }
 
 /// A finished (or stopped) run.
@@ -144,8 +150,9 @@ pub struct Response {
     pub equilibrium: StaticEquilibrium,
     /// One sample per output time.
     pub samples: Vec<Sample>,
-    /// The unilateral tyre's lift-offs and landings, located in time.
-    pub events: Vec<ContactEvent>,
+    /// The unilateral tyre's lift-offs and landings and the stops'
+    /// contacts, located in time.
+    pub events: Vec<SwitchEvent>,
     /// Counters.
     pub stats: RunStats,
 }
@@ -199,13 +206,13 @@ struct ReachWatch {
     terminal: bool,
 }
 
-/// One integration of the frozen-contact equations from `*t` to `t_end`.
+/// One integration of the frozen-mode equations from `*t` to `t_end`.
 #[allow(clippy::too_many_arguments)]
 fn advance(
     model: &Multibody,
     road: &dyn RoadProfile,
     tracker: &mut Tracker,
-    contact: bool,
+    mode: Mode,
     dp: &mut DormandPrince,
     t: &mut f64,
     y: &mut DVector<f64>,
@@ -221,7 +228,7 @@ fn advance(
         let solved = tracker.motion(model, q[1]);
         let qdd = match &solved {
             Ok(m) => {
-                let f = model.forces_in_contact(m, &q, &qd, &road.at(tt), Some(contact));
+                let f = model.forces_in_mode(m, &q, &qd, &road.at(tt), Some(mode));
                 model.acceleration(m, &f, qd[1])
             }
             Err(_) => None,
@@ -260,19 +267,26 @@ fn advance(
     dp.integrate_to(&mut rhs, t, y, t_end)
 }
 
-/// Whether the frozen contact still holds at a state vector: the event
-/// value of eq 30 on the side of the mode (≥ 0 in contact, ≤ 0 lifted).
-fn mode_holds(
+/// Which elements of the frozen `mode` are off their side at a state
+/// vector (eq 30: an engaged element's value ≥ 0, a disengaged one's ≤ 0);
+/// none where the pose cannot be solved (the integration reports that).
+fn off_side(
     model: &Multibody,
+    tracker: &mut Tracker,
     road: &dyn RoadProfile,
     t: f64,
     y: &DVector<f64>,
-    contact: bool,
-) -> bool {
+    mode: Mode,
+) -> [bool; 3] {
     let q = Vector2::new(y[0], y[1]);
     let qd = Vector2::new(y[2], y[3]);
-    let v = model.contact_value(&q, &qd, &road.at(t));
-    if contact { v >= 0.0 } else { v <= 0.0 }
+    match tracker.motion(model, q[1]) {
+        Ok(m) => {
+            let v = model.event_values(&m, &q, &qd, &road.at(t));
+            std::array::from_fn(|i| if mode.0[i] { v[i] < 0.0 } else { v[i] > 0.0 })
+        }
+        Err(_) => [false; 3],
+    }
 }
 
 /// Runs `model` over `road` from its static equilibrium.
@@ -293,8 +307,12 @@ pub fn simulate(
         .unwrap_or((Vector2::zeros(), Vector2::zeros()));
     let q0 = eq.q + dq;
     let mut y = DVector::from_vec(vec![q0[0], q0[1], qd0[0], qd0[1]]);
-    let unilateral = model.params.tire_contact == TireContact::Unilateral;
-    let mut contact = model.in_contact(&q0, &qd0, &road.at(0.0));
+    let switching =
+        model.params.tire_contact == TireContact::Unilateral || model.params.stops.is_some();
+    let mut mode = match model.motion_at(q0[1]) {
+        Ok(m) => model.mode_at(&m, &q0, &qd0, &road.at(0.0)),
+        Err(_) => Mode([true, false, false]),
+    };
     let new_dp = || {
         DormandPrince::new(
             4,
@@ -325,18 +343,21 @@ pub fn simulate(
                 model,
                 road,
                 &mut tracker,
-                contact,
+                mode,
                 &mut dp,
                 &mut t,
                 &mut y,
                 t_k,
                 &mut watch,
             );
-            if r.is_err() || !unilateral || mode_holds(model, road, t, &y, contact) {
+            if r.is_err()
+                || !switching
+                || !off_side(model, &mut tracker, road, t, &y, mode).contains(&true)
+            {
                 break;
             }
-            // the contact switched within (t0, t]: locate it by bisection on
-            // the integrated solution to 1e-12 s, restart there switched
+            // an element switched within (t0, t]: locate the first switch by
+            // bisection on the integrated solution to 1e-12 s, restart there
             let (mut lo, mut hi) = (t0, t);
             let mut at_hi = (y.clone(), dp.clone());
             while hi - lo > 1e-12 * hi.max(1.0) {
@@ -346,7 +367,7 @@ pub fn simulate(
                     model,
                     road,
                     &mut tracker,
-                    contact,
+                    mode,
                     &mut d,
                     &mut tt,
                     &mut yy,
@@ -356,7 +377,7 @@ pub fn simulate(
                 if rr.is_err() {
                     break;
                 }
-                if !mode_holds(model, road, mid, &yy, contact) {
+                if off_side(model, &mut tracker, road, mid, &yy, mode).contains(&true) {
                     hi = mid;
                     at_hi = (yy, d);
                 } else {
@@ -368,19 +389,25 @@ pub fn simulate(
             done.accepted_steps += d.accepted_steps + dp.accepted_steps - dp0.accepted_steps;
             done.rejected_steps += d.rejected_steps + dp.rejected_steps - dp0.rejected_steps;
             done.rhs_evaluations += d.rhs_evaluations + dp.rhs_evaluations - dp0.rhs_evaluations;
+            let flips = off_side(model, &mut tracker, road, hi, &at_hi.0, mode);
             t = hi;
             y = at_hi.0;
-            contact = !contact;
-            response.events.push(ContactEvent {
-                t_s: hi,
-                lifted: !contact,
-            });
+            for (i, flip) in flips.iter().enumerate() {
+                if *flip {
+                    mode.0[i] = !mode.0[i];
+                    response.events.push(SwitchEvent {
+                        t_s: hi,
+                        element: ELEMENT_NAMES[i],
+                        engaged: mode.0[i],
+                    });
+                }
+            }
             if response.events.len() - events_before > MAX_EVENTS_PER_OUTPUT {
                 response.stats = done;
                 return Err(SimulationError::Integrator {
                     t_s: hi,
                     reason: format!(
-                        "the tyre lifts off and lands more than {MAX_EVENTS_PER_OUTPUT} times in one output interval (chattering)"
+                        "the tyre or a stop switches more than {MAX_EVENTS_PER_OUTPUT} times in one output interval (chattering)"
                     ),
                     partial: Box::new(response),
                 });
@@ -428,7 +455,7 @@ pub fn simulate(
                 });
             }
         };
-        let f = model.forces_in_contact(&m, &q, &qd, &road_k, Some(contact));
+        let f = model.forces_in_mode(&m, &q, &qd, &road_k, Some(mode));
         let qdd = model
             .acceleration(&m, &f, qd[1])
             .unwrap_or_else(|| Vector2::repeat(f64::NAN));
@@ -445,6 +472,7 @@ pub fn simulate(
             tire_force_n: f.tire_n - eq.tire_force_n,
             spring_force_n: f.spring_n,
             damper_force_n: f.damper_n,
+            stop_force_n: f.stop_n,
             camber_deg: km.camber_rad.to_degrees(),
             toe_deg: km.toe_rad.to_degrees(),
             half_track_change_m: km.contact_patch.y - design.contact_patch.y,

@@ -252,7 +252,8 @@ fn the_tyre_lifts_off_and_lands_at_located_instants_and_energy_is_kept() {
     let r = simulate(&model, &flat_road, &settings).unwrap();
     assert!(r.events.len() >= 2, "{:?}", r.events);
     for (i, e) in r.events.iter().enumerate() {
-        assert_eq!(e.lifted, i % 2 == 0, "lift-offs and landings alternate");
+        assert_eq!(e.element, "tyre");
+        assert_eq!(e.engaged, i % 2 == 1, "lift-offs and landings alternate");
     }
     let eq = &r.equilibrium;
     let rest = model.energy_j(&eq.motion, &eq.q, &Vector2::zeros(), 0.0);
@@ -306,4 +307,75 @@ fn a_run_that_comes_close_to_the_reach_completes() {
     let r = simulate(&model, &flat_road, &settings).expect("within reach");
     let peak = r.samples.iter().map(|s| s.q[1]).fold(f64::MIN, f64::max);
     assert!(peak > 0.9 * limit && peak < limit, "peak {peak} of {limit}");
+}
+
+#[test]
+fn the_stops_engage_at_located_instants_and_energy_is_kept() {
+    // the conservative corner with progressive bump and rebound stops on the
+    // damper's length (20 mm and 25 mm from rest), the body dropped at
+    // 1 m/s: the stops store ½ke² + ¼k₃e⁴, smooth enough at contact that
+    // with each switch located the energy holds to 1e-8 of the motion's
+    use crate::dynamics::nonlinear::elements::{Stop, Stops};
+    let mut params = conservative_params();
+    params.stops = Some(Stops {
+        bump: Stop {
+            travel_m: 0.02,
+            rate_n_per_m: 2e5,
+            cubic_n_per_m3: 1e8,
+        },
+        rebound: Stop {
+            travel_m: 0.025,
+            rate_n_per_m: 2e5,
+            cubic_n_per_m3: 1e8,
+        },
+    });
+    let model = Multibody::new(&params).unwrap();
+    let settings = SimSettings {
+        duration_s: 2.0,
+        output_dt_s: 0.002,
+        rtol: 1e-12,
+        atol: 1e-14,
+        max_steps_per_output: 1_000_000,
+        initial: Some((Vector2::zeros(), Vector2::new(-1.0, 1.0))),
+    };
+    let r = simulate(&model, &flat_road, &settings).unwrap();
+    let bumps: Vec<_> = r
+        .events
+        .iter()
+        .filter(|e| e.element == "bump_stop")
+        .collect();
+    assert!(bumps.len() >= 2, "{:?}", r.events);
+    for (i, e) in bumps.iter().enumerate() {
+        assert_eq!(e.engaged, i % 2 == 0, "contacts and releases alternate");
+    }
+    let eq = &r.equilibrium;
+    let rest = model.energy_j(&eq.motion, &eq.q, &Vector2::zeros(), 0.0);
+    let e0 = r.samples[0].energy_j;
+    let worst = r
+        .samples
+        .iter()
+        .map(|s| (s.energy_j - e0).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= 1e-8 * (e0 - rest),
+        "drift {worst:e} J of {} J",
+        e0 - rest
+    );
+    // the stop force: the bump stop's law past its travel, nothing inside
+    let st = params.stops.unwrap();
+    for s in &r.samples {
+        let m = model.motion_at(s.q[1]).unwrap();
+        let compression = model.damper_reference_m - m.damper.length_m;
+        let want = st.bump.force_and_slope(compression - st.bump.travel_m).0
+            - st.rebound
+                .force_and_slope(-compression - st.rebound.travel_m)
+                .0;
+        assert!((s.stop_force_n - want).abs() <= 1e-9 * want.abs().max(1.0));
+    }
+    assert!(r.samples.iter().any(|s| s.stop_force_n > 100.0));
+    // at rest the stops are clear: the equilibrium is the one without them
+    let free = Multibody::new(&conservative_params()).unwrap();
+    let eq_free = crate::multibody::statics::static_equilibrium(&free).unwrap();
+    assert_eq!(eq.q, eq_free.q);
+    assert_eq!(eq.forces.stop_n, 0.0);
 }

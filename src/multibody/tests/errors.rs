@@ -164,3 +164,27 @@ fn damper_tables_must_rise_with_speed() {
     });
     assert_eq!(e.field(), "damper.bump.force_n");
 }
+
+#[test]
+fn stops_need_a_positive_travel_and_rates() {
+    use crate::dynamics::nonlinear::elements::{Stop, Stops};
+    let stop = |travel_m: f64, rate_n_per_m: f64| Stop {
+        travel_m,
+        rate_n_per_m,
+        cubic_n_per_m3: 0.0,
+    };
+    let e = error_of(|p| {
+        p.stops = Some(Stops {
+            bump: stop(0.0, 1e5),
+            rebound: stop(0.02, 1e5),
+        })
+    });
+    assert_eq!(e.field(), "stops.bump.travel_m");
+    let e = error_of(|p| {
+        p.stops = Some(Stops {
+            bump: stop(0.02, 1e5),
+            rebound: stop(0.02, -1.0),
+        })
+    });
+    assert_eq!(e.field(), "stops.rebound.rate_n_per_m");
+}
