@@ -80,6 +80,39 @@ impl Default for SimSettings {
     }
 }
 
+impl SimSettings {
+    /// Checks the settings: a duration ≥ 0, an output interval, tolerances
+    /// and a step budget > 0, all finite.
+    pub fn validate(&self) -> Result<(), ParamsError> {
+        for (field, v, strict) in [
+            ("simulation.duration_s", self.duration_s, false),
+            ("simulation.output_dt_s", self.output_dt_s, true),
+            ("simulation.rtol", self.rtol, true),
+            ("simulation.atol", self.atol, true),
+        ] {
+            if !(v.is_finite() && if strict { v > 0.0 } else { v >= 0.0 }) {
+                return Err(ParamsError::OutOfRange {
+                    field: field.into(),
+                    value: v,
+                    problem: if strict {
+                        "must be a finite number > 0".into()
+                    } else {
+                        "must be a finite number ≥ 0".into()
+                    },
+                });
+            }
+        }
+        if self.max_steps_per_output == 0 {
+            return Err(ParamsError::OutOfRange {
+                field: "simulation.max_steps_per_output".into(),
+                value: 0.0,
+                problem: "must be at least 1".into(),
+            });
+        }
+        Ok(())
+    }
+}
+
 /// One output instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
@@ -295,6 +328,7 @@ pub fn simulate(
     road: &dyn RoadProfile,
     settings: &SimSettings,
 ) -> Result<Response, SimulationError> {
+    settings.validate()?;
     let eq = static_equilibrium(model)?;
     let mut response = Response {
         equilibrium: eq.clone(),

@@ -73,9 +73,18 @@ fn joint_forces_balance_every_part_in_motion() {
     let r = simulate(&model, &road, &settings).unwrap();
     let g = params.gravity_m_s2;
     let mut peak: f64 = 0.0;
+    let c = &params.corner;
+    let (tie, kingpin) = (
+        (c.tierod_outer - c.tierod_inner).norm(),
+        (c.uca_outer - c.lca_outer).norm(),
+    );
     for s in &r.samples {
         let j = &s.joints;
         assert!(j.residual < 1e-6, "t {}: residual {}", s.t_s, j.residual);
+        // no constraint drift: the tie rod and the upright keep their lengths
+        let pose = model.motion_at(s.q[1]).unwrap().pose;
+        assert!(((pose.tierod_outer - pose.tierod_inner).norm() - tie).abs() < 1e-12);
+        assert!(((pose.uca_outer - pose.lca_outer).norm() - kingpin).abs() < 1e-12);
         // the body: m_b z̈_b = forces on it − m_b g (vertical guide)
         let spring_top = model.motion_at(s.q[1]).unwrap();
         let on_body = -(j.lca_front_n + j.lca_rear_n + j.uca_front_n + j.uca_rear_n)

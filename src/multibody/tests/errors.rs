@@ -188,3 +188,37 @@ fn stops_need_a_positive_travel_and_rates() {
     });
     assert_eq!(e.field(), "stops.rebound.rate_n_per_m");
 }
+
+#[test]
+fn bad_run_settings_are_rejected_before_the_run() {
+    use crate::multibody::simulate::{SimSettings, SimulationError, flat_road, simulate};
+    let model = Multibody::new(&car_params()).unwrap();
+    for (settings, field) in [
+        (
+            SimSettings {
+                output_dt_s: 0.0,
+                ..SimSettings::default()
+            },
+            "simulation.output_dt_s",
+        ),
+        (
+            SimSettings {
+                duration_s: f64::NAN,
+                ..SimSettings::default()
+            },
+            "simulation.duration_s",
+        ),
+        (
+            SimSettings {
+                rtol: -1e-6,
+                ..SimSettings::default()
+            },
+            "simulation.rtol",
+        ),
+    ] {
+        match simulate(&model, &flat_road, &settings) {
+            Err(SimulationError::Params(e)) => assert_eq!(e.field(), field),
+            other => panic!("expected a settings error, got {other:?}"),
+        }
+    }
+}
