@@ -23,6 +23,7 @@
 //! | [`statics`] | the static equilibrium under gravity (eqs 22–24) |
 //! | [`linear`] | M, C, K at rest, natural frequencies, damping ratios, mode shapes (eqs 25–28) |
 //! | [`simulate`] | the time response over a road, tyre lift-off and stop contacts located (eqs 29–30) |
+//! | `stepping` | one stretch of the integration, the reach watch, the event test (eqs 29–30) |
 //!
 //! Entry points for the integration into the scene and commands:
 //! [`MultibodyParams::with_defaults`] (from a kinematics [`crate::kinematics::Corner`]
@@ -53,6 +54,7 @@ pub mod params;
 pub mod simulate;
 pub mod spring;
 pub mod statics;
+mod stepping;
 
 pub use error::ParamsError;
 pub use model::{Multibody, RoadPoint};

@@ -201,7 +201,7 @@ impl Multibody {
     }
 
     /// The element forces and generalized forces at q, q̇ (eqs 12–14), the
-    /// unilateral tyre's contact decided by the state.
+    /// switching elements (tyre contact, stops) decided by the state.
     pub fn forces(
         &self,
         m: &Motion,
