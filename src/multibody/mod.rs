@@ -17,6 +17,7 @@
 //! | [`params`] | parts, spring, damper, tyre, gravity; defaults; validation (eqs 1–3) |
 //! | [`spring`] | the spring's force law: linear or a piecewise-linear table (eq 12) |
 //! | [`error`] | the typed errors: field and violated constraint |
+//! | [`channels`] | the response's columns under the names, their peaks and RMS |
 //! | [`motion`] | the kinematic state at one travel, velocity Jacobians and their derivatives (eqs 4–9) |
 //! | [`model`] | mass matrix, velocity terms, generalized forces, energy (eqs 10–17) |
 //! | [`joints`] | the force at every joint from Newton–Euler on each part (eqs 18–21) |
@@ -45,6 +46,7 @@
 //! (the stop law) and nalgebra; no command, scene,
 //! viewer or drawing types.
 
+pub mod channels;
 pub mod error;
 pub mod joints;
 pub mod linear;

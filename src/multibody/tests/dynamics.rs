@@ -104,6 +104,37 @@ fn joint_forces_balance_every_part_in_motion() {
             - a * m.mass_kg;
         assert!(sum.amax() < 1e-6, "t {}: upright off by {sum:?}", s.t_s);
     }
+    // the columns and their summary
+    let names = crate::multibody::channels::names();
+    assert_eq!(
+        names.len(),
+        crate::multibody::channels::values(&r.samples[0]).len()
+    );
+    assert!(names.contains(&"joint_force_uca_rear_z_n".to_string()));
+    let summary = crate::multibody::channels::summarize(&r.samples);
+    let body = summary
+        .iter()
+        .find(|c| c.name == "body_displacement_m")
+        .unwrap();
+    let n = r.samples.len() as f64;
+    let rms = (r
+        .samples
+        .iter()
+        .map(|s| s.body_displacement_m.powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt();
+    assert!((body.rms - rms).abs() < 1e-15 && body.peak >= body.max && body.max > 0.0);
+    let lz = summary
+        .iter()
+        .find(|c| c.name == "joint_force_lca_outer_z_n")
+        .unwrap();
+    let want = r
+        .samples
+        .iter()
+        .map(|s| s.joints.lca_outer_n.z)
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!(lz.min, want);
     // the bump loads the lower ball joint beyond its static load
     assert!(peak > 1.2 * r.equilibrium.joint_forces.lca_outer_n.norm());
     // and the damped corner settles back toward its equilibrium
