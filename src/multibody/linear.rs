@@ -7,7 +7,7 @@
 //! independent linearisation by central differences of the generalized
 //! forces ([`finite_difference`]) checks the analytic one.
 
-use super::model::{Multibody, RoadPoint};
+use super::model::{Multibody, OutOfReach, RoadPoint};
 use super::params::TireContact;
 use super::statics::StaticEquilibrium;
 use nalgebra::{Matrix2, Matrix4, Vector2};
@@ -75,20 +75,25 @@ pub fn linearise(model: &Multibody, eq: &StaticEquilibrium) -> Linearised {
 /// The same matrices by central differences of the generalized forces
 /// about the equilibrium, steps `h_m` in q and `h_m_per_s` in q̇ (the second
 /// method: it shares only the force evaluation, not the derivatives, and
-/// includes ∂M/∂q·q̈ and ∂h/∂q̇, both zero at rest).
+/// includes ∂M/∂q·q̈ and ∂h/∂q̇, both zero at rest). Fails where a step
+/// leaves the linkage's reach.
 pub fn finite_difference(
     model: &Multibody,
     eq: &StaticEquilibrium,
     h_m: f64,
     h_m_per_s: f64,
-) -> Linearised {
-    let road = RoadPoint::default();
-    // −(M q̈ + h − Q) at (q, q̇) with q̈ = 0: the generalized force left over
-    let left = |q: &Vector2<f64>, qd: &Vector2<f64>| -> Vector2<f64> {
-        let m = model
-            .motion_at(q[1])
-            .expect("the difference steps stay within the linkage's reach");
-        model.forces(&m, q, qd, &road).generalized_n - model.velocity_terms(&m, qd[1])
+) -> Result<Linearised, OutOfReach> {
+    // −(M q̈ + h − Q) at (q, q̇) with q̈ = 0: the generalized force left over,
+    // under the road input (u, u̇)
+    let left = |q: &Vector2<f64>, qd: &Vector2<f64>, u: f64, ud: f64| {
+        let m = model.motion_at(q[1])?;
+        let road = RoadPoint {
+            height_m: u,
+            rate_m_per_s: ud,
+        };
+        Ok::<_, OutOfReach>(
+            model.forces(&m, q, qd, &road).generalized_n - model.velocity_terms(&m, qd[1]),
+        )
     };
     let (q0, z) = (eq.q, Vector2::zeros());
     let mut stiffness = Matrix2::zeros();
@@ -96,27 +101,22 @@ pub fn finite_difference(
     for j in 0..2 {
         let mut e = Vector2::zeros();
         e[j] = 1.0;
-        let dk = (left(&(q0 + e * h_m), &z) - left(&(q0 - e * h_m), &z)) / (2.0 * h_m);
-        let dc = (left(&q0, &(e * h_m_per_s)) - left(&q0, &(-e * h_m_per_s))) / (2.0 * h_m_per_s);
+        let dk = (left(&(q0 + e * h_m), &z, 0.0, 0.0)? - left(&(q0 - e * h_m), &z, 0.0, 0.0)?)
+            / (2.0 * h_m);
+        let dc = (left(&q0, &(e * h_m_per_s), 0.0, 0.0)? - left(&q0, &(-e * h_m_per_s), 0.0, 0.0)?)
+            / (2.0 * h_m_per_s);
         stiffness.set_column(j, &(-dk));
         damping.set_column(j, &(-dc));
     }
-    let input = |u: f64, ud: f64| {
-        let m = model.motion_at(q0[1]).expect("at rest");
-        let r = RoadPoint {
-            height_m: u,
-            rate_m_per_s: ud,
-        };
-        model.forces(&m, &q0, &z, &r).generalized_n
-    };
-    Linearised {
-        mass: model.mass_matrix(&model.motion_at(q0[1]).expect("at rest")),
+    Ok(Linearised {
+        mass: model.mass_matrix(&model.motion_at(q0[1])?),
         damping,
         stiffness,
-        road_stiffness_n_per_m: (input(h_m, 0.0) - input(-h_m, 0.0)) / (2.0 * h_m),
-        road_damping_n_s_per_m: (input(0.0, h_m_per_s) - input(0.0, -h_m_per_s))
+        road_stiffness_n_per_m: (left(&q0, &z, h_m, 0.0)? - left(&q0, &z, -h_m, 0.0)?)
+            / (2.0 * h_m),
+        road_damping_n_s_per_m: (left(&q0, &z, 0.0, h_m_per_s)? - left(&q0, &z, 0.0, -h_m_per_s)?)
             / (2.0 * h_m_per_s),
-    }
+    })
 }
 
 impl Linearised {

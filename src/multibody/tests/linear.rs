@@ -66,7 +66,7 @@ fn analytic_linearisation_matches_central_differences() {
     let model = Multibody::new(&car_params()).unwrap();
     let eq = static_equilibrium(&model).unwrap();
     let a = linearise(&model, &eq);
-    let d = finite_difference(&model, &eq, 1e-6, 1e-4);
+    let d = finite_difference(&model, &eq, 1e-6, 1e-4).unwrap();
     let cmp = |x: &Matrix2<f64>, y: &Matrix2<f64>, what: &str| {
         let scale = x.amax();
         assert!(
