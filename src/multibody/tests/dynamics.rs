@@ -419,3 +419,79 @@ fn the_stops_engage_at_located_instants_and_energy_is_kept() {
     assert_eq!(eq.q, eq_free.q);
     assert_eq!(eq.forces.stop_n, 0.0);
 }
+
+#[test]
+fn small_amplitude_response_equals_the_linearised_models() {
+    // The 3-D corner with gravity, preload, arm inertias, damper and tyre
+    // damping over a 1 µm cosine bump: its displacements from rest against
+    // M Δq̈ + C Δq̇ + K Δq = k_u u + c_u u̇ of eqs 25–27 integrated here agree
+    // to 1e-4 of their peaks (the difference is the nonlinearity: it grows
+    // in proportion to the amplitude, about 1.5e-5 of the body's peak here).
+    let mut params = conservative_params();
+    params.damper = crate::dynamics::damper::DamperLaw::Linear(3000.0);
+    params.tire_damping_n_s_per_m = 150.0;
+    let model = Multibody::new(&params).unwrap();
+    let eq = crate::multibody::statics::static_equilibrium(&model).unwrap();
+    let lin = crate::multibody::linear::linearise(&model, &eq);
+    let (t0, d, h) = (0.02, 0.05, 1e-6);
+    let w = 2.0 * std::f64::consts::PI / d;
+    let height = move |t: f64| {
+        if (t0..t0 + d).contains(&t) {
+            (
+                0.5 * h * (1.0 - (w * (t - t0)).cos()),
+                0.5 * h * w * (w * (t - t0)).sin(),
+            )
+        } else {
+            (0.0, 0.0)
+        }
+    };
+    let road = move |t: f64| {
+        let (height_m, rate_m_per_s) = height(t);
+        RoadPoint {
+            height_m,
+            rate_m_per_s,
+        }
+    };
+    let settings = SimSettings {
+        duration_s: 0.4,
+        rtol: 1e-12,
+        atol: 1e-17,
+        ..SimSettings::default()
+    };
+    let r = simulate(&model, &road, &settings).unwrap();
+    let minv = lin.mass.try_inverse().unwrap();
+    let mut linear = |t: f64, y: &nalgebra::DVector<f64>, dy: &mut nalgebra::DVector<f64>| {
+        let (u, ud) = height(t);
+        let (q, qd) = (Vector2::new(y[0], y[1]), Vector2::new(y[2], y[3]));
+        let f = lin.road_stiffness_n_per_m * u + lin.road_damping_n_s_per_m * ud
+            - lin.stiffness * q
+            - lin.damping * qd;
+        let a = minv * f;
+        dy[0] = y[2];
+        dy[1] = y[3];
+        dy[2] = a[0];
+        dy[3] = a[1];
+    };
+    let mut dp = crate::dynamics::dopri::DormandPrince::new(4, 1e-12, 1e-17, 1_000_000);
+    let (mut t, mut y) = (0.0, nalgebra::DVector::zeros(4));
+    let (mut worst, mut peak) = ([0.0f64; 2], [0.0f64; 2]);
+    for s in &r.samples {
+        if s.t_s > t {
+            dp.integrate_to(&mut linear, &mut t, &mut y, s.t_s).unwrap();
+        }
+        let dq = s.q - eq.q;
+        for i in 0..2 {
+            worst[i] = worst[i].max((dq[i] - y[i]).abs());
+            peak[i] = peak[i].max(y[i].abs());
+        }
+    }
+    for i in 0..2 {
+        assert!(peak[i] > 1e-8, "{peak:?}");
+        assert!(
+            worst[i] <= 1e-4 * peak[i],
+            "dof {i}: {} of {}",
+            worst[i],
+            peak[i]
+        );
+    }
+}
