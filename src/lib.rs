@@ -31,6 +31,7 @@
 //! | physics | [`damping`] | Rayleigh coefficients from damping ratios (Section 3.3.4) |
 //! | physics | [`dynamics`] | roads, the damper, tyre contact and stops, linear and nonlinear time integration of the response (Section 3.5.2) |
 //! | physics | [`kinematics`] | the 3-D corner: exact linkage solution over bump, roll and steer, K&C outputs, motion ratios (docs/kinematics.md) |
+//! | physics | [`multibody`] | the corner as a multibody system in minimal coordinates: statics with joint forces, linearisation, time response (docs/multibody.md) |
 //! | input | [`scene`] | scene files: parse, validate, build the models |
 //! | input | [`hardpoints`] | hardpoint files of other tools (Adams/Car `.sub`, `name,x,y,z` tables) in and out: frames, units, the imported scene |
 //! | analyses | [`analysis`] | frequency response, speed map, load sweep to buckling, ride comfort |
@@ -71,7 +72,7 @@
 //!
 //! ## The dependency rule
 //! The physics core (`model`, `linalg`, `vehicle`, `coil_spring`, `rigid`, `fe`,
-//! `modal`, `damping`, `dynamics`, `kinematics`, `scene`, `hardpoints`, `analysis`,
+//! `modal`, `damping`, `dynamics`, `kinematics`, `multibody`, `scene`, `hardpoints`, `analysis`,
 //! `sweep`) and the viewer-free presentation layer (`drawing`, `figures`,
 //! `animate`: plotters, tiny-skia, gif) use no viewer types.
 //! Only `viz` and the viewer parts of `cli` (`cli/run.rs`, the `run`
@@ -96,6 +97,7 @@ pub mod linalg;
 pub mod modal;
 pub mod model;
 pub mod model_id;
+pub mod multibody;
 pub mod rigid;
 pub mod scene;
 pub mod sweep;

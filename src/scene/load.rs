@@ -108,11 +108,9 @@ fn deserialize<T: DeserializeOwned>(file: &str, value: toml::Value) -> Result<T,
         let path = e.path().to_string();
         let mut key = if path == "." { String::new() } else { path };
         // toml's own message, without the "in `path`" it appends (the key says where)
-<<<<<<< HEAD
-        let problem = super::plain_words::type_problem(e.into_inner().message().trim());
-=======
-        let problem = super::suggest::with_suggestion(e.into_inner().message().trim());
->>>>>>> hardpoint-io
+        let problem = super::suggest::with_suggestion(&super::plain_words::type_problem(
+            e.into_inner().message().trim(),
+        ));
         // `missing field `x`` is reported at the parent; name the missing key itself
         if let Some(field) = problem
             .strip_prefix("missing field `")
