@@ -28,9 +28,32 @@ fn a_buckled_fe_loaded_is_reported_while_the_others_print() {
     let lines: Vec<&str> = stderr.lines().collect();
     assert_eq!(lines.len(), 1, "{stderr}");
     assert!(
-        lines[0].contains("link_loads: fe_loaded: the lower link's compression of 12010 kN is past buckling for this car; lower `link_loads.lower_n` or set `link_loads.source = \"vehicle\"`"),
+        lines[0].contains("link_loads: fe_loaded: the lower link's compression of 12010 kN (it buckles at ")
+            && lines[0].contains(") is past buckling for this car; lower `link_loads.lower_n` or set `link_loads.source = \"vehicle\"`"),
         "{stderr}"
     );
+    // The critical value it names brackets buckling: both links' forces
+    // scaled to 0.5 % below it solve, 0.5 % above they buckle (the modal
+    // solve's positive definiteness against the direct eigenproblem).
+    let critical_kn: f64 = lines[0]
+        .split("it buckles at ")
+        .nth(1)
+        .and_then(|r| r.split(" kN").next())
+        .and_then(|v| v.parse().ok())
+        .expect("the critical value in kN");
+    let factor = critical_kn * 1e3 / -12.009e6;
+    assert!(factor > 0.0 && factor < 1.0, "{factor}");
+    for (scale, code) in [(0.995, 0), (1.005, 4)] {
+        let lower = format!("link_loads.lower_n={}", scale * factor * -12.009e6);
+        let upper = format!("link_loads.upper_n={}", scale * factor * 2927.0);
+        let (out, _dir) = run(&["modes", "--quiet", "--set", &lower, "--set", &upper]);
+        assert_eq!(
+            out.status.code(),
+            Some(code),
+            "{scale}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
     // modes too: rigid and fe print
     let (out, _dir) = run(&["modes", "--quiet", "--set", "link_loads.lower_n=-12.009e6"]);
     assert_eq!(out.status.code(), Some(4));

@@ -302,6 +302,21 @@ mod tests {
             b.load_factor / euler - 1.0
         );
         assert!((b.load_factor / euler - 1.0).abs() < 5e-3);
+        // The direct eigenproblem of the scene's buckling advice
+        // (modal::buckling_load_factor) finds the sweep's λ_cr.
+        let (k, _, s) = pinned_column(-p_n);
+        let direct = crate::modal::buckling_load_factor(&k, &s).unwrap();
+        assert!(
+            (direct / b.load_factor - 1.0).abs() < 1e-6,
+            "{direct} {}",
+            b.load_factor
+        );
+        let (k, _, s) = pinned_column(p_n);
+        assert_eq!(
+            crate::modal::buckling_load_factor(&k, &s),
+            None,
+            "tension never buckles"
+        );
         // The link's own Euler load is the closed form, and the system's
         // critical force of its single link is that load within the FE error.
         let link = &sweep.links[0];

@@ -124,6 +124,12 @@ pub fn solve_each(scene: &Scene) -> Result<Vec<Result<SolvedModel, ModelFailure>
                         .map_err(|e| error("hardpoints", &e))?;
                     super::build_suspension::attach(&mut built.model, s)
                         .map_err(|e| error("damping", &e))?;
+                    // kept for the buckling advice, computed only if it is needed
+                    let stiffnesses = (
+                        built.model.elastic_stiffness.clone(),
+                        built.model.geometric_stiffness.clone(),
+                    );
+                    let critical = || modal::buckling_load_factor(&stiffnesses.0, &stiffnesses.1);
                     finish(
                         id,
                         built.model,
@@ -136,7 +142,7 @@ pub fn solve_each(scene: &Scene) -> Result<Vec<Result<SolvedModel, ModelFailure>
                             key,
                             &format!(
                                 "{} ({e}; model `{name}`, upper {} N, lower {} N)",
-                                super::plain_words::buckling_advice(name, s, forces),
+                                super::plain_words::buckling_advice(name, s, forces, critical()),
                                 newtons(forces.upper_n),
                                 newtons(forces.lower_n)
                             ),

@@ -6,18 +6,33 @@ use super::sanity::sig4;
 use super::{LinkLoadSource, WishboneScene};
 use crate::fe::wishbone::LinkForces;
 
-/// What to do about `model` buckling under `forces` (tension positive).
-pub fn buckling_advice(model: &str, s: &WishboneScene, forces: LinkForces) -> String {
+/// What to do about `model` buckling under `forces` (tension positive);
+/// `load_factor` λ_cr scales `forces` to where the links buckle
+/// ([`crate::modal::buckling_load_factor`]): the critical value of the link
+/// is λ_cr times its force, the other link's force scaled alike.
+pub fn buckling_advice(
+    model: &str,
+    s: &WishboneScene,
+    forces: LinkForces,
+    load_factor: Option<f64>,
+) -> String {
     let (link, key, f) = if forces.lower_n <= forces.upper_n {
         ("lower", "lower_n", forces.lower_n)
     } else {
         ("upper", "upper_n", forces.upper_n)
     };
-    let load = if f < 0.0 {
+    let mut load = if f < 0.0 {
         format!("compression of {} kN", sig4(-f / 1e3))
     } else {
         format!("tension of {} kN", sig4(f / 1e3))
     };
+    if let Some(l) = load_factor {
+        load.push_str(&format!(
+            " (it buckles at {} kN, tension positive, with the other link's force scaled alike: this load is {}× that)",
+            sig4(l * f / 1e3),
+            sig4(1.0 / l)
+        ));
+    }
     match s.link_loads {
         LinkLoadSource::Explicit(_) => format!(
             "{model}: the {link} link's {load} is past buckling for this car; lower `link_loads.{key}` or set `link_loads.source = \"vehicle\"`"

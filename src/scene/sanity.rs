@@ -9,7 +9,10 @@
 //!   N/mm² entered as Pa);
 //! - the spring's static sag at the damper beyond the whole travel between
 //!   the stops;
-//! - a load case with a negative wheel load (it cannot be driven);
+//! - a load case with a negative wheel load (it cannot be driven), for the
+//!   commands that show loads ([`load_case_warnings`]);
+//! - explicit link loads whose sign is the opposite of the load cases' (tension
+//!   and compression swapped);
 //! - arms that cross in the suspension plane;
 //! - the frame of the hardpoints (docs/hardpoints.md): a `_front` pivot
 //!   behind its `_rear` one (x may point rearward), a contact patch off the
@@ -249,6 +252,7 @@ fn wishbone(s: &WishboneScene) -> Vec<String> {
             sig4(s.section.youngs_modulus_pa)
         ));
     }
+    out.extend(link_load_sign_slips(s));
     let h = &s.hardpoints;
     if segments_cross(
         h.upper_inner_m,
@@ -256,14 +260,14 @@ fn wishbone(s: &WishboneScene) -> Vec<String> {
         h.lower_inner_m,
         h.lower_outer_m,
     ) {
-        out.push(
-            "hardpoints.upper_inner_m, hardpoints.lower_inner_m: the upper and lower arms cross"
-                .into(),
-        );
+        out.push(CROSSING_ARMS.into());
     }
     out.extend(frame_warnings(s).into_iter().map(|(_, w)| w));
     out
 }
+
+/// The crossing-arms warning: the keys that place the arms in the front view.
+const CROSSING_ARMS: &str = "hardpoints.uca_front_m, hardpoints.uca_rear_m, hardpoints.uca_outer_m, hardpoints.lca_front_m, hardpoints.lca_rear_m, hardpoints.lca_outer_m: the upper and lower arms cross in the front view";
 
 /// Whether segments ab and cd intersect (proper crossing or touching).
 pub fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
@@ -273,6 +277,34 @@ pub fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> boo
     let (d1, d2) = (orient(c, d, a), orient(c, d, b));
     let (d3, d4) = (orient(a, b, c), orient(a, b, d));
     d1 * d2 < 0.0 && d3 * d4 < 0.0
+}
+
+/// Explicit link loads whose signs are the opposite of what the vehicle's
+/// own load cases give the same links (eqs 2.24–2.26 at the first speed):
+/// most likely tension and compression swapped. Tension is positive.
+fn link_load_sign_slips(s: &WishboneScene) -> Vec<String> {
+    let (super::LinkLoadSource::Explicit(given), Some(&v)) = (&s.link_loads, s.speeds_kmh.first())
+    else {
+        return Vec::new();
+    };
+    let j = loads_at(&s.vehicle, &s.joints, v).joints;
+    let mut out = Vec::new();
+    for (key, given, cases) in [
+        ("link_loads.upper_n", given.upper_n, j.upper_link_n()),
+        ("link_loads.lower_n", given.lower_n, j.lower_link_n()),
+    ] {
+        if given * cases < 0.0 {
+            let word = |f: f64| if f > 0.0 { "tension" } else { "compression" };
+            out.push(format!(
+                "{key}: {} N is {} (tension is positive), but the load cases at {v} km/h put this link in {} ({} N): a sign slip?",
+                sig4(given),
+                word(given),
+                word(cases),
+                sig4(cases)
+            ));
+        }
+    }
+    out
 }
 
 #[cfg(test)]
@@ -286,6 +318,37 @@ mod tests {
         assert_eq!(sig4(0.02234), "0.02234");
         assert_eq!(sig4(2053.133), "2053");
         assert_eq!(sig4(12009.0), "12010");
+    }
+
+    /// The thesis' Table 4.3 forces (upper +2927 N tension, lower −12009 N
+    /// compression) agree in sign with its load cases; a flipped sign is named.
+    #[test]
+    fn a_flipped_link_load_sign_is_named() {
+        let scene = crate::scene::load_embedded_thesis(&[]).unwrap();
+        assert!(warnings(&scene).iter().all(|w| !w.contains("sign slip")));
+        let flipped =
+            crate::scene::load_embedded_thesis(&["link_loads.lower_n=12009".into()]).unwrap();
+        let w: Vec<String> = warnings(&flipped)
+            .into_iter()
+            .filter(|w| w.contains("sign slip"))
+            .collect();
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert!(
+            w[0].starts_with("link_loads.lower_n: 12010 N is tension (tension is positive)")
+                && w[0].contains("in compression"),
+            "{w:?}"
+        );
+    }
+
+    #[test]
+    fn the_crossing_arms_warning_names_keys_that_exist() {
+        let table: toml::Table = crate::scene::THESIS_SCENE.parse().unwrap();
+        let points = table["hardpoints"].as_table().unwrap();
+        let (keys, _) = CROSSING_ARMS.split_once(": ").unwrap();
+        for key in keys.split(", ") {
+            let name = key.strip_prefix("hardpoints.").unwrap();
+            assert!(points.contains_key(name), "{key}");
+        }
     }
 
     #[test]
