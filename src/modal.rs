@@ -241,6 +241,25 @@ pub fn solve_matrices(
     })
 }
 
+/// The factor λ_cr by which the axial loads behind `geometric_stiffness` S
+/// can be scaled before K + λ·S turns singular (buckling, thesis eq 3.8
+/// scaled), for positive definite `elastic_stiffness` K: the largest
+/// eigenvalue μ of L⁻¹(−S)L⁻ᵀ (K = LLᵀ) gives λ_cr = 1/μ. `None` when K is
+/// not positive definite or no load pattern compresses (μ ≤ 0: the loads
+/// only stiffen). λ_cr < 1 means the given loads are past buckling.
+pub fn buckling_load_factor(
+    elastic_stiffness: &DMatrix<f64>,
+    geometric_stiffness: &DMatrix<f64>,
+) -> Option<f64> {
+    let l = elastic_stiffness.clone().cholesky()?.l();
+    let minus_s = -geometric_stiffness;
+    let x = l.solve_lower_triangular(&minus_s)?;
+    let a = l.solve_lower_triangular(&x.transpose())?;
+    let a = (&a + a.transpose()) * 0.5;
+    let mu = SymmetricEigen::new(a).eigenvalues.max();
+    (mu > 0.0).then(|| 1.0 / mu)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -275,23 +294,4 @@ mod tests {
         assert_eq!(e.key, "elements");
         assert!(e.problem.contains("too ill-conditioned"), "{e}");
     }
-}
-
-/// The factor λ_cr by which the axial loads behind `geometric_stiffness` S
-/// can be scaled before K + λ·S turns singular (buckling, thesis eq 3.8
-/// scaled), for positive definite `elastic_stiffness` K: the largest
-/// eigenvalue μ of L⁻¹(−S)L⁻ᵀ (K = LLᵀ) gives λ_cr = 1/μ. `None` when K is
-/// not positive definite or no load pattern compresses (μ ≤ 0: the loads
-/// only stiffen). λ_cr < 1 means the given loads are past buckling.
-pub fn buckling_load_factor(
-    elastic_stiffness: &DMatrix<f64>,
-    geometric_stiffness: &DMatrix<f64>,
-) -> Option<f64> {
-    let l = elastic_stiffness.clone().cholesky()?.l();
-    let minus_s = -geometric_stiffness;
-    let x = l.solve_lower_triangular(&minus_s)?;
-    let a = l.solve_lower_triangular(&x.transpose())?;
-    let a = (&a + a.transpose()) * 0.5;
-    let mu = SymmetricEigen::new(a).eigenvalues.max();
-    (mu > 0.0).then(|| 1.0 / mu)
 }

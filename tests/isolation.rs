@@ -187,3 +187,43 @@ fn the_negative_wheel_load_warning_comes_once_where_loads_are_shown() {
         assert!(!stderr.contains("wheels load"), "{command}: {stderr}");
     }
 }
+
+/// Piping into `head` ends quietly: a reader that closes the pipe early
+/// leaves the program with exit 0, nothing on stderr and no panic, for the
+/// JSON writer (serde_json) and the table printers alike.
+#[test]
+fn a_closed_stdout_ends_the_program_quietly() {
+    use std::io::Read;
+    use std::process::{Command, Stdio};
+    // outputs larger than a pipe's buffer, so the writer sees the closed pipe
+    let car = crate::util::scene_path("passenger_car.toml")
+        .display()
+        .to_string();
+    let table = [
+        "kinematics",
+        &car,
+        "--bump-mm",
+        "-60:60",
+        "--points",
+        "2001",
+    ];
+    for args in [&["frf", "--json"][..], &["speed-map", "--json"], &table] {
+        let mut child = Command::new(crate::util::wishbone_bin())
+            .args(args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut stdout = child.stdout.take().unwrap();
+        let mut first = [0u8; 16];
+        stdout.read_exact(&mut first).unwrap();
+        drop(stdout);
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {stderr}");
+        assert!(
+            !stderr.contains("error") && !stderr.contains("panicked"),
+            "{args:?}: {stderr}"
+        );
+    }
+}
