@@ -23,6 +23,7 @@ pub mod validate;
 pub mod validate_corner;
 pub mod validate_damping;
 pub mod validate_frame;
+pub mod validate_multibody;
 pub mod validate_section;
 
 pub use error::SceneError;
@@ -211,6 +212,8 @@ pub struct WishboneScene {
     pub tire_contact: TireContact,
     /// Link axial forces for `fe_loaded`.
     pub link_loads: LinkLoadSource,
+    /// The multibody corner (`[multibody]`), validated; `None` without the table.
+    pub multibody: Option<Box<crate::multibody::MultibodyParams>>,
     /// Road.
     pub road: RoadProfile,
     /// Time response.

@@ -19,6 +19,7 @@ pub struct RawWishbone {
     pub hardpoints: RawHardpoints,
     pub damping: RawDamping,
     pub stops: Option<RawStops>,
+    pub multibody: Option<RawMultibody>,
     pub link_loads: RawLinkLoads,
     pub road: RawRoad,
     #[serde(default)]
@@ -91,6 +92,37 @@ pub struct RawQuarterCar {
     pub wheel_rate_n_per_m: Option<f64>,
     pub tire_rate_n_per_m: f64,
     pub tire_contact: Option<String>,
+    /// The tyre's vertical damping (the multibody model), N·s/m.
+    pub tire_damping_n_s_per_m: Option<f64>,
+}
+
+/// `[multibody]`: the corner as a multibody system (issue 18).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMultibody {
+    pub body_mass_kg: Option<f64>,
+    pub lower_arm: Option<RawPart>,
+    pub upper_arm: Option<RawPart>,
+    pub upright: Option<RawPart>,
+    pub spring: Option<RawMultibodySpring>,
+}
+
+/// One rigid part of `[multibody]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPart {
+    pub mass_kg: f64,
+    pub com_m: [f64; 3],
+    pub inertia_kg_m2: [f64; 6],
+}
+
+/// `[multibody] spring`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMultibodySpring {
+    pub free_length_m: Option<f64>,
+    pub deflection_m: Option<Vec<f64>>,
+    pub force_n: Option<Vec<f64>>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -84,12 +84,19 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         stops,
         tire_contact,
         link_loads,
+        multibody: None,
         road,
         simulation,
         allowed_warnings,
         view,
         reference,
     };
+    scene.multibody = super::validate_multibody::multibody(
+        &c,
+        raw.multibody.as_ref(),
+        raw.quarter_car.tire_damping_n_s_per_m,
+        &scene,
+    )?;
     super::reference_digest::check(&mut scene);
     Ok(Scene {
         file: file.into(),
