@@ -14,6 +14,7 @@ mod isolation;
 mod kinematics;
 mod large_mesh;
 mod loads;
+mod multibody;
 mod numerical_guards;
 mod presentation_files;
 mod readme;

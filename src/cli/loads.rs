@@ -37,6 +37,10 @@ pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
     doc["joint_geometry"] = json::joint_geometry(&s.joints, &s.joints_from_hardpoints);
     doc["suspension"] = json::suspension(&s.rates);
     doc["static_sag"] = json::static_sag(&s);
+    let multibody = crate::scene::build::solve_multibody(&scene).transpose()?;
+    if let Some(m) = &multibody {
+        doc["multibody"] = super::json_multibody::loads(m);
+    }
     if let Some(at) = json::first_non_finite(&doc) {
         return Err(crate::scene::SceneError {
             file: scene.file.clone(),
@@ -53,6 +57,9 @@ pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
         let out = &mut std::io::stdout().lock();
         print_table(out, &report)?;
         print_geometry(out, &s)?;
+        if let Some(m) = &multibody {
+            super::json_multibody::print_static(out, m)?;
+        }
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -12,6 +12,7 @@ mod frf;
 mod import;
 mod init;
 mod json;
+mod json_multibody;
 mod kinematics;
 mod load_sweep;
 mod loads;
@@ -23,6 +24,7 @@ mod partial;
 mod run;
 mod scene_args;
 mod simulate;
+mod simulate_multibody;
 mod simulate_ride;
 #[cfg(feature = "viz")]
 mod sinks;

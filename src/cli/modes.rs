@@ -2,7 +2,7 @@
 //! every model of a scene (thesis §3.5.1, §§4.2.1, 4.3.1, 4.4.1).
 
 use super::{SceneArgs, json, output};
-use crate::scene::build::SolvedModel;
+use crate::scene::build::{MULTIBODY, SolvedModel};
 use crate::scene::{Scene, SceneKind};
 use clap::Args;
 use serde_json::json;
@@ -20,7 +20,7 @@ pub struct ModesArgs {
     /// Show every mode in the table, not only the first six.
     #[arg(long)]
     all: bool,
-    /// Model to show (repeatable): rigid, fe, fe_loaded. Default: all.
+    /// Model to show (repeatable): rigid, fe, fe_loaded, multibody (with a `[multibody]` table). Default: all.
     #[arg(long = "model", value_name = "NAME")]
     models: Vec<String>,
 }
@@ -40,11 +40,18 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
         super::simulate::select_models(&scene.file, Vec::new(), &args.models)?;
     }
     let (models, failed) = super::partial::solve(&scene, &args.models)?;
+    let multibody = super::json_multibody::solve_wanted(&scene, &args.models)?;
     if args.json {
-        let list: Vec<_> = models
+        let mut list: Vec<_> = models
             .iter()
             .map(|m| json::model(m, reference(&scene, &m.model.name)))
             .collect();
+        if let Some(m) = &multibody {
+            list.push(super::json_multibody::model(
+                m,
+                reference(&scene, MULTIBODY),
+            ));
+        }
         let mut doc = json!({ "models": list });
         if let SceneKind::DoubleWishbone(s) = &scene.kind {
             doc["suspension"] = json::suspension(&s.rates);
@@ -60,6 +67,9 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
         }
         for m in &models {
             print_model(out, m, reference(&scene, &m.model.name), args.all)?;
+        }
+        if let Some(m) = &multibody {
+            super::json_multibody::print_modes(out, m, reference(&scene, MULTIBODY))?;
         }
     }
     Ok(super::partial::finish(&failed))

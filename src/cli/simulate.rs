@@ -11,7 +11,7 @@ use crate::dynamics::observer::{Fanout, Observer, Sample};
 use crate::dynamics::response::{ResponseSummary, run_response};
 use crate::model_id::ModelId;
 use crate::scene::WishboneScene;
-use crate::scene::build::{SolvedModel, road_input};
+use crate::scene::build::{MULTIBODY, SolvedModel, road_input};
 use crate::scene::build_suspension::static_wheel_load_n;
 use anyhow::Context;
 use clap::Args;
@@ -26,7 +26,7 @@ use std::process::ExitCode;
 pub struct SimulateArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// Model to run (repeatable): rigid, fe, fe_loaded. Default: all.
+    /// Model to run (repeatable): rigid, fe, fe_loaded, multibody (with a `[multibody]` table). Default: all.
     #[arg(long = "model", value_name = "NAME")]
     models: Vec<String>,
     /// Vehicle speed, km/h (repeatable). Default: the scene's `vehicle.speeds_kmh`.
@@ -96,8 +96,8 @@ pub fn select_models(
 ) -> anyhow::Result<Vec<SolvedModel>> {
     for w in wanted {
         anyhow::ensure!(
-            ModelId::from_name(w).is_some(),
-            "{file}: --model: unknown model `{w}`: expected one of {}",
+            ModelId::from_name(w).is_some() || w == MULTIBODY,
+            "{file}: --model: unknown model `{w}`: expected one of {}, {MULTIBODY}",
             ModelId::names()
         );
     }
@@ -114,10 +114,11 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     let scene = scene_args.load()?;
     let s = super::loads::wishbone_scene(&scene, "simulate")?;
     select_models(&scene.file, Vec::new(), &args.models)?;
+    let multibody = super::json_multibody::solve_wanted(&scene, &args.models)?;
     let (models, failed) = super::partial::solve(&scene, &args.models)?;
     let mut csv = args.csv.as_deref().map(AtomicFile::create).transpose()?;
     if let Some(file) = csv.as_mut() {
-        write_csv_header(file.writer())?;
+        write_csv_header(file.writer(), multibody.is_some())?;
     }
     let spec = s.simulation.spec();
     let duration = |speed| crate::scene::durations::run_duration_s(&s, &models, speed);
@@ -182,17 +183,55 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
         }
     }
     progress.bar.finish_and_clear();
+    let mut multibody_runs = Vec::new();
+    if let Some(mb) = &multibody {
+        for &speed in &s.speeds_kmh {
+            let r = super::simulate_multibody::run(&s, mb, speed);
+            if let Some(file) = csv.as_mut() {
+                super::simulate_multibody::write_csv(file.writer(), &r, LINK_COLUMNS.len())
+                    .context("writing the CSV file")?;
+            }
+            multibody_runs.push(r);
+        }
+    }
     if let Some(file) = csv {
         file.commit()?;
     }
     if args.json {
-        print_json(
-            &json!({ "runs": runs.iter().map(|(m, v, i, d, r, st)| run_json(m, *v, i, *d, r, &s, st.as_ref())).collect::<Vec<_>>() }),
-        )?;
+        let mut list: Vec<Value> = runs
+            .iter()
+            .map(|(m, v, i, d, r, st)| run_json(m, *v, i, *d, r, &s, st.as_ref()))
+            .collect();
+        list.extend(
+            multibody_runs
+                .iter()
+                .map(super::simulate_multibody::run_json),
+        );
+        print_json(&json!({ "runs": list }))?;
     } else {
-        print_table(&mut std::io::stdout().lock(), &s, &runs)?;
+        let out = &mut std::io::stdout().lock();
+        if !runs.is_empty() || multibody_runs.is_empty() {
+            print_table(out, &s, &runs)?;
+        }
+        if !multibody_runs.is_empty() {
+            super::simulate_multibody::print_table(out, &multibody_runs)?;
+        }
     }
-    Ok(super::partial::finish(&failed))
+    let code = super::partial::finish(&failed);
+    let mut stopped = false;
+    for r in &multibody_runs {
+        if let Some(why) = &r.stopped {
+            stopped = true;
+            eprintln!(
+                "error: {}: model `{MULTIBODY}` at {} km/h: {why}",
+                scene.file, r.speed_kmh
+            );
+        }
+    }
+    if stopped {
+        return Ok(ExitCode::from(super::simulate_multibody::EXIT_LEFT_REACH));
+    }
+    Ok(code)
 }
 
 /// One run: model, speed (km/h), integrator, duration (s), the time-domain
@@ -240,10 +279,13 @@ fn run_json(
 /// The links of the CSV's link columns (empty for the rigid model).
 const LINK_COLUMNS: [&str; 2] = crate::fe::wishbone::LINKS;
 
-fn write_csv_header(w: &mut dyn Write) -> std::io::Result<()> {
+fn write_csv_header(w: &mut dyn Write, multibody: bool) -> std::io::Result<()> {
     let mut cols = vec!["model".to_string(), "speed_kmh".into()];
     cols.extend(FIXED_CHANNEL_NAMES.map(String::from));
     cols.extend(LINK_COLUMNS.map(link_column));
+    if multibody {
+        cols.extend(super::simulate_multibody::extra_columns());
+    }
     writeln!(w, "{}", cols.join(","))
 }
 

@@ -234,3 +234,46 @@ fn finish_model(
         link_forces,
     })
 }
+
+/// The multibody corner of a scene (`[multibody]`, issue 18) solved at
+/// rest: the model, its static equilibrium under gravity and its
+/// linearisation there (docs/multibody.md §§6–7).
+#[derive(Debug, Clone)]
+pub struct SolvedMultibody {
+    /// The model, free length resolved.
+    pub model: crate::multibody::Multibody,
+    /// The static equilibrium under gravity.
+    pub equilibrium: crate::multibody::StaticEquilibrium,
+    /// M, C, K at that equilibrium.
+    pub linear: crate::multibody::linear::Linearised,
+    /// Its modes, ascending.
+    pub modes: Vec<crate::multibody::linear::Mode>,
+}
+
+/// The model name of the multibody corner.
+pub const MULTIBODY: &str = "multibody";
+
+/// The multibody corner of `scene`, when it has a `[multibody]` table
+/// (`None` otherwise, and for frame scenes); an error names the scene key.
+pub fn solve_multibody(scene: &Scene) -> Option<Result<SolvedMultibody, SceneError>> {
+    let SceneKind::DoubleWishbone(s) = &scene.kind else {
+        return None;
+    };
+    let params = s.multibody.as_ref()?;
+    let c = super::error::Checker {
+        file: scene.file.clone(),
+    };
+    let error = |e: crate::multibody::ParamsError| super::validate_multibody::scene_error(&c, &e);
+    Some((|| {
+        let model = crate::multibody::Multibody::new(params).map_err(error)?;
+        let equilibrium = crate::multibody::static_equilibrium(&model).map_err(error)?;
+        let linear = crate::multibody::linear::linearise(&model, &equilibrium);
+        let modes = linear.modes();
+        Ok(SolvedMultibody {
+            model,
+            equilibrium,
+            linear,
+            modes,
+        })
+    })())
+}

@@ -60,13 +60,16 @@ fn part(c: &Checker, name: &str, p: &RawPart) -> Result<Part, SceneError> {
 /// The damper the multibody corner carries: the `[damping]` damper law;
 /// with `damping.ratio` alone (the damper model or Rayleigh damping) a
 /// linear damper along the damper's line sized so that the rigid model's
-/// body mode has that ratio (`damper_for_body_ratio`); none otherwise.
+/// body mode has that ratio (`damper_for_body_ratio`); none otherwise
+/// (explicit Rayleigh coefficients included).
 pub fn damper(c: &Checker, s: &WishboneScene) -> Result<DamperLaw, SceneError> {
     let mr = s.kinematics.damper_motion_ratio;
     let ratio = match &s.damper {
         Some(DamperSpec::Law(l)) => return Ok(l.clone()),
         Some(DamperSpec::BodyRatio(xi)) => Some(*xi),
-        None => s.damping.ratio,
+        // explicit Rayleigh coefficients: no damper (their ratio is only reported)
+        None if s.damping.explicit.is_none() => s.damping.ratio,
+        None => None,
     };
     match ratio {
         None => Ok(DamperLaw::Linear(0.0)),
