@@ -443,3 +443,42 @@ fn bad_multibody_keys_exit_2_naming_file_and_key() {
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(err.contains("thesis.toml: multibody:"), "{err}");
 }
+
+/// `quarter_car.tire_damping_n_s_per_m` reaches the multibody: the wheel
+/// hop's damping rises, and the linearised C gains the tyre's c_t on the
+/// wheel's vertical motion (z_b + s: c_t on every entry).
+#[test]
+fn tyre_damping_damps_the_wheel_hop() {
+    let modes = |set: &str| {
+        let doc = run_json(&[
+            "modes",
+            &scene(),
+            "--json",
+            "--model",
+            "multibody",
+            "--set",
+            set,
+        ]);
+        doc["models"][0].clone()
+    };
+    let (without, with) = (
+        modes("quarter_car.tire_damping_n_s_per_m=0.0"),
+        modes("quarter_car.tire_damping_n_s_per_m=500.0"),
+    );
+    let xi = |m: &Value| m["damping_ratios"][1].as_f64().unwrap();
+    assert!(
+        xi(&with) > xi(&without) + 0.01,
+        "{} vs {}",
+        xi(&with),
+        xi(&without)
+    );
+    for (r, c) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+        let c0 = without["linearised"]["damping_n_s_per_m"][r][c]
+            .as_f64()
+            .unwrap();
+        let c1 = with["linearised"]["damping_n_s_per_m"][r][c]
+            .as_f64()
+            .unwrap();
+        assert!((c1 - c0 - 500.0).abs() < 1e-6, "C[{r}][{c}]: {c1} − {c0}");
+    }
+}
