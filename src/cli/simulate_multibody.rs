@@ -9,7 +9,6 @@
 
 use super::json_multibody::static_equilibrium;
 use crate::dynamics::channels::FIXED_CHANNEL_NAMES;
-use crate::dynamics::road::RoadProfile;
 use crate::multibody::simulate::{Response, SimSettings, SimulationError, simulate};
 use crate::multibody::{RoadPoint, channels};
 use crate::scene::WishboneScene;
@@ -50,28 +49,13 @@ pub fn extra_columns() -> Vec<String> {
 /// [`crate::scene::durations::run_duration_s`] does with the rigid model's).
 pub fn duration_s(s: &WishboneScene, m: &SolvedMultibody, speed_kmh: f64) -> f64 {
     use crate::scene::durations::SETTLING_TIME_CONSTANTS;
-    use crate::scene::validate::{DEFAULT_DURATION_S, MAX_DURATION_S};
-    if !s.simulation.duration_auto {
-        return s.simulation.duration_s;
-    }
-    let end_m = match s.road {
-        RoadProfile::Bump {
-            length_m, start_m, ..
-        } => start_m + length_m,
-        RoadProfile::Step { start_m, .. } => start_m,
-        _ => return s.simulation.duration_s,
-    };
-    let v = speed_kmh / 3.6;
-    if v <= 0.0 {
-        return s.simulation.duration_s;
-    }
-    let settle = match m.modes.first() {
+    use crate::scene::validate::DEFAULT_DURATION_S;
+    crate::scene::durations::event_duration_s(s, speed_kmh, || match m.modes.first() {
         Some(mode) if mode.damping_ratio > 0.0 => (SETTLING_TIME_CONSTANTS
             / (mode.damping_ratio * mode.natural_hz * std::f64::consts::TAU))
             .max(1.0),
         _ => DEFAULT_DURATION_S,
-    };
-    (((end_m / v + settle) * 10.0).ceil() / 10.0).min(MAX_DURATION_S)
+    })
 }
 
 /// Runs the multibody at `speed_kmh` over the scene's road.

@@ -28,4 +28,4 @@ pub use corner::{Corner, SpringArm};
 pub use design::{Design, Rates, design};
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

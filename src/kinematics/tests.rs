@@ -15,8 +15,9 @@ fn p(x: f64, y: f64, z: f64) -> Point {
 }
 
 /// Equal, parallel arms of length 0.4 m about x-axes, a tie rod parallel to
-/// them: the upright translates. Spring vertical at `f` along the lower arm.
-fn parallelogram(f: f64) -> Corner {
+/// them: the upright translates. Spring vertical at `f` along the lower arm
+/// (motion ratio f). Also the multibody tests' parallelogram.
+pub(crate) fn parallelogram(f: f64) -> Corner {
     Corner {
         lca_front: p(0.15, 0.3, 0.2),
         lca_rear: p(-0.15, 0.3, 0.2),

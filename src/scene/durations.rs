@@ -41,6 +41,12 @@ pub fn run_spec(s: &WishboneScene, models: &[SolvedModel], speed_kmh: f64) -> Si
 /// for a bump or step road with no duration given, the time to the event's
 /// end plus [`settling_s`], rounded up to 0.1 s.
 pub fn run_duration_s(s: &WishboneScene, models: &[SolvedModel], speed_kmh: f64) -> f64 {
+    event_duration_s(s, speed_kmh, || settling_s(models))
+}
+
+/// [`run_duration_s`] with the settling time `settle_s` of another model
+/// (the multibody's own first mode), asked for only on a bump or step road.
+pub fn event_duration_s(s: &WishboneScene, speed_kmh: f64, settle_s: impl FnOnce() -> f64) -> f64 {
     if !s.simulation.duration_auto {
         return s.simulation.duration_s;
     }
@@ -55,6 +61,6 @@ pub fn run_duration_s(s: &WishboneScene, models: &[SolvedModel], speed_kmh: f64)
     if v <= 0.0 {
         return s.simulation.duration_s;
     }
-    let t = end_m / v + settling_s(models);
+    let t = end_m / v + settle_s();
     ((t * 10.0).ceil() / 10.0).min(MAX_DURATION_S)
 }

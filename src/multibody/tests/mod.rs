@@ -19,30 +19,10 @@ pub(super) fn p(x: f64, y: f64, z: f64) -> Point {
     Point::new(x, y, z)
 }
 
-/// Equal, parallel, level arms of length 0.4 m about x-axes and a tie rod
-/// parallel to them (the thesis-like parallelogram): the upright translates.
-/// Spring vertical at fraction `f` along the lower arm (motion ratio f).
-pub(super) fn parallelogram(f: f64) -> Corner {
-    Corner {
-        lca_front: p(0.15, 0.3, 0.2),
-        lca_rear: p(-0.15, 0.3, 0.2),
-        lca_outer: p(0.0, 0.7, 0.2),
-        uca_front: p(0.15, 0.3, 0.5),
-        uca_rear: p(-0.15, 0.3, 0.5),
-        uca_outer: p(0.0, 0.7, 0.5),
-        tierod_inner: p(-0.15, 0.3, 0.35),
-        tierod_outer: p(-0.15, 0.7, 0.35),
-        spring_lower: p(0.0, 0.3 + 0.4 * f, 0.2),
-        spring_upper: p(0.0, 0.3 + 0.4 * f, 0.6),
-        damper_lower: p(0.05, 0.3 + 0.4 * f, 0.2),
-        damper_upper: p(0.05, 0.3 + 0.4 * f, 0.6),
-        spring_arm: SpringArm::Lower,
-        wheel_center: p(0.0, 0.8, 0.3),
-        spindle_inner: p(0.0, 0.7, 0.3),
-        tire_radius_m: 0.3,
-        tire_width_m: 0.2,
-    }
-}
+/// The thesis-like parallelogram of the kinematics tests: equal, parallel,
+/// level arms of length 0.4 m, the upright translates; spring at fraction `f`
+/// along the lower arm (motion ratio f).
+pub(super) use crate::kinematics::tests::parallelogram;
 
 /// The thesis corner (scenes/thesis.toml's hardpoints): level, equal,
 /// parallel 0.4 m arms, the upright's ball joints 58 mm apart laterally
