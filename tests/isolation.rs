@@ -227,3 +227,57 @@ fn a_closed_stdout_ends_the_program_quietly() {
         );
     }
 }
+
+/// CSV numbers are plain decimals (`2.0756`, not `2.0756e0`) that read back
+/// as the JSON's numbers of the same run.
+#[test]
+fn csv_numbers_are_plain_decimals() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = crate::util::run_in(
+        dir.path(),
+        &[
+            "simulate",
+            "--model",
+            "rigid",
+            "--speed-kmh",
+            "80",
+            "--csv",
+            "r.csv",
+            "--json",
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let csv = std::fs::read_to_string(dir.path().join("r.csv")).unwrap();
+    let mut lines = csv.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = header
+        .iter()
+        .position(|h| *h == "tire_force_n")
+        .expect("tire_force_n");
+    let mut peak = 0.0_f64;
+    for line in lines {
+        // model, speed, then numbers (empty where a model has no such column)
+        for cell in line.split(',').skip(2).filter(|c| !c.is_empty()) {
+            assert!(
+                !cell.contains(['e', 'E']),
+                "not plain decimal: {cell} in {line}"
+            );
+            // the shortest form that reads back as the same number
+            let v: f64 = cell.parse().unwrap();
+            assert_eq!(format!("{v}"), cell);
+        }
+        let v: f64 = line.split(',').nth(col).unwrap().parse().unwrap();
+        peak = peak.max(v.abs());
+    }
+    let want = json["runs"][0]["peak"]["tire_force_n"].as_f64().unwrap();
+    // the JSON's peak is computed beside the CSV's samples (1 ulp apart)
+    assert!(
+        ((peak - want) / want).abs() < 1e-12,
+        "the CSV's peak |tire force| {peak} is the JSON's {want}"
+    );
+}

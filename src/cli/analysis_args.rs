@@ -83,7 +83,8 @@ pub fn band(f_min_hz: f64, f_max_hz: f64) -> anyhow::Result<(f64, f64)> {
 /// The largest grid any analysis command accepts.
 pub const MAX_POINTS: usize = 100_000;
 
-/// Formats a number for CSV (shortest round-trip form).
+/// Formats a number for CSV: plain decimal notation (`2.0756`, not
+/// `2.0756e0`), the shortest form that reads back as the same f64.
 pub fn num(v: f64) -> String {
-    format!("{v:e}")
+    format!("{v}")
 }

@@ -340,12 +340,12 @@ impl Observer for RunSink<'_> {
             let c = ChannelSample::new(outputs, sample);
             let mut row = format!("{},{}", self.model.model.name, self.speed_kmh);
             for v in &c.values()[..FIXED_CHANNEL_NAMES.len()] {
-                row.push_str(&format!(",{v:e}"));
+                row.push_str(&format!(",{v}"));
             }
             for i in 0..LINK_COLUMNS.len() {
                 row.push(',');
                 if let Some(v) = c.link_axial_force_n.get(i) {
-                    row.push_str(&format!("{v:e}"));
+                    row.push_str(&format!("{v}"));
                 }
             }
             if let Err(e) = writeln!(w, "{row}") {

@@ -125,7 +125,7 @@ pub fn write_csv(w: &mut dyn Write, r: &MultibodyRun, link_columns: usize) -> st
         ];
         let mut row = format!("{MULTIBODY},{}", r.speed_kmh);
         for v in fixed {
-            row.push_str(&format!(",{v:e}"));
+            row.push_str(&format!(",{v}"));
         }
         for _ in 0..link_columns {
             row.push(',');
@@ -133,7 +133,7 @@ pub fn write_csv(w: &mut dyn Write, r: &MultibodyRun, link_columns: usize) -> st
         let values = channels::values(smp);
         for col in &extra {
             let i = names.iter().position(|n| n == col).expect("a channel");
-            row.push_str(&format!(",{:e}", values[i]));
+            row.push_str(&format!(",{}", values[i]));
         }
         writeln!(w, "{row}")?;
     }

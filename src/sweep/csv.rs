@@ -21,11 +21,13 @@ pub fn write_header(w: &mut dyn Write, h: &Header) -> std::io::Result<()> {
     writeln!(w, "{}", h.column_names().join(","))
 }
 
+/// Plain decimal notation, the shortest that reads back as the same f64;
+/// empty for a missing value.
 fn number(v: f64) -> String {
     if v.is_nan() {
         String::new()
     } else {
-        format!("{v:e}")
+        format!("{v}")
     }
 }
 
