@@ -463,3 +463,23 @@ fn the_slurm_and_kubernetes_templates_run_the_same_study() {
     assert_eq!(varied(&sbatch), varied(&job));
     assert!(varied(&job).len() >= 4);
 }
+
+/// The README and docs/design-studies.md show the templates' own submit and
+/// build lines, the ones the tests above run (a doc that drifts fails here).
+#[test]
+fn the_docs_show_the_lines_the_templates_run() {
+    let submit = header_submit_line("deploy/slurm/sweep.sbatch");
+    let containerfile =
+        std::fs::read_to_string(repo_root().join("deploy/container/Containerfile")).unwrap();
+    let build = containerfile
+        .lines()
+        .find_map(|l| l.strip_prefix("#   podman build "))
+        .map(|rest| format!("podman build {}", rest.trim()))
+        .expect("the Containerfile's build line");
+    for doc in ["README.md", "docs/design-studies.md"] {
+        let text = std::fs::read_to_string(repo_root().join(doc)).unwrap();
+        let lines: Vec<&str> = text.lines().map(str::trim).collect();
+        assert!(lines.contains(&submit.as_str()), "{doc}: no `{submit}`");
+        assert!(lines.contains(&build.as_str()), "{doc}: no `{build}`");
+    }
+}
