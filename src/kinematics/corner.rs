@@ -28,6 +28,28 @@ impl SpringArm {
     }
 }
 
+/// A moving part of the corner that can carry a point (a drop link's end).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    /// The lower control arm (turns about its pivot axis).
+    LowerArm,
+    /// The upper control arm.
+    UpperArm,
+    /// The upright (knuckle), a rigid body on the two ball joints.
+    Upright,
+}
+
+impl Part {
+    /// The scene word: `"lower_arm"`, `"upper_arm"`, `"upright"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Part::LowerArm => "lower_arm",
+            Part::UpperArm => "upper_arm",
+            Part::Upright => "upright",
+        }
+    }
+}
+
 /// The hardpoints of one corner and its tyre.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Corner {

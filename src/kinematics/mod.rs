@@ -11,10 +11,14 @@
 //! - [`design::Rates`]: wheel rate k·MR², ride rate, ride frequency;
 //! - [`curves::bump`], [`curves::roll`], [`curves::steer`]: the sweeps;
 //! - [`solver::Linkage`]: one pose at a time;
-//! - [`follow::Follower`]: a travel history frame by frame (the animations).
+//! - [`follow::Follower`]: a travel history frame by frame (the animations);
+//! - [`anti_roll_bar`], [`axle_roll`]: the anti-roll bar driven by the
+//!   corner and the axle's roll stiffness and roll gradient.
 //!
 //! No viewer types here: the module uses nalgebra only.
 
+pub mod anti_roll_bar;
+pub mod axle_roll;
 pub mod corner;
 pub mod curves;
 pub mod design;
@@ -24,8 +28,10 @@ pub mod scene;
 pub mod solver;
 pub mod sweep;
 
-pub use corner::{Corner, SpringArm};
+pub use corner::{Corner, Part, SpringArm};
 pub use design::{Design, Rates, design};
 
 #[cfg(test)]
 pub(crate) mod tests;
+#[cfg(test)]
+mod tests_roll;

@@ -14,7 +14,7 @@
 //! Newton's method with the analytic Jacobian, converged to 1e-12 m. A
 //! singular Jacobian or no convergence is an error, never a best fit.
 
-use super::corner::{Corner, Point};
+use super::corner::{Corner, Part, Point};
 use nalgebra::{Matrix3, SMatrix, SVector, Unit, UnitQuaternion, Vector3};
 
 /// Residual tolerance of a solved pose, m.
@@ -385,6 +385,44 @@ impl Linkage {
     /// The tie rod's length, m.
     pub fn tie_rod_m(&self) -> f64 {
         self.tie_rod_m
+    }
+
+    /// Where the point `p0` (its design position) of `part` is in `state`.
+    pub fn point_on(&self, part: Part, p0: &Point, state: &State) -> Point {
+        match part {
+            Part::LowerArm => self.lower.rotate(p0, state.theta_lower),
+            Part::UpperArm => self.upper.rotate(p0, state.theta_upper),
+            Part::Upright => {
+                let b0 = self.corner.lca_outer;
+                self.lower.rotate(&b0, state.theta_lower) + state.upright * (p0 - b0)
+            }
+        }
+    }
+
+    /// The velocity of the point `p` (where it is in `state`) of `part`
+    /// under the rate `dx` of the unknowns (e.g. a [`Self::tangent`]).
+    pub fn velocity_on(&self, part: Part, p: &Point, state: &State, dx: &Vector5) -> Vector3<f64> {
+        match part {
+            Part::LowerArm => self.lower.velocity(p) * dx[0],
+            Part::UpperArm => self.upper.velocity(p) * dx[1],
+            Part::Upright => {
+                let b = self.lower.rotate(&self.corner.lca_outer, state.theta_lower);
+                self.lower.velocity(&b) * dx[0] + Vector3::new(dx[2], dx[3], dx[4]).cross(&(p - b))
+            }
+        }
+    }
+
+    /// The rate of change of the unknowns with the body roll at `state`,
+    /// dx/dφ = −J⁻¹·∂r/∂φ: only the driver row depends on φ, through the
+    /// road normal n(φ) = (0, sin φ, cos φ), so ∂r₅/∂φ = n′(φ)·(W − g) and
+    /// dx/dφ = −[`Self::tangent`]·n′·(W − g). `None` where J is singular.
+    pub fn roll_tangent(&self, state: &State, input: &Input) -> Option<Vector5> {
+        let t = self.tangent(state, input)?;
+        let w = self.pose(state, input).wheel_center;
+        let (s, c) = input.roll_rad.sin_cos();
+        let dn = Vector3::new(0.0, c, -s);
+        let g = Vector3::new(0.0, 0.0, self.ground_z);
+        Some(t * -dn.dot(&(w - g)))
     }
 }
 

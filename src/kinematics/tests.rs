@@ -65,7 +65,7 @@ fn sla() -> Corner {
 
 /// A 3-D corner: inclined, swept pivot axes, caster, KPI, a tie rod ahead
 /// of the axle, spring on the lower arm.
-fn car() -> Corner {
+pub(crate) fn car() -> Corner {
     Corner {
         lca_front: p(0.20, 0.36, 0.17),
         lca_rear: p(-0.18, 0.38, 0.19),

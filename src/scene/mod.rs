@@ -20,11 +20,13 @@ pub mod reference_digest;
 pub mod sanity;
 pub mod suggest;
 pub mod validate;
+pub mod validate_anti_roll_bar;
 pub mod validate_corner;
 pub mod validate_damping;
 pub mod validate_frame;
 pub mod validate_multibody;
 pub mod validate_section;
+pub mod vehicle_class;
 
 pub use error::SceneError;
 pub use load::{THESIS_SCENE, load, load_embedded_thesis};
@@ -214,6 +216,14 @@ pub struct WishboneScene {
     pub link_loads: LinkLoadSource,
     /// The multibody corner (`[multibody]`), validated; `None` without the table.
     pub multibody: Option<Box<crate::multibody::MultibodyParams>>,
+    /// The anti-roll bar (`[anti_roll_bar]`) and the axle in roll; `None`
+    /// without the table.
+    pub anti_roll_bar: Option<AntiRollBarScene>,
+    /// `vehicle.class`: the ranges of the sanity warnings.
+    pub vehicle_class: vehicle_class::VehicleClass,
+    /// The key that gave the spring rate: `quarter_car.spring_rate_n_per_m`
+    /// (the coil) or `quarter_car.wheel_rate_n_per_m`, for messages.
+    pub spring_rate_key: &'static str,
     /// Road.
     pub road: RoadProfile,
     /// Time response.
@@ -225,6 +235,16 @@ pub struct WishboneScene {
     pub view: ViewSettings,
     /// Published values to show beside computed ones.
     pub reference: Reference,
+}
+
+/// `[anti_roll_bar]`, validated, and what it gives the axle in roll.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AntiRollBarScene {
+    /// The bar and its drop link.
+    pub bar: crate::kinematics::anti_roll_bar::AntiRollBar,
+    /// The axle's roll stiffness, the bar's motion ratios, the drop-link
+    /// force at 1° and the roll gradient, at design.
+    pub roll: crate::kinematics::axle_roll::AxleRoll,
 }
 
 /// Published values a scene shows beside computed ones.

@@ -20,6 +20,7 @@ pub struct RawWishbone {
     pub damping: RawDamping,
     pub stops: Option<RawStops>,
     pub multibody: Option<RawMultibody>,
+    pub anti_roll_bar: Option<RawAntiRollBar>,
     pub link_loads: RawLinkLoads,
     pub road: RawRoad,
     #[serde(default)]
@@ -43,6 +44,8 @@ pub struct RawWarnings {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawVehicle {
+    /// `passenger`, `race` or `off_road`: the sanity warnings' ranges.
+    pub class: Option<String>,
     pub mass_kg: f64,
     #[serde(default = "gravity")]
     pub gravity_m_s2: f64,
@@ -94,6 +97,25 @@ pub struct RawQuarterCar {
     pub tire_contact: Option<String>,
     /// The tyre's vertical damping (the multibody model), N·s/m.
     pub tire_damping_n_s_per_m: Option<f64>,
+}
+
+/// `[anti_roll_bar]`: a U-bar on the body and its drop link (issue 19 §2).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAntiRollBar {
+    pub bar_pivot_m: [f64; 3],
+    pub bar_arm_end_m: [f64; 3],
+    pub drop_link_lower_m: [f64; 3],
+    #[serde(default = "lower_arm")]
+    pub drop_link_on: String,
+    pub torsional_rate_n_m_per_deg: Option<f64>,
+    pub diameter_m: Option<f64>,
+    pub shear_modulus_pa: Option<f64>,
+    pub active_length_m: Option<f64>,
+}
+
+fn lower_arm() -> String {
+    "lower_arm".into()
 }
 
 /// `[multibody]`: the corner as a multibody system (issue 18).

@@ -65,6 +65,27 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         withheld: None,
     };
     let allowed_warnings = allowed(&c, &raw.warnings.allow)?;
+    let vehicle_class = match raw.vehicle.class.as_deref() {
+        None => super::vehicle_class::VehicleClass::default(),
+        Some(word) => super::vehicle_class::VehicleClass::parse(word).ok_or_else(|| {
+            c.error(
+                "vehicle.class",
+                format!(
+                    "must be {}, got `{word}`",
+                    super::vehicle_class::NAMES
+                        .iter()
+                        .map(|n| format!("`{n}`"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            )
+        })?,
+    };
+    let spring_rate_key = if raw.quarter_car.wheel_rate_n_per_m.is_some() {
+        "quarter_car.wheel_rate_n_per_m"
+    } else {
+        "quarter_car.spring_rate_n_per_m"
+    };
     let mut scene = WishboneScene {
         vehicle,
         speeds_kmh,
@@ -85,6 +106,9 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         tire_contact,
         link_loads,
         multibody: None,
+        anti_roll_bar: None,
+        vehicle_class,
+        spring_rate_key,
         road,
         simulation,
         allowed_warnings,
@@ -97,6 +121,11 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         raw.quarter_car.tire_damping_n_s_per_m,
         &scene,
     )?;
+    scene.anti_roll_bar = super::validate_anti_roll_bar::anti_roll_bar(
+        &c,
+        raw.anti_roll_bar.as_ref(),
+        &scene,
+    )?;
     super::reference_digest::check(&mut scene);
     Ok(Scene {
         file: file.into(),
@@ -106,7 +135,7 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
 }
 
 /// `[warnings] allow`: names of [`super::sanity::ALLOWABLE`], each once.
-fn allowed(c: &Checker, names: &[String]) -> Result<Vec<String>, SceneError> {
+pub fn allowed(c: &Checker, names: &[String]) -> Result<Vec<String>, SceneError> {
     let known = super::sanity::ALLOWABLE;
     for (i, n) in names.iter().enumerate() {
         if !known.contains(&n.as_str()) {
