@@ -5,6 +5,7 @@
 
 use super::SceneArgs;
 use super::analysis_args::{OutputArgs, count, num};
+use crate::kinematics::axle_roll::{BarRollPoint, bar_roll};
 use crate::kinematics::curves::{self, BumpPoint, Context, RollPoint, SteerPoint};
 use crate::kinematics::scene::context;
 use crate::kinematics::sweep::ReachError;
@@ -79,34 +80,85 @@ fn grid(lo: f64, hi: f64, n: usize, scale: f64) -> Vec<f64> {
         .collect()
 }
 
-/// The three sweeps of a scene.
+/// Exit status when a sweep went beyond reach and the others' results were printed.
+pub const EXIT_PARTIAL: u8 = 3;
+
+/// The three sweeps of a scene; a point beyond the linkage's reach is `None`.
 pub struct Kinematics {
     /// The scene.
     pub scene: WishboneScene,
     /// Curve context.
     pub context: Context,
     /// Bump sweep.
-    pub bump: Vec<BumpPoint>,
+    pub bump: Vec<Option<BumpPoint>>,
     /// Roll sweep.
-    pub roll: Vec<RollPoint>,
+    pub roll: Vec<Option<RollPoint>>,
+    /// The anti-roll bar along the roll sweep (scenes with a bar).
+    pub bar_roll: Option<Vec<Option<BarRollPoint>>>,
     /// Steer sweep.
-    pub steer: Vec<SteerPoint>,
+    pub steer: Vec<Option<SteerPoint>>,
+    /// Where a sweep stopped short.
+    pub unreached: Vec<Unreached>,
+    /// The sweeps' parameters: bump travel (m), roll (rad), rack travel (m).
+    pub grids: [Vec<f64>; 3],
+}
+
+/// A sweep that stopped short of its range.
+pub struct Unreached {
+    /// `bump`, `roll` or `steer`.
+    pub sweep: &'static str,
+    /// The flag of its range.
+    pub flag: &'static str,
+    /// The value asked for and the last solved, in the sweep's SI unit (m, rad).
+    pub target: f64,
+    /// The last value solved.
+    pub reached: f64,
+    /// Why it stopped.
+    pub reason: String,
+    /// The one-line message.
+    pub message: String,
 }
 
 fn unreachable(
     file: &str,
-    flag: &str,
-    what: &str,
-    unit: &str,
-    scale: f64,
+    sweep: &'static str,
+    flag: &'static str,
+    (what, unit, scale): (&str, &str, f64),
     e: ReachError,
-) -> anyhow::Error {
-    anyhow::anyhow!(
-        "{file}: {flag}: the linkage cannot reach {:+.1} {unit} of {what} (solved up to {:+.2} {unit}): {}",
-        e.target * scale,
-        e.reached * scale,
-        e.reason
-    )
+) -> Unreached {
+    Unreached {
+        sweep,
+        flag,
+        target: e.target,
+        reached: e.reached,
+        message: format!(
+            "{file}: {flag}: the linkage cannot reach {:+.1} {unit} of {what} (solved up to {:+.2} {unit}): {}",
+            e.target * scale,
+            e.reached * scale,
+            e.reason
+        ),
+        reason: e.reason,
+    }
+}
+
+/// The anti-roll bar at the roll points reached (`None` elsewhere), or why
+/// the bar could not follow.
+fn bar_along(
+    s: &WishboneScene,
+    roll_rad: &[f64],
+    roll: &[Option<RollPoint>],
+) -> Option<Result<Vec<Option<BarRollPoint>>, String>> {
+    let a = s.anti_roll_bar.as_ref()?;
+    let reached: Vec<f64> = roll_rad
+        .iter()
+        .zip(roll)
+        .filter(|(_, p)| p.is_some())
+        .map(|(&v, _)| v)
+        .collect();
+    Some(bar_roll(&s.corner, &a.bar, &reached).map(|pts| {
+        let mut it = pts.into_iter();
+        roll.iter().map(|p| p.as_ref().and_then(|_| it.next())).collect()
+    }))
 }
 
 /// Runs the command.
@@ -119,21 +171,54 @@ pub fn run(args: &KinematicsArgs) -> anyhow::Result<ExitCode> {
     let s = super::loads::wishbone_scene(&scene, "kinematics")?;
     let ctx = context(&s);
     let c = &s.corner;
+    let file = &scene.file;
+    let mut unreached = Vec::new();
+    let mut first = |sweep, flag, what, errors: Vec<ReachError>| {
+        if let Some(e) = errors.into_iter().next() {
+            unreached.push(unreachable(file, sweep, flag, what, e));
+        }
+    };
+    let grids = [
+        grid(bump.0, bump.1, points, 1e-3),
+        grid(roll.0, roll.1, points, 1f64.to_radians()),
+        grid(rack.0, rack.1, points, 1e-3),
+    ];
+    let (bump, errors) = curves::bump_partial(c, &ctx, &grids[0]);
+    first("bump", "--bump-mm", ("bump travel", "mm", 1e3), errors);
+    let roll_rad = &grids[1];
+    let (roll, errors) = curves::roll_partial(c, roll_rad);
+    first(
+        "roll",
+        "--roll-deg",
+        ("body roll", "°", 1f64.to_degrees()),
+        errors,
+    );
+    let (steer, errors) = curves::steer_partial(c, &ctx, &grids[2]);
+    first("steer", "--rack-mm", ("rack travel", "mm", 1e3), errors);
+    let bar_roll = match bar_along(&s, roll_rad, &roll) {
+        None => None,
+        Some(Ok(b)) => Some(b),
+        Some(Err(reason)) => {
+            unreached.push(Unreached {
+                sweep: "roll",
+                flag: "--roll-deg",
+                target: roll_rad[roll_rad.len() - 1],
+                reached: 0.0,
+                message: format!(
+                    "{file}: --roll-deg: anti_roll_bar: the bar cannot follow the roll: {reason}"
+                ),
+                reason,
+            });
+            Some(vec![None; roll.len()])
+        }
+    };
     let k = Kinematics {
-        bump: curves::bump(c, &ctx, &grid(bump.0, bump.1, points, 1e-3))
-            .map_err(|e| unreachable(&scene.file, "--bump-mm", "bump travel", "mm", 1e3, e))?,
-        roll: curves::roll(c, &grid(roll.0, roll.1, points, 1f64.to_radians())).map_err(|e| {
-            unreachable(
-                &scene.file,
-                "--roll-deg",
-                "body roll",
-                "°",
-                1f64.to_degrees(),
-                e,
-            )
-        })?,
-        steer: curves::steer(c, &ctx, &grid(rack.0, rack.1, points, 1e-3))
-            .map_err(|e| unreachable(&scene.file, "--rack-mm", "rack travel", "mm", 1e3, e))?,
+        bump,
+        roll,
+        bar_roll,
+        steer,
+        unreached,
+        grids,
         context: ctx,
         scene: s,
     };
@@ -142,7 +227,16 @@ pub fn run(args: &KinematicsArgs) -> anyhow::Result<ExitCode> {
         || to_json(&k),
         |w| print_table(w, &scene.title, &k),
     )?;
-    Ok(ExitCode::SUCCESS)
+    if k.unreached.is_empty() {
+        return Ok(ExitCode::SUCCESS);
+    }
+    for u in &k.unreached {
+        eprintln!(
+            "error: {} (the other sweeps' results are printed)",
+            u.message
+        );
+    }
+    Ok(ExitCode::from(EXIT_PARTIAL))
 }
 
 fn deg(v: f64) -> f64 {
@@ -190,17 +284,26 @@ pub fn design_json(s: &WishboneScene, ctx: &Context) -> Value {
     design
 }
 
+/// One JSON column over a sweep's points, `null` where a point is beyond reach.
+fn column<T>(points: &[Option<T>], f: impl Fn(&T) -> Value) -> Vec<Value> {
+    points
+        .iter()
+        .map(|p| p.as_ref().map_or(Value::Null, &f))
+        .collect()
+}
+
 fn to_json(k: &Kinematics) -> Value {
     let b = &k.bump;
-    let col = |f: &dyn Fn(&BumpPoint) -> Value| b.iter().map(f).collect::<Vec<_>>();
+    let col = |f: &dyn Fn(&BumpPoint) -> Value| column(b, f);
     let r = &k.roll;
-    let rcol = |f: &dyn Fn(&RollPoint) -> Value| r.iter().map(f).collect::<Vec<_>>();
+    let rcol = |f: &dyn Fn(&RollPoint) -> Value| column(r, f);
     let st = &k.steer;
-    let scol = |f: &dyn Fn(&SteerPoint) -> Value| st.iter().map(f).collect::<Vec<_>>();
-    json!({
+    let scol = |f: &dyn Fn(&SteerPoint) -> Value| column(st, f);
+    let grids = &k.grids;
+    let mut doc = json!({
         "design": design_json(&k.scene, &k.context),
         "bump": {
-            "travel_m": col(&|p| json!(p.travel_m)),
+            "travel_m": grids[0],
             "camber_deg": col(&|p| json!(deg(p.metrics.camber_rad))),
             "toe_deg": col(&|p| json!(deg(p.metrics.toe_rad))),
             "caster_deg": col(&|p| json!(deg(p.metrics.caster_rad))),
@@ -218,7 +321,7 @@ fn to_json(k: &Kinematics) -> Value {
             "wheel_rate_n_per_m": col(&|p| opt(Some(p.wheel_rate_n_per_m))),
         },
         "roll": {
-            "roll_deg": rcol(&|p| json!(deg(p.roll_rad))),
+            "roll_deg": grids[1].iter().map(|&v| deg(v)).collect::<Vec<_>>(),
             "camber_deg": rcol(&|p| json!(deg(p.left.camber_rad))),
             "toe_deg": rcol(&|p| json!(deg(p.left.toe_rad))),
             "camber_right_deg": rcol(&|p| json!(deg(p.right.camber_rad))),
@@ -227,14 +330,36 @@ fn to_json(k: &Kinematics) -> Value {
             "roll_centre_height_m": rcol(&|p| opt(p.roll_centre.map(|c| c[1]))),
         },
         "steer": {
-            "rack_m": scol(&|p| json!(p.rack_m)),
+            "rack_m": grids[2],
             "toe_left_deg": scol(&|p| json!(deg(p.toe_left_rad))),
             "toe_right_deg": scol(&|p| json!(deg(p.toe_right_rad))),
             "steer_left_deg": scol(&|p| json!(deg(p.steer_left_rad))),
             "steer_right_deg": scol(&|p| json!(deg(p.steer_right_rad))),
             "ackermann_percent": scol(&|p| opt(Some(p.ackermann_percent))),
         },
-    })
+    });
+    if let (Some(a), Some(bar)) = (&k.scene.anti_roll_bar, &k.bar_roll) {
+        doc["axle_roll"] = super::json_roll::axle_roll(a);
+        doc["roll"]["bar_twist_deg"] = json!(column(bar, |p| json!(deg(p.twist_rad))));
+        doc["roll"]["drop_link_force_n"] = json!(column(bar, |p| json!(p.drop_link_force_n)));
+    }
+    if !k.unreached.is_empty() {
+        doc["unreached"] = k
+            .unreached
+            .iter()
+            .map(|u| {
+                json!({
+                    "sweep": u.sweep,
+                    "flag": u.flag,
+                    "target": u.target,
+                    "reached": u.reached,
+                    "unit": if u.sweep == "roll" { "rad" } else { "m" },
+                    "reason": u.reason,
+                })
+            })
+            .collect();
+    }
+    doc
 }
 
 /// The CSV columns after `sweep`; a sweep leaves the others empty.
@@ -270,11 +395,19 @@ fn cell(v: Option<f64>) -> String {
     v.filter(|x| x.is_finite()).map(num).unwrap_or_default()
 }
 
-/// One row per sweep point: `sweep` (bump, roll, steer), then [`CSV_COLUMNS`].
+/// The CSV columns the anti-roll bar adds to the roll rows (scenes with a bar).
+const BAR_COLUMNS: [&str; 2] = ["bar_twist_deg", "drop_link_force_n"];
+
+/// One row per sweep point: `sweep` (bump, roll, steer), then [`CSV_COLUMNS`]
+/// (and [`BAR_COLUMNS`] with a bar); a point beyond reach has its parameter only.
 fn write_csv(w: &mut dyn Write, k: &Kinematics) -> std::io::Result<()> {
-    writeln!(w, "sweep,{}", CSV_COLUMNS.join(","))?;
+    let mut columns: Vec<&str> = CSV_COLUMNS.to_vec();
+    if k.bar_roll.is_some() {
+        columns.extend(BAR_COLUMNS);
+    }
+    writeln!(w, "sweep,{}", columns.join(","))?;
     let row = |w: &mut dyn Write, sweep: &str, values: &[(&str, Option<f64>)]| {
-        let cells: Vec<String> = CSV_COLUMNS
+        let cells: Vec<String> = columns
             .iter()
             .map(|c| {
                 values
@@ -285,7 +418,11 @@ fn write_csv(w: &mut dyn Write, k: &Kinematics) -> std::io::Result<()> {
             .collect();
         writeln!(w, "{sweep},{}", cells.join(","))
     };
-    for p in &k.bump {
+    for (p, &z) in k.bump.iter().zip(&k.grids[0]) {
+        let Some(p) = p else {
+            row(w, "bump", &[("travel_m", Some(z))])?;
+            continue;
+        };
         let m = &p.metrics;
         let ic = m.fv_instant_centre;
         row(
@@ -311,7 +448,12 @@ fn write_csv(w: &mut dyn Write, k: &Kinematics) -> std::io::Result<()> {
             ],
         )?;
     }
-    for p in &k.roll {
+    for (i, (p, &phi)) in k.roll.iter().zip(&k.grids[1]).enumerate() {
+        let Some(p) = p else {
+            row(w, "roll", &[("roll_deg", Some(deg(phi)))])?;
+            continue;
+        };
+        let bar = k.bar_roll.as_ref().and_then(|b| b[i]);
         row(
             w,
             "roll",
@@ -323,10 +465,16 @@ fn write_csv(w: &mut dyn Write, k: &Kinematics) -> std::io::Result<()> {
                 ("toe_right_deg", Some(deg(p.right.toe_rad))),
                 ("roll_centre_y_m", p.roll_centre.map(|c| c[0])),
                 ("roll_centre_height_m", p.roll_centre.map(|c| c[1])),
+                ("bar_twist_deg", bar.map(|b| deg(b.twist_rad))),
+                ("drop_link_force_n", bar.map(|b| b.drop_link_force_n)),
             ],
         )?;
     }
-    for p in &k.steer {
+    for (p, &r) in k.steer.iter().zip(&k.grids[2]) {
+        let Some(p) = p else {
+            row(w, "steer", &[("rack_m", Some(r))])?;
+            continue;
+        };
         row(
             w,
             "steer",
@@ -403,6 +551,15 @@ fn print_table(w: &mut dyn Write, title: &str, k: &Kinematics) -> std::io::Resul
         r.tire_rate_n_per_m / 1e3,
         r.ride_frequency_hz
     )?;
+    if let Some(a) = &s.anti_roll_bar {
+        super::json_roll::print_axle_roll(w, a, s.vehicle.mass_kg, s.vehicle.cg_height_m)?;
+    }
+    let beyond = |w: &mut dyn Write, sweep: &str| -> std::io::Result<()> {
+        for u in k.unreached.iter().filter(|u| u.sweep == sweep) {
+            writeln!(w, "  beyond reach ({}): {}", u.flag, u.reason)?;
+        }
+        Ok(())
+    };
     writeln!(w, "\nBump")?;
     writeln!(
         w,
@@ -418,7 +575,11 @@ fn print_table(w: &mut dyn Write, title: &str, k: &Kinematics) -> std::io::Resul
         "MR",
         "k_w N/mm"
     )?;
-    for p in &k.bump {
+    for (p, &z) in k.bump.iter().zip(&k.grids[0]) {
+        let Some(p) = p else {
+            writeln!(w, "  {:>8.1} beyond reach", z * 1e3)?;
+            continue;
+        };
         let m = &p.metrics;
         writeln!(
             w,
@@ -435,14 +596,23 @@ fn print_table(w: &mut dyn Write, title: &str, k: &Kinematics) -> std::io::Resul
             p.wheel_rate_n_per_m / 1e3
         )?;
     }
+    beyond(w, "bump")?;
     writeln!(w, "\nRoll")?;
-    writeln!(
+    write!(
         w,
         "  {:>8} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9}",
         "roll°", "camber L°", "camber R°", "toe L°", "toe R°", "RC y mm", "RC z mm"
     )?;
-    for p in &k.roll {
-        writeln!(
+    if k.bar_roll.is_some() {
+        write!(w, " {:>9} {:>10}", "twist°", "link N")?;
+    }
+    writeln!(w)?;
+    for (i, (p, &phi)) in k.roll.iter().zip(&k.grids[1]).enumerate() {
+        let Some(p) = p else {
+            writeln!(w, "  {:>8.2} beyond reach", deg(phi))?;
+            continue;
+        };
+        write!(
             w,
             "  {:>8.2} {:>10.3} {:>10.3} {:>10.3} {:>10.3} {:>9} {:>9}",
             deg(p.roll_rad),
@@ -453,14 +623,29 @@ fn print_table(w: &mut dyn Write, title: &str, k: &Kinematics) -> std::io::Resul
             or_dash(p.roll_centre.map(|c| c[0]), 1e3, 1),
             or_dash(p.roll_centre.map(|c| c[1]), 1e3, 1)
         )?;
+        if let Some(bar) = &k.bar_roll {
+            let b = bar[i];
+            write!(
+                w,
+                " {:>9} {:>10}",
+                or_dash(b.map(|b| deg(b.twist_rad) + 0.0), 1.0, 3),
+                or_dash(b.map(|b| b.drop_link_force_n + 0.0), 1.0, 1)
+            )?;
+        }
+        writeln!(w)?;
     }
+    beyond(w, "roll")?;
     writeln!(w, "\nSteer")?;
     writeln!(
         w,
         "  {:>8} {:>10} {:>10} {:>10} {:>10} {:>11}",
         "rack mm", "toe L°", "toe R°", "steer L°", "steer R°", "Ackermann %"
     )?;
-    for p in &k.steer {
+    for (p, &r) in k.steer.iter().zip(&k.grids[2]) {
+        let Some(p) = p else {
+            writeln!(w, "  {:>8.1} beyond reach", r * 1e3)?;
+            continue;
+        };
         writeln!(
             w,
             "  {:>8.1} {:>10.3} {:>10.3} {:>10.3} {:>10.3} {:>11}",
@@ -472,6 +657,7 @@ fn print_table(w: &mut dyn Write, title: &str, k: &Kinematics) -> std::io::Resul
             or_dash(Some(p.ackermann_percent), 1.0, 1)
         )?;
     }
+    beyond(w, "steer")?;
     writeln!(w, "\n{CONVENTIONS}")?;
     Ok(())
 }

@@ -41,6 +41,9 @@ pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
     if let Some(m) = &multibody {
         doc["multibody"] = super::json_multibody::loads(m);
     }
+    if let Some(a) = &s.anti_roll_bar {
+        doc["axle_roll"] = super::json_roll::axle_roll(a);
+    }
     if let Some(at) = json::first_non_finite(&doc) {
         return Err(crate::scene::SceneError {
             file: scene.file.clone(),
@@ -57,6 +60,9 @@ pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
         let out = &mut std::io::stdout().lock();
         print_table(out, &report)?;
         print_geometry(out, &s)?;
+        if let Some(a) = &s.anti_roll_bar {
+            super::json_roll::print_axle_roll(out, a, s.vehicle.mass_kg, s.vehicle.cg_height_m)?;
+        }
         if let Some(m) = &multibody {
             super::json_multibody::print_static(out, m)?;
         }

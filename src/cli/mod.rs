@@ -13,6 +13,7 @@ mod import;
 mod init;
 mod json;
 mod json_multibody;
+mod json_roll;
 mod kinematics;
 mod load_sweep;
 mod loads;

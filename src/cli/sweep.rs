@@ -37,7 +37,10 @@ pub struct SweepArgs {
     /// Seed of the Latin hypercube.
     #[arg(long, default_value_t = 0, requires = "lhs")]
     seed: u64,
-    /// Metric groups, comma-separated: modes, ride, comfort, buckling (default: all).
+    /// Metric groups, comma-separated: modes, ride, comfort, buckling, kinematics (default: all).
+    /// `kinematics`: the design-point motion ratios, wheel, ride rate and frequency, camber gain,
+    /// bump steer and roll-centre height; with an [anti_roll_bar] also the roll stiffness, the
+    /// bar's motion ratios, the drop-link force at 1° and the roll gradient.
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
     metrics: Option<Vec<String>>,
     /// ISO 8608 road class A–H of the comfort metrics (default: the scene's ISO 8608 road, else C).

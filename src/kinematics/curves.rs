@@ -6,7 +6,7 @@
 use super::corner::Corner;
 use super::metrics::{Metrics, metrics};
 use super::solver::{Input, Linkage};
-use super::sweep::{ReachError, sweep};
+use super::sweep::{ReachError, sweep_partial};
 
 /// What the curves need besides the hardpoints.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,24 +48,44 @@ pub fn bump(
     context: &Context,
     travel_m: &[f64],
 ) -> Result<Vec<BumpPoint>, ReachError> {
+    complete(bump_partial(corner, context, travel_m))
+}
+
+/// All the points or the first error.
+fn complete<T>((points, mut errors): (Vec<Option<T>>, Vec<ReachError>)) -> Result<Vec<T>, ReachError> {
+    if errors.is_empty() {
+        Ok(points.into_iter().flatten().collect())
+    } else {
+        Err(errors.swap_remove(0))
+    }
+}
+
+/// [`bump`], keeping the points that can be reached (`None` beyond reach)
+/// and the reason each side stopped ([`sweep_partial`]).
+pub fn bump_partial(
+    corner: &Corner,
+    context: &Context,
+    travel_m: &[f64],
+) -> (Vec<Option<BumpPoint>>, Vec<ReachError>) {
     let linkage = Linkage::new(corner);
     let input = |z| Input {
         travel_m: z,
         ..Input::default()
     };
-    let states = sweep(&linkage, travel_m, input)?;
+    let (states, errors) = sweep_partial(&linkage, travel_m, input);
     let design = metrics(&linkage, &super::solver::State::design(), &Input::default());
     let anti_dive =
         100.0 * context.wheelbase_m / context.cg_height_m * context.front_brake_fraction;
-    Ok(travel_m
+    let points = travel_m
         .iter()
         .zip(&states)
         .map(|(&z, st)| {
+            let st = st.as_ref()?;
             let m = metrics(&linkage, st, &input(z));
             let (spring, damper) = linkage
                 .motion_ratios(st, &input(z))
                 .unwrap_or((f64::NAN, f64::NAN));
-            BumpPoint {
+            Some(BumpPoint {
                 travel_m: z,
                 metrics: m,
                 half_track_change_m: m.contact_patch.y - design.contact_patch.y,
@@ -74,9 +94,34 @@ pub fn bump(
                 spring_motion_ratio: spring,
                 damper_motion_ratio: damper,
                 wheel_rate_n_per_m: context.spring_rate_n_per_m * spring * spring,
-            }
+            })
         })
-        .collect())
+        .collect();
+    (points, errors)
+}
+
+/// The left corner at `values` and at their mirror (the right wheel), each
+/// point `Some` where both sides reached; the right side's errors in the
+/// left's terms.
+fn both_sides(
+    linkage: &Linkage,
+    values: &[f64],
+    input: impl Fn(f64) -> Input + Copy,
+) -> (Vec<Option<(super::solver::State, super::solver::State)>>, Vec<ReachError>) {
+    let mirrored: Vec<f64> = values.iter().map(|r| -r).collect();
+    let (left, mut errors) = sweep_partial(linkage, values, input);
+    let (right, right_errors) = sweep_partial(linkage, &mirrored, input);
+    errors.extend(right_errors.into_iter().map(|e| ReachError {
+        target: -e.target,
+        reached: -e.reached,
+        reason: format!("the right wheel: {}", e.reason),
+    }));
+    let both = left
+        .into_iter()
+        .zip(right)
+        .map(|(l, r)| Some((l?, r?)))
+        .collect();
+    (both, errors)
 }
 
 /// One roll point.
@@ -96,22 +141,26 @@ pub struct RollPoint {
 
 /// Body roll sweep; the left wheel at φ and the mirror of the left at −φ.
 pub fn roll(corner: &Corner, roll_rad: &[f64]) -> Result<Vec<RollPoint>, ReachError> {
+    complete(roll_partial(corner, roll_rad))
+}
+
+/// [`roll`], keeping the points both wheels reach (`None` beyond) and the
+/// reason each side stopped.
+pub fn roll_partial(
+    corner: &Corner,
+    roll_rad: &[f64],
+) -> (Vec<Option<RollPoint>>, Vec<ReachError>) {
     let linkage = Linkage::new(corner);
     let input = |phi| Input {
         roll_rad: phi,
         ..Input::default()
     };
-    let mirrored: Vec<f64> = roll_rad.iter().map(|r| -r).collect();
-    let left = sweep(&linkage, roll_rad, input)?;
-    let right = sweep(&linkage, &mirrored, input).map_err(|e| ReachError {
-        target: -e.target,
-        reached: -e.reached,
-        reason: format!("the right wheel: {}", e.reason),
-    })?;
-    Ok(roll_rad
+    let (states, errors) = both_sides(&linkage, roll_rad, input);
+    let points = roll_rad
         .iter()
-        .zip(left.iter().zip(&right))
-        .map(|(&phi, (l, r))| {
+        .zip(&states)
+        .map(|(&phi, lr)| {
+            let (l, r) = lr.as_ref()?;
             let left = metrics(&linkage, l, &input(phi));
             let right = metrics(&linkage, r, &input(-phi));
             // the right wheel's line, mirrored into the common frame
@@ -123,14 +172,15 @@ pub fn roll(corner: &Corner, roll_rad: &[f64]) -> Result<Vec<RollPoint>, ReachEr
                 [-right.contact_patch.y, right.contact_patch.z],
                 [-right.fv_force_line[0], right.fv_force_line[1]],
             );
-            RollPoint {
+            Some(RollPoint {
                 roll_rad: phi,
                 left,
                 right,
                 roll_centre: meet(pl, dl, pr, dr).map(|[y, z]| [y, z - linkage.ground_z()]),
-            }
+            })
         })
-        .collect())
+        .collect();
+    (points, errors)
 }
 
 /// Where the lines `p + s·d` and `q + t·e` meet (`None`: parallel).
@@ -168,29 +218,34 @@ pub fn steer(
     context: &Context,
     rack_m: &[f64],
 ) -> Result<Vec<SteerPoint>, ReachError> {
+    complete(steer_partial(corner, context, rack_m))
+}
+
+/// [`steer`], keeping the points both wheels reach (`None` beyond) and the
+/// reason each side stopped.
+pub fn steer_partial(
+    corner: &Corner,
+    context: &Context,
+    rack_m: &[f64],
+) -> (Vec<Option<SteerPoint>>, Vec<ReachError>) {
     let linkage = Linkage::new(corner);
     let input = |r| Input {
         rack_m: r,
         ..Input::default()
     };
-    let mirrored: Vec<f64> = rack_m.iter().map(|r| -r).collect();
-    let left = sweep(&linkage, rack_m, input)?;
-    let right = sweep(&linkage, &mirrored, input).map_err(|e| ReachError {
-        target: -e.target,
-        reached: -e.reached,
-        reason: format!("the right wheel: {}", e.reason),
-    })?;
+    let (states, errors) = both_sides(&linkage, rack_m, input);
     let design = metrics(&linkage, &super::solver::State::design(), &Input::default());
     let track = 2.0 * design.contact_patch.y;
-    Ok(rack_m
+    let points = rack_m
         .iter()
-        .zip(left.iter().zip(&right))
-        .map(|(&r, (l, rt))| {
+        .zip(&states)
+        .map(|(&r, lr)| {
+            let (l, rt) = lr.as_ref()?;
             let toe_left = metrics(&linkage, l, &input(r)).toe_rad;
             let toe_right = metrics(&linkage, rt, &input(-r)).toe_rad;
             let steer_left = -(toe_left - design.toe_rad);
             let steer_right = toe_right - design.toe_rad;
-            SteerPoint {
+            Some(SteerPoint {
                 rack_m: r,
                 toe_left_rad: toe_left,
                 toe_right_rad: toe_right,
@@ -202,9 +257,10 @@ pub fn steer(
                     track,
                     context.wheelbase_m,
                 ),
-            }
+            })
         })
-        .collect())
+        .collect();
+    (points, errors)
 }
 
 /// Ackermann % of a pair of steer angles (left turn positive): the inner

@@ -31,19 +31,43 @@ pub fn sweep(
     values: &[f64],
     input: impl Fn(f64) -> Input,
 ) -> Result<Vec<State>, ReachError> {
-    let mut out = vec![State::design(); values.len()];
+    let (states, mut errors) = sweep_partial(linkage, values, input);
+    if errors.is_empty() {
+        Ok(states.into_iter().flatten().collect())
+    } else {
+        Err(errors.swap_remove(0))
+    }
+}
+
+/// [`sweep`], keeping what can be reached: each side of the design
+/// position (the positive values first) walks outward until it cannot go
+/// on; the values beyond are `None`, and each side that stopped gives its
+/// [`ReachError`] (at most two, the positive side's first).
+pub fn sweep_partial(
+    linkage: &Linkage,
+    values: &[f64],
+    input: impl Fn(f64) -> Input,
+) -> (Vec<Option<State>>, Vec<ReachError>) {
+    let mut out = vec![None; values.len()];
+    let mut errors = Vec::new();
     let mut order: Vec<usize> = (0..values.len()).collect();
     order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
     let (neg, pos): (Vec<usize>, Vec<usize>) = order.into_iter().partition(|&i| values[i] < 0.0);
     for side in [pos, neg.into_iter().rev().collect::<Vec<_>>()] {
         let (mut at, mut state) = (0.0, State::design());
         for i in side {
-            state = walk(linkage, &input, at, &state, values[i])?;
+            match walk(linkage, &input, at, &state, values[i]) {
+                Ok(s) => state = s,
+                Err(e) => {
+                    errors.push(e);
+                    break;
+                }
+            }
             at = values[i];
-            out[i] = state;
+            out[i] = Some(state);
         }
     }
-    Ok(out)
+    (out, errors)
 }
 
 /// From `state` at parameter `from` to parameter `to`, halving steps as needed.

@@ -11,7 +11,7 @@
 //! | `ride` | `ride.<model>.frequency_hz` (mode 1), `ride.<model>.body_transmissibility` (\|X_body\| at ω₁) | eq 3.41, eq 3.40 |
 //! | `comfort` | `comfort.<model>.<V>kmh.a_w_m_s2`, `….tire_load_rms_ratio`, `….deflection_rms_m` | ISO 2631-1, ISO 8608 ([`super::road_holding`]) |
 //! | `buckling` | `buckling.<case>.lambda_cr`, `buckling.lambda_cr_min`, `buckling.max_load_ratio` | (K + λS₁)φ = 0 |
-//! | `kinematics` | `kinematics.<name>` at design: spring and damper motion ratio, wheel and ride rate, ride frequency, camber gain, bump steer, roll-centre height (the `kinematics --json` design values) | [`crate::kinematics::scene::design_metrics`] |
+//! | `kinematics` | `kinematics.<name>` at design: spring and damper motion ratio, wheel and ride rate, ride frequency, camber gain, bump steer, roll-centre height (the `kinematics --json` design values); with an `[anti_roll_bar]` in the base scene also the axle's roll stiffness (total, springs, bar), the bar's and the drop link's motion ratios, the drop-link force at 1° and the roll gradient (`kinematics --json`'s `axle_roll`) | [`crate::kinematics::scene::design_metrics`], [`crate::kinematics::axle_roll`] |
 //!
 //! A new group implements [`MetricGroup`] and joins [`group_names`] / [`build_group`].
 
@@ -87,7 +87,7 @@ pub fn build_group(
         "ride" => Box::new(Ride::new(base)),
         "comfort" => Box::new(Comfort::new(base, options.class, options.comfort_points)?),
         "buckling" => Box::new(BucklingGroup::new(base)),
-        "kinematics" => Box::new(KinematicsGroup::new()),
+        "kinematics" => Box::new(KinematicsGroup::new(base)),
         other => {
             return Err(format!(
                 "--metrics: unknown group `{other}`: expected one of {}",
@@ -356,10 +356,24 @@ const KINEMATICS_COLUMNS: [(&str, &str); 8] = [
     ("roll_centre_height_m", "m"),
 ];
 
+/// The columns a base scene with an anti-roll bar adds (`kinematics --json`'s
+/// `axle_roll`).
+const AXLE_ROLL_COLUMNS: [(&str, &str); 7] = [
+    ("roll_stiffness_n_m_per_deg", "N·m/°"),
+    ("roll_stiffness_springs_n_m_per_deg", "N·m/°"),
+    ("roll_stiffness_bar_n_m_per_deg", "N·m/°"),
+    ("bar_motion_ratio_rad_per_m", "rad/m"),
+    ("drop_link_motion_ratio", "m/m"),
+    ("drop_link_force_at_1deg_n", "N"),
+    ("roll_gradient_deg_per_g", "°/g"),
+];
+
 impl KinematicsGroup {
-    fn new() -> KinematicsGroup {
+    fn new(base: &Solved) -> KinematicsGroup {
+        let bar = base.scene.anti_roll_bar.is_some();
         let columns = KINEMATICS_COLUMNS
             .iter()
+            .chain(AXLE_ROLL_COLUMNS.iter().filter(|_| bar))
             .map(|(name, unit)| Column::new(format!("kinematics.{name}"), unit))
             .collect();
         KinematicsGroup { columns }
@@ -385,6 +399,21 @@ impl MetricGroup for KinematicsGroup {
             d.bump_steer_deg_per_m,
             d.roll_centre_height_m,
         ]);
+        if self.columns.len() > KINEMATICS_COLUMNS.len() {
+            let r = v.scene.anti_roll_bar.as_ref().map(|a| a.roll);
+            let per_deg = |f: fn(&crate::kinematics::axle_roll::AxleRoll) -> f64| {
+                r.as_ref().map_or(f64::NAN, |r| f(r).to_radians())
+            };
+            out.extend([
+                per_deg(|r| r.axle_n_m_per_rad),
+                per_deg(|r| r.springs_n_m_per_rad),
+                per_deg(|r| r.bar_n_m_per_rad),
+                r.map_or(f64::NAN, |r| r.bar_motion_ratio_rad_per_m),
+                r.map_or(f64::NAN, |r| r.drop_link_motion_ratio),
+                r.map_or(f64::NAN, |r| r.drop_link_force_at_1deg_n),
+                r.map_or(f64::NAN, |r| r.roll_gradient_rad_per_g.to_degrees()),
+            ]);
+        }
         Ok(())
     }
 }
