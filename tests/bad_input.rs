@@ -83,6 +83,17 @@ const fn thesis(
     }
 }
 
+/// A `kinematics` case on `scenes/passenger_car_arb.toml` (the anti-roll bar).
+const fn arb(args: &'static [&'static str], key: &'static str, problem: &'static str) -> Case {
+    Case {
+        command: "kinematics",
+        scene: Scene::Good("passenger_car_arb.toml"),
+        args,
+        key,
+        problem,
+    }
+}
+
 const CASES: &[Case] = &[
     // --- malformed files ------------------------------------------------
     bad("malformed_toml", "", "not valid TOML at line 5"),
@@ -482,31 +493,8 @@ const CASES: &[Case] = &[
         "quarter_car.wheel_rate_n_per_m",
         "not both",
     ),
-    thesis(
-        "kinematics",
-        &["--bump-mm", "-80:500"],
-        "--bump-mm",
-        "mm of bump travel (solved up to +400.00 mm): the upper arm passes over centre",
-    ),
-    thesis(
-        "kinematics",
-        &["--rack-mm", "-300:300"],
-        "--rack-mm",
-        "the tie rod lines up with the steering arm",
-    ),
-    thesis(
-        "kinematics",
-        &["--set", "hardpoints.tierod_inner_m=[-0.15, 0.62, 0.39]"],
-        "--bump-mm",
-        "of bump travel (solved up to -66.63 mm): the tie rod lines up with the steering arm",
-    ),
-    Case {
-        command: "kinematics",
-        scene: Scene::Good("passenger_car.toml"),
-        args: &["--roll-deg", "-20:20"],
-        key: "--roll-deg",
-        problem: "° of body roll (solved up to +18.09 °): the tie rod (335.7 mm) cannot follow",
-    },
+    // (a sweep beyond reach keeps the others' results and exits 3:
+    // tests/kinematics.rs `a_sweep_beyond_reach_keeps_the_others_and_exits_3`)
     Case {
         command: "kinematics",
         scene: Scene::Good("passenger_car.toml"),
@@ -1033,6 +1021,100 @@ const CASES: &[Case] = &[
         key: "quarter_car.body_mass_kg",
         problem: "must be > 0, got -1",
     },
+    // --- [anti_roll_bar] (issue 19 §2) ---------------------------------
+    arb(
+        &["--set", "anti_roll_bar.bar_pivot_m=[nan, 0.42, 0.42]"],
+        "anti_roll_bar.bar_pivot_m.0",
+        "must be a finite number, got NaN",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.bar_pivot_m=[0.19, -0.42, 0.42]"],
+        "anti_roll_bar.bar_pivot_m",
+        "must lie left of the centreline (y > 0",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.bar_arm_end_m=[0.19, 0.65, 0.42]"],
+        "anti_roll_bar.bar_arm_end_m",
+        "the arm has zero length",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.drop_link_lower_m=[-0.06, 0.65, 0.42]"],
+        "anti_roll_bar.drop_link_lower_m",
+        "the drop link must be at least 1 mm long, got 0 m",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.drop_link_lower_m=[-0.31, 0.88, 0.42]"],
+        "anti_roll_bar.drop_link_lower_m",
+        "of the bar arm's line (over centre",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.drop_link_lower_m=[0.2, 0.36, 0.155]"],
+        "anti_roll_bar.drop_link_lower_m",
+        "does not move along the link with the wheel",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.drop_link_on=\"rocker\""],
+        "anti_roll_bar.drop_link_on",
+        "rocker actuation is not yet available",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.drop_link_on=\"chassis\""],
+        "anti_roll_bar.drop_link_on",
+        "must be `lower_arm`, `upper_arm` or `upright`, got `chassis`",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.torsional_rate_n_m_per_deg=30"],
+        "anti_roll_bar.diameter_m",
+        "given together with torsional_rate_n_m_per_deg: pick one: delete `torsional_rate_n_m_per_deg` to use the solid bar's G·J/L, or delete `diameter_m`, `active_length_m` to use the rate",
+    ),
+    arb(
+        &["--set", "anti_roll_bar={bar_pivot_m=[0.19, 0.42, 0.42], bar_arm_end_m=[-0.06, 0.65, 0.42], drop_link_lower_m=[-0.06, 0.66, 0.16]}"],
+        "anti_roll_bar.torsional_rate_n_m_per_deg",
+        "missing: give the bar's torsional_rate_n_m_per_deg, or a solid bar's diameter_m and active_length_m",
+    ),
+    arb(
+        &["--set", "anti_roll_bar={bar_pivot_m=[0.19, 0.42, 0.42], bar_arm_end_m=[-0.06, 0.65, 0.42], drop_link_lower_m=[-0.06, 0.66, 0.16], diameter_m=0.02}"],
+        "anti_roll_bar.active_length_m",
+        "missing: the solid bar needs diameter_m and active_length_m",
+    ),
+    arb(
+        &["--set", "anti_roll_bar={bar_pivot_m=[0.19, 0.42, 0.42], bar_arm_end_m=[-0.06, 0.65, 0.42], drop_link_lower_m=[-0.06, 0.66, 0.16], torsional_rate_n_m_per_deg=-30}"],
+        "anti_roll_bar.torsional_rate_n_m_per_deg",
+        "must be > 0, got -30",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.diameter_m=22"],
+        "anti_roll_bar.diameter_m",
+        "must lie in [0.001, 0.2], got 22",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.active_length_m=0"],
+        "anti_roll_bar.active_length_m",
+        "must lie in [0.01, 5], got 0",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.shear_modulus_pa=-1"],
+        "anti_roll_bar.shear_modulus_pa",
+        "must be > 0, got -1",
+    ),
+    arb(
+        &["--set", "anti_roll_bar.diamter_m=0.02"],
+        "anti_roll_bar.diamter_m",
+        "did you mean `diameter_m`?",
+    ),
+    // --- vehicle.class and --allow (issue 19 §5) -------------------------
+    thesis(
+        "modes",
+        &["--set", "vehicle.class=\"truck\""],
+        "vehicle.class",
+        "must be `passenger`, `race`, `off_road`, got `truck`",
+    ),
+    thesis(
+        "modes",
+        &["--allow", "ride_frequncy"],
+        "--allow",
+        "`ride_frequncy` is not a warning that can be allowed: did you mean `ride_frequency`? expected one of",
+    ),
 ];
 
 /// Runs one case in an empty directory and checks every promise.

@@ -347,3 +347,124 @@ fn the_design_metrics_for_parameter_studies_are_those_kinematics_prints() {
     let fd = (f(&camber[2]) - f(&camber[0])) / 2e-5;
     assert!((fd - m.camber_gain_deg_per_m).abs() < 1e-5 * m.camber_gain_deg_per_m.abs());
 }
+
+/// The sweeps beyond reach that were bad input before (issue 19 §5): each
+/// keeps the other sweeps' results, its unreached points `null` with the
+/// reason, one `error:` line on stderr, exit 3.
+#[test]
+fn a_sweep_beyond_reach_keeps_the_others_and_exits_3() {
+    let thesis = scene_path("thesis.toml").display().to_string();
+    let car = scene_path("passenger_car.toml").display().to_string();
+    let cases: [(&str, &[&str], &str, &str, &str); 4] = [
+        (
+            &thesis,
+            &["--bump-mm", "-80:500"],
+            "bump",
+            "--bump-mm",
+            "mm of bump travel (solved up to +400.00 mm): the upper arm passes over centre",
+        ),
+        (
+            &thesis,
+            &["--rack-mm", "-300:300"],
+            "steer",
+            "--rack-mm",
+            "the tie rod lines up with the steering arm",
+        ),
+        (
+            &thesis,
+            &["--set", "hardpoints.tierod_inner_m=[-0.15, 0.62, 0.39]"],
+            "bump",
+            "--bump-mm",
+            "of bump travel (solved up to -66.63 mm): the tie rod lines up with the steering arm",
+        ),
+        (
+            &car,
+            &["--roll-deg", "-20:20"],
+            "roll",
+            "--roll-deg",
+            "° of body roll (solved up to +18.09 °): the tie rod (335.7 mm) cannot follow",
+        ),
+    ];
+    for (scene, extra, sweep, flag, problem) in cases {
+        let mut args = vec!["kinematics", scene, "--points", "11"];
+        args.extend_from_slice(extra);
+        let complete = {
+            // the same sweeps, the failing one's range cut to what the default gives
+            let mut a = args.clone();
+            a.retain(|x| !["-80:500", "-300:300", "-20:20"].contains(x) && ![
+                "--bump-mm", "--rack-mm", "--roll-deg"
+            ]
+            .contains(x));
+            a.push("--json");
+            let (o, _d) = run(&a);
+            o
+        };
+        args.push("--json");
+        let (o, _d) = run(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(3), "{args:?}: {err}");
+        let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("error:")).collect();
+        let sides = doc_sides(&o.stdout);
+        assert_eq!(lines.len(), sides, "{err}");
+        assert!(
+            lines[0].starts_with(&format!("error: {scene}: {flag}: the linkage cannot reach"))
+                && lines[0].contains(problem),
+            "{err}"
+        );
+        let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let u = &doc["unreached"][0];
+        assert_eq!(u["sweep"], sweep);
+        assert_eq!(u["flag"], flag);
+        assert!(lines[0].ends_with(&format!("{} (the other sweeps' results are printed)", u["reason"].as_str().unwrap())), "{u} {}", lines[0]);
+        // the unreached points are null beyond the reached value, numbers up to it
+        let (block, param, value) = match sweep {
+            "bump" => ("bump", "travel_m", "camber_deg"),
+            "roll" => ("roll", "roll_deg", "camber_deg"),
+            _ => ("steer", "rack_m", "toe_left_deg"),
+        };
+        let scale = if sweep == "roll" { 1f64.to_degrees() } else { 1.0 };
+        // each side's reach (the whole range where that side did not stop)
+        let mut reach = [f64::NEG_INFINITY, f64::INFINITY];
+        for u in doc["unreached"].as_array().unwrap() {
+            let reached = u["reached"].as_f64().unwrap() * scale;
+            if u["target"].as_f64().unwrap() > 0.0 {
+                reach[1] = reached;
+            } else {
+                reach[0] = reached;
+            }
+        }
+        let params = doc[block][param].as_array().unwrap();
+        let values = doc[block][value].as_array().unwrap();
+        assert_eq!(params.len(), 11);
+        let mut nulls = 0;
+        for (p, v) in params.iter().zip(values) {
+            let p = p.as_f64().unwrap();
+            let beyond = p > reach[1] || p < reach[0];
+            assert_eq!(v.is_null(), beyond, "{block}.{value} at {p}: {v} (reach {reach:?})");
+            nulls += v.is_null() as usize;
+        }
+        assert!(nulls > 0);
+        // the other sweeps are those of a run without the failing range
+        let whole: serde_json::Value = serde_json::from_slice(&complete.stdout).unwrap();
+        for other in ["bump", "roll", "steer"].iter().filter(|b| **b != block) {
+            if extra[0] == "--set" {
+                continue; // the corner itself fails its bump: no complete run to compare
+            }
+            assert_eq!(doc[*other], whole[*other], "{other}");
+        }
+        assert_eq!(doc["design"], whole["design"]);
+    }
+    // the table says it too, and the exit status is the same
+    let (o, _d) = run(&["kinematics", "--bump-mm", "-80:500", "--points", "5"]);
+    assert_eq!(o.status.code(), Some(3));
+    let table = String::from_utf8_lossy(&o.stdout);
+    assert!(table.contains("   500.0 beyond reach"), "{table}");
+    assert!(table.contains("beyond reach (--bump-mm): the upper arm passes over centre"), "{table}");
+    assert!(table.contains("\nRoll\n") && table.contains("\nSteer\n"), "{table}");
+}
+
+/// The number of sides that stopped short in a `kinematics --json` output.
+fn doc_sides(stdout: &[u8]) -> usize {
+    let doc: serde_json::Value = serde_json::from_slice(stdout).unwrap();
+    doc["unreached"].as_array().map_or(0, Vec::len)
+}

@@ -2,6 +2,7 @@
 //! numerical kernels live next to the code (`cargo test --lib`).
 
 mod analysis;
+mod anti_roll_bar;
 mod bad_input;
 mod closed_form;
 mod cluster;

@@ -173,9 +173,16 @@ pub fn run(args: &KinematicsArgs) -> anyhow::Result<ExitCode> {
     let c = &s.corner;
     let file = &scene.file;
     let mut unreached = Vec::new();
+    // per side of the design position, the wheel (left or right) that stops first
     let mut first = |sweep, flag, what, errors: Vec<ReachError>| {
-        if let Some(e) = errors.into_iter().next() {
-            unreached.push(unreachable(file, sweep, flag, what, e));
+        for positive in [true, false] {
+            let side = errors
+                .iter()
+                .filter(|e| (e.target > 0.0) == positive)
+                .min_by(|a, b| a.reached.abs().total_cmp(&b.reached.abs()));
+            if let Some(e) = side {
+                unreached.push(unreachable(file, sweep, flag, what, e.clone()));
+            }
         }
     };
     let grids = [

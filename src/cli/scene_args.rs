@@ -21,6 +21,10 @@ pub struct SceneArgs {
     /// Do not print sanity warnings (ride frequency, unit slips, …) on stderr.
     #[arg(long)]
     pub quiet: bool,
+    /// Do not print the sanity warning NAME (repeatable; e.g. `ride_frequency`;
+    /// the names are in scenes/README.md, `[warnings]`).
+    #[arg(long = "allow", value_name = "NAME")]
+    pub allow: Vec<String>,
 }
 
 impl SceneArgs {
@@ -38,6 +42,7 @@ impl SceneArgs {
 
     fn load_warning(&self, load_cases: bool) -> Result<Scene, SceneError> {
         self.value_after_a_space()?;
+        self.allow_names()?;
         let all: Vec<String> = self.set.iter().chain(&self.flags).cloned().collect();
         let scene = match &self.scene {
             Some(path) => scene::load(path, &all),
@@ -46,15 +51,29 @@ impl SceneArgs {
         .map_err(|e| self.attribute(e))?;
         if !self.quiet {
             let mut pending = WARNINGS.lock().unwrap_or_else(|e| e.into_inner());
-            let mut all = scene::sanity::warnings(&scene);
+            let mut all = scene::sanity::named_warnings(&scene);
             if load_cases {
-                all.extend(scene::sanity::load_case_warnings(&scene));
+                all.extend(scene::sanity::named_load_case_warnings(&scene));
             }
-            for w in all {
-                pending.push(format!("warning: {}: {w}", scene.file));
+            for (name, w) in all {
+                if !self.allow.iter().any(|a| a == name) {
+                    pending.push(format!("warning: {}: {w}", scene.file));
+                }
             }
         }
         Ok(scene)
+    }
+
+    /// Every `--allow NAME` must name a warning ([`scene::sanity::ALLOWABLE`]).
+    fn allow_names(&self) -> Result<(), SceneError> {
+        scene::sanity::check_allowed(&self.allow).map_err(|problem| SceneError {
+            file: match &self.scene {
+                Some(p) => p.display().to_string(),
+                None => crate::scene::load::EMBEDDED_NAME.to_string(),
+            },
+            key: "--allow".into(),
+            problem,
+        })
     }
 
     /// `--set key value` (a space for the `=`): the value lands where the

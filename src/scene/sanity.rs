@@ -2,8 +2,9 @@
 //! validation but are probably not what was meant. Each names the key to
 //! check; they go to stderr and `--quiet` silences them. Checked:
 //!
-//! - ride frequency of the rigid model outside 0.5–3 Hz, wheel hop outside
-//!   5–25 Hz (passenger cars: about 1–1.5 Hz and 10–15 Hz);
+//! - ride frequency of the rigid model and wheel hop outside the bands of
+//!   the car's `vehicle.class` ([`super::vehicle_class`]; passenger cars
+//!   0.5–3 Hz and 5–25 Hz around their usual 1–1.5 Hz and 10–15 Hz);
 //! - a rate that looks like N/mm entered as N/m (spring < 1 kN/m, tyre
 //!   < 10 kN/m, stop < 100 N/m), a Young's modulus below 1 GPa (MPa or
 //!   N/mm² entered as Pa);
@@ -17,8 +18,12 @@
 //! - the frame of the hardpoints (docs/hardpoints.md): a `_front` pivot
 //!   behind its `_rear` one (x may point rearward), a contact patch off the
 //!   ground z = 0, `vehicle.track_m` more than 2 % off twice the contact
-//!   patch's y. These three can be silenced by name in the scene,
-//!   `[warnings] allow = [...]` ([`ALLOWABLE`]).
+//!   patch's y.
+//!
+//! Each warning has a name ([`ALLOWABLE`]) and names the keys the user set
+//! (the wheel rate where the scene gives `wheel_rate_n_per_m`, not the coil
+//! rate derived from it); the scene's `[warnings] allow = [...]` and the
+//! command line's `--allow NAME` silence one by name.
 
 use super::build_suspension::damper_motion_ratio;
 use super::{Scene, SceneKind, WishboneScene};
@@ -41,15 +46,79 @@ pub fn sig4(v: f64) -> String {
     }
 }
 
-/// The warnings a scene may silence with `[warnings] allow = [...]`.
-pub const ALLOWABLE: [&str; 3] = [FRONT_BEHIND_REAR, GROUND_OFF_ORIGIN, TRACK_VS_CONTACT_PATCH];
+/// The warnings a scene may silence with `[warnings] allow = [...]` or a
+/// command with `--allow NAME`.
+pub const ALLOWABLE: [&str; 14] = [
+    RIDE_FREQUENCY,
+    WHEEL_HOP_FREQUENCY,
+    SPRING_RATE_UNITS,
+    TIRE_RATE_UNITS,
+    STOP_RATE_UNITS,
+    STATIC_SAG,
+    YOUNGS_MODULUS_UNITS,
+    LINK_LOAD_SIGN,
+    CROSSING_ARMS_NAME,
+    FRONT_BEHIND_REAR,
+    GROUND_OFF_ORIGIN,
+    TRACK_VS_CONTACT_PATCH,
+    NEGATIVE_WHEEL_LOAD,
+    REFERENCE_WITHHELD,
+];
 
+/// The ride frequency outside the class's band.
+pub const RIDE_FREQUENCY: &str = "ride_frequency";
+/// The wheel-hop frequency outside the class's band.
+pub const WHEEL_HOP_FREQUENCY: &str = "wheel_hop_frequency";
+/// A spring (or wheel) rate that looks like N/mm entered as N/m.
+pub const SPRING_RATE_UNITS: &str = "spring_rate_units";
+/// A tyre rate that looks like N/mm entered as N/m.
+pub const TIRE_RATE_UNITS: &str = "tire_rate_units";
+/// A stop rate that looks like N/mm entered as N/m.
+pub const STOP_RATE_UNITS: &str = "stop_rate_units";
+/// The static sag beyond the travel between the stops.
+pub const STATIC_SAG: &str = "static_sag";
+/// A Young's modulus that looks like MPa entered as Pa.
+pub const YOUNGS_MODULUS_UNITS: &str = "youngs_modulus_units";
+/// Explicit link loads with the opposite sign of the load cases'.
+pub const LINK_LOAD_SIGN: &str = "link_load_sign";
+/// The arms cross in the front view.
+pub const CROSSING_ARMS_NAME: &str = "crossing_arms";
+/// A load case with a negative wheel load.
+pub const NEGATIVE_WHEEL_LOAD: &str = "negative_wheel_load";
+/// Published reference values withheld (they are for another car).
+pub const REFERENCE_WITHHELD: &str = "reference_withheld";
 /// A `_front` pivot behind its `_rear` one.
 pub const FRONT_BEHIND_REAR: &str = "front_behind_rear";
 /// The contact patch not on the ground z = 0.
 pub const GROUND_OFF_ORIGIN: &str = "ground_off_origin";
 /// `vehicle.track_m` against twice the contact patch's y.
 pub const TRACK_VS_CONTACT_PATCH: &str = "track_vs_contact_patch";
+
+/// Checks the names of `--allow` (each one of [`ALLOWABLE`]); the error's
+/// problem lists the valid names.
+pub fn check_allowed(names: &[String]) -> Result<(), String> {
+    for n in names {
+        if !ALLOWABLE.contains(&n.as_str()) {
+            let hint = super::suggest::nearest(n, ALLOWABLE.iter().copied())
+                .map(|s| format!("did you mean `{s}`? "))
+                .unwrap_or_default();
+            return Err(format!(
+                "`{n}` is not a warning that can be allowed: {hint}expected one of {}",
+                ALLOWABLE
+                    .iter()
+                    .map(|k| format!("`{k}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The hint at the end of a warning: how to silence it.
+fn silence_hint(name: &str) -> String {
+    format!(" (if this is meant: --allow {name})")
+}
 
 /// The largest height of the contact patch off z = 0 that passes, m.
 pub const GROUND_TOLERANCE_M: f64 = 1e-3;
@@ -114,11 +183,21 @@ pub fn frame_warnings(s: &WishboneScene) -> Vec<(&'static str, String)> {
     out
 }
 
-/// The warnings of `scene`, each one line naming the key; the load cases'
-/// warnings are [`load_case_warnings`], for the commands that show loads.
+/// The warnings of `scene`, each one line naming the key, without those the
+/// scene allows; the load cases' warnings are [`load_case_warnings`], for
+/// the commands that show loads.
 pub fn warnings(scene: &Scene) -> Vec<String> {
+    named_warnings(scene).into_iter().map(|(_, w)| w).collect()
+}
+
+/// [`warnings`] with their names ([`ALLOWABLE`]).
+pub fn named_warnings(scene: &Scene) -> Vec<(&'static str, String)> {
     match &scene.kind {
-        SceneKind::DoubleWishbone(s) => wishbone(s),
+        SceneKind::DoubleWishbone(s) => {
+            let mut out = wishbone(s);
+            out.retain(|(name, _)| !s.allowed_warnings.iter().any(|a| a == name));
+            out
+        }
         SceneKind::Frame(_) => Vec::new(),
     }
 }
@@ -128,9 +207,20 @@ pub fn warnings(scene: &Scene) -> Vec<String> {
 /// car the warning says that the load case is the thesis' data, kept as
 /// published.
 pub fn load_case_warnings(scene: &Scene) -> Vec<String> {
+    named_load_case_warnings(scene)
+        .into_iter()
+        .map(|(_, w)| w)
+        .collect()
+}
+
+/// [`load_case_warnings`] with their name, [`NEGATIVE_WHEEL_LOAD`].
+pub fn named_load_case_warnings(scene: &Scene) -> Vec<(&'static str, String)> {
     let SceneKind::DoubleWishbone(s) = &scene.kind else {
         return Vec::new();
     };
+    if s.allowed_warnings.iter().any(|a| a == NEGATIVE_WHEEL_LOAD) {
+        return Vec::new();
+    }
     // the thesis' load cases: its vehicle, speeds and joint levers as published
     let thesis_car = matches!(
         crate::scene::load_embedded_thesis(&[]).map(|t| t.kind),
@@ -162,9 +252,12 @@ pub fn load_case_warnings(scene: &Scene) -> Vec<String> {
                 } else {
                     ""
                 };
-                out.push(format!(
-                    "vehicle.speeds_kmh, vehicle.curve_radius_m: at {v} km/h the {case} load is {} kN, negative: the car cannot be driven like this (it would tip or slide first).{why}",
-                    sig4(load / 1e3)
+                out.push((
+                    NEGATIVE_WHEEL_LOAD,
+                    format!(
+                        "vehicle.speeds_kmh, vehicle.curve_radius_m: at {v} km/h the {case} load is {} kN, negative: the car cannot be driven like this (it would tip or slide first).{why}",
+                        sig4(load / 1e3)
+                    ),
                 ));
             }
         }
@@ -190,35 +283,69 @@ pub fn rigid_frequencies_hz(s: &WishboneScene) -> [f64; 2] {
     [hz(mid - rad), hz(mid + rad)]
 }
 
-fn wishbone(s: &WishboneScene) -> Vec<String> {
-    let mut out: Vec<String> = s.reference.withheld.iter().cloned().collect();
+fn wishbone(s: &WishboneScene) -> Vec<(&'static str, String)> {
+    let mut out: Vec<(&'static str, String)> = s
+        .reference
+        .withheld
+        .iter()
+        .map(|w| (REFERENCE_WITHHELD, w.clone()))
+        .collect();
     let q = &s.quarter_car;
+    let class = s.vehicle_class;
     let [ride, hop] = rigid_frequencies_hz(s);
-    if !(0.5..=3.0).contains(&ride) {
-        out.push(format!(
-            "quarter_car.spring_rate_n_per_m, quarter_car.body_mass_kg: the ride frequency is {} Hz, outside the usual 0.5–3 Hz",
-            sig4(ride)
+    let band = |(lo, hi): (f64, f64)| {
+        let usual = format!("outside the usual {lo}–{hi} Hz");
+        match class {
+            super::vehicle_class::VehicleClass::Passenger => usual,
+            c => format!("{usual} of vehicle.class = \"{}\"", c.as_str()),
+        }
+    };
+    let (lo, hi) = class.ride_hz();
+    if !(lo..=hi).contains(&ride) {
+        out.push((
+            RIDE_FREQUENCY,
+            format!(
+                "{}, quarter_car.body_mass_kg: the ride frequency is {} Hz, {}",
+                s.spring_rate_key,
+                sig4(ride),
+                band((lo, hi))
+            ),
         ));
     }
-    if !(5.0..=25.0).contains(&hop) {
-        out.push(format!(
-            "quarter_car.tire_rate_n_per_m, quarter_car.wheel_mass_kg: the wheel hop frequency is {} Hz, outside the usual 5–25 Hz",
-            sig4(hop)
+    let (lo, hi) = class.wheel_hop_hz();
+    if !(lo..=hi).contains(&hop) {
+        out.push((
+            WHEEL_HOP_FREQUENCY,
+            format!(
+                "quarter_car.tire_rate_n_per_m, quarter_car.wheel_mass_kg: the wheel hop frequency is {} Hz, {}",
+                sig4(hop),
+                band((lo, hi))
+            ),
         ));
     }
-    for (key, v, below) in [
+    // the rate the user set: the coil's, or the wheel's where the scene gives that
+    let given_spring = if s.spring_rate_key == "quarter_car.wheel_rate_n_per_m" {
+        s.rates.wheel_rate_n_per_m
+    } else {
+        q.spring_rate_n_per_m
+    };
+    for (name, key, v, below) in [
+        (SPRING_RATE_UNITS, s.spring_rate_key, given_spring, 1e3),
         (
-            "quarter_car.spring_rate_n_per_m",
-            q.spring_rate_n_per_m,
-            1e3,
+            TIRE_RATE_UNITS,
+            "quarter_car.tire_rate_n_per_m",
+            q.tire_rate_n_per_m,
+            1e4,
         ),
-        ("quarter_car.tire_rate_n_per_m", q.tire_rate_n_per_m, 1e4),
     ] {
         if v < below {
-            out.push(format!(
-                "{key}: {} N/m looks like N/mm entered as N/m (did you mean {} N/m?)",
-                sig4(v),
-                sig4(v * 1e3)
+            out.push((
+                name,
+                format!(
+                    "{key}: {} N/m looks like N/mm entered as N/m (did you mean {} N/m?)",
+                    sig4(v),
+                    sig4(v * 1e3)
+                ),
             ));
         }
     }
@@ -228,10 +355,13 @@ fn wishbone(s: &WishboneScene) -> Vec<String> {
             ("stops.rebound_rate_n_per_m", st.rebound.rate_n_per_m),
         ] {
             if v < 100.0 {
-                out.push(format!(
-                    "{key}: {} N/m looks like N/mm entered as N/m (did you mean {} N/m?)",
-                    sig4(v),
-                    sig4(v * 1e3)
+                out.push((
+                    STOP_RATE_UNITS,
+                    format!(
+                        "{key}: {} N/m looks like N/mm entered as N/m (did you mean {} N/m?)",
+                        sig4(v),
+                        sig4(v * 1e3)
+                    ),
                 ));
             }
         }
@@ -239,20 +369,31 @@ fn wishbone(s: &WishboneScene) -> Vec<String> {
         let sag = q.body_mass_kg * s.vehicle.gravity_m_s2 / (mr * q.spring_rate_n_per_m);
         let travel = st.bump.travel_m + st.rebound.travel_m;
         if sag > travel {
-            out.push(format!(
-                "quarter_car.spring_rate_n_per_m, stops.rebound_travel_m: the spring's static sag of {} mm is more than the whole travel of {} mm between the stops",
-                sig4(sag * 1e3),
-                sig4(travel * 1e3)
+            out.push((
+                STATIC_SAG,
+                format!(
+                    "{}, stops.rebound_travel_m: the spring's static sag of {} mm is more than the whole travel of {} mm between the stops",
+                    s.spring_rate_key,
+                    sig4(sag * 1e3),
+                    sig4(travel * 1e3)
+                ),
             ));
         }
     }
     if s.section.youngs_modulus_pa < 1e9 {
-        out.push(format!(
-            "links.section.youngs_modulus_pa: {} Pa looks like MPa (N/mm²) entered as Pa (steel is 2.1e11 Pa)",
-            sig4(s.section.youngs_modulus_pa)
+        out.push((
+            YOUNGS_MODULUS_UNITS,
+            format!(
+                "links.section.youngs_modulus_pa: {} Pa looks like MPa (N/mm²) entered as Pa (steel is 2.1e11 Pa)",
+                sig4(s.section.youngs_modulus_pa)
+            ),
         ));
     }
-    out.extend(link_load_sign_slips(s));
+    out.extend(
+        link_load_sign_slips(s)
+            .into_iter()
+            .map(|w| (LINK_LOAD_SIGN, w)),
+    );
     let h = &s.hardpoints;
     if segments_cross(
         h.upper_inner_m,
@@ -260,9 +401,12 @@ fn wishbone(s: &WishboneScene) -> Vec<String> {
         h.lower_inner_m,
         h.lower_outer_m,
     ) {
-        out.push(CROSSING_ARMS.into());
+        out.push((CROSSING_ARMS_NAME, CROSSING_ARMS.into()));
     }
-    out.extend(frame_warnings(s).into_iter().map(|(_, w)| w));
+    for (name, w) in out.iter_mut() {
+        w.push_str(&silence_hint(name));
+    }
+    out.extend(frame_warnings(s));
     out
 }
 
