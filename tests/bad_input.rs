@@ -1045,7 +1045,7 @@ const CASES: &[Case] = &[
     arb(
         &["--set", "anti_roll_bar.drop_link_lower_m=[-0.31, 0.88, 0.42]"],
         "anti_roll_bar.drop_link_lower_m",
-        "of the bar arm's line (over centre",
+        "from square to the path of the bar arm's end (in line with the arm or along the bar's axis: over centre",
     ),
     arb(
         &["--set", "anti_roll_bar.drop_link_lower_m=[0.2, 0.36, 0.155]"],

@@ -28,6 +28,10 @@ pub struct FiguresArgs {
     /// Only this figure (repeatable); `--only list` prints the names.
     #[arg(long, value_name = "NAME")]
     only: Vec<String>,
+    /// The kinematics figure's bump travel, mm (bump +); default: the
+    /// scene's stops (rebound to bump), else -80:80.
+    #[arg(long, value_name = "MIN:MAX", allow_hyphen_values = true)]
+    bump_mm: Option<String>,
 }
 
 /// Parses `WxH` with each side in [`lo`, `hi`] px; errors name `file` and `flag`.
@@ -69,6 +73,12 @@ pub fn run(args: &FiguresArgs) -> anyhow::Result<ExitCode> {
     let file = &scene.file;
     let format = parse_format(file, &args.format)?;
     let size = parse_size(file, "--size", &args.size, 200, 8000)?;
+    let bump_travel_m = args
+        .bump_mm
+        .as_deref()
+        .map(|t| super::kinematics::range("--bump-mm", t, 500.0).map(|(a, b)| (a / 1e3, b / 1e3)))
+        .transpose()
+        .map_err(|e| anyhow::anyhow!("{file}: {e}"))?;
     let s = wishbone_scene(&scene, "figures")?;
     let models = solve_scene(&scene)?;
     let analyses = scene_analyses(&s, &models)
@@ -77,6 +87,7 @@ pub fn run(args: &FiguresArgs) -> anyhow::Result<ExitCode> {
         scene: &s,
         models: &models,
         analyses: &analyses,
+        bump_travel_m,
     };
     let all = names(&inputs);
     if args.only.iter().any(|n| n == "list") {

@@ -56,7 +56,7 @@ pub struct KinematicsArgs {
 }
 
 /// `MIN:MAX` of `flag`, finite, MIN < MAX, both within ±`limit`.
-fn range(flag: &str, text: &str, limit: f64) -> anyhow::Result<(f64, f64)> {
+pub(super) fn range(flag: &str, text: &str, limit: f64) -> anyhow::Result<(f64, f64)> {
     let parsed = text
         .split_once(':')
         .and_then(|(a, b)| Some((a.trim().parse::<f64>().ok()?, b.trim().parse::<f64>().ok()?)));

@@ -48,7 +48,8 @@ pub struct Panel {
     pub marks: Vec<Mark>,
 }
 
-/// A figure: title, panels stacked top to bottom, extra legend lines.
+/// A figure: title, panels stacked top to bottom (more than four: in two
+/// columns, row by row), extra legend lines.
 #[derive(Debug, Clone, Default)]
 pub struct Figure {
     /// Title.
@@ -168,7 +169,12 @@ pub fn draw_figure<DB: DrawingBackend>(
     let (plots, legend) = body.split_horizontally(w - legend_w);
     draw_legend(&legend, fig, scale)?;
     let n = fig.panels.len().max(1);
-    let rows = plots.split_evenly((n, 1));
+    // more than four panels: two columns, row by row
+    let rows = if n > 4 {
+        plots.split_evenly((n.div_ceil(2), 2))
+    } else {
+        plots.split_evenly((n, 1))
+    };
     let _ = h;
     let mut out = Vec::new();
     for (p, area) in fig.panels.iter().zip(&rows) {

@@ -44,6 +44,9 @@ pub struct Inputs<'a> {
     pub models: &'a [SolvedModel],
     /// Its analyses.
     pub analyses: &'a SceneAnalyses,
+    /// The kinematics figure's bump travel (min, max), m; `None`: the
+    /// scene's stops, else ±80 mm ([`kinematics::travel_range_m`]).
+    pub bump_travel_m: Option<(f64, f64)>,
 }
 
 /// Every figure name of a scene, in order.
@@ -122,7 +125,7 @@ pub fn content<'a>(name: &str, inputs: &Inputs<'a>) -> anyhow::Result<Content<'a
         ),
         "rayleigh" => Content::Chart(catalogue::rayleigh(a)),
         "comfort" => Content::Chart(catalogue::comfort(a)),
-        "kinematics" => Content::Chart(kinematics::kinematics(s)?),
+        "kinematics" => Content::Chart(kinematics::kinematics(s, inputs.bump_travel_m)?),
         "mode_sheet" => Content::Modes(
             format!("Mode shapes of every model ({drawn})"),
             inputs

@@ -51,8 +51,9 @@ pub struct BarGeometryError {
 }
 
 /// The smallest |cos| of the angle between the drop link and the path of
-/// the arm end accepted at design: below it the link is within about 6° of
-/// the arm's line (over centre, the bar cannot be driven).
+/// the arm end accepted at design: below it the link stands within 5.7° of
+/// square to that path (in line with the arm, or along the bar's axis: over
+/// centre, the bar cannot be driven).
 pub const MIN_LINK_LEVERAGE: f64 = 0.1;
 
 /// The bar prepared for solving.
@@ -121,7 +122,7 @@ impl BarLinkage {
             return err(
                 "drop_link_lower",
                 format!(
-                    "the drop link lies within {:.1}° of the bar arm's line (over centre: the link cannot turn the bar); it must be at least {:.1}° off it",
+                    "the drop link stands {:.1}° from square to the path of the bar arm's end (in line with the arm or along the bar's axis: over centre, the link cannot turn the bar); it must be at least {:.1}° from square",
                     leverage.asin().to_degrees(),
                     MIN_LINK_LEVERAGE.asin().to_degrees()
                 ),

@@ -27,6 +27,7 @@ pub fn log_figures(
         scene: s,
         models,
         analyses: a,
+        bump_travel_m: None,
     };
     let available = names(&inputs);
     for name in SHOWN {
