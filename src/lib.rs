@@ -21,6 +21,7 @@
 //! |---|---|---|
 //! | data | [`atomic_file`] | files that appear whole or not at all (a temporary file beside the target, renamed) |
 //! | data | [`model`] | a linear model as the matrices of eq 3.40: M, K, S, Rayleigh C, road input r, output probes |
+//! | data | [`provenance`] | what every output records of its inputs: program version, scene file and its SHA-256, the overrides |
 //! | data | [`model_id`] | the models of the double wishbone template: rigid, fe, fe_loaded |
 //! | numerics | [`linalg`] | variable-band (skyline) matrices, subspace iteration and Lanczos for the lowest modes of large models |
 //! | physics | [`vehicle`] | vehicle load cases, wheel loads and ball-joint forces (Ch. 2) |
@@ -98,6 +99,7 @@ pub mod modal;
 pub mod model;
 pub mod model_id;
 pub mod multibody;
+pub mod provenance;
 pub mod rigid;
 pub mod scene;
 pub mod sweep;

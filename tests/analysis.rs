@@ -396,7 +396,7 @@ fn comfort_agrees_with_a_time_domain_w_k_filter_on_a_seeded_road() {
             String::from_utf8_lossy(&out.stderr)
         );
         let text = std::fs::read_to_string(&csv).unwrap();
-        let mut lines = text.lines();
+        let mut lines = crate::util::csv_table(&text).into_iter();
         let header: Vec<&str> = lines.next().unwrap().split(',').collect();
         let col = header
             .iter()
@@ -513,15 +513,15 @@ fn csv_files_carry_the_json_numbers() {
         csv.to_str().unwrap(),
     ]);
     let text = std::fs::read_to_string(&csv).unwrap();
-    let rows: Vec<Vec<&str>> = text
-        .lines()
+    let rows: Vec<Vec<&str>> = crate::util::csv_table(&text)
+        .into_iter()
         .skip(1)
         .map(|l| l.split(',').collect())
         .collect();
     assert_eq!(rows.len(), 50 + 2);
     let m = model(&doc, "rigid");
     let mag = floats(&m["channels"]["body_acceleration"]["magnitude"]);
-    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let header: Vec<&str> = crate::util::csv_table(&text)[0].split(',').collect();
     let col = header
         .iter()
         .position(|h| *h == "body_acceleration_magnitude")
@@ -551,9 +551,105 @@ fn csv_files_carry_the_json_numbers() {
             String::from_utf8_lossy(&out.stderr)
         );
         assert_eq!(
-            std::fs::read_to_string(&path).unwrap().lines().count(),
+            crate::util::csv_table(&std::fs::read_to_string(&path).unwrap()).len(),
             expected_rows + 1,
             "{args:?}"
         );
+    }
+}
+
+/// One name and one definition for the ride's tire load ratio: `simulate`'s
+/// `ride.tire_load_rms_ratio` and the sweep's
+/// `comfort.<model>.<V>kmh.tire_load_rms_ratio` are both the dynamic tire
+/// force's RMS over the static wheel load g·uᵀMu. On the seeded class C road
+/// (a finite sum of harmonics) the time-domain RMS over one road period
+/// after settling, from `simulate`'s CSV over its JSON `static_wheel_load_n`,
+/// equals the sweep's spectral ratio within 0.1 % (measured: 0.025 % or
+/// less) on every model — also on the FE models, whose links add 0.47 % to
+/// (m_c + m_t)·g, a difference this tolerance would catch.
+#[test]
+fn simulate_and_sweep_give_the_same_tire_load_ratio() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = iso_scene(dir.path(), "C", 8608);
+    let scene = scene.to_str().unwrap();
+    let (settle_s, period_s) = (8.0, 500.0 / (80.0 / 3.6));
+    let duration = format!("{:?}", settle_s + period_s);
+    let sweep = dir.path().join("sweep.csv");
+    let (out, _d) = run(&[
+        "sweep",
+        scene,
+        "--quiet",
+        "--vary",
+        "quarter_car.body_mass_kg=750:751:2",
+        "--metrics",
+        "comfort",
+        "--class",
+        "C",
+        "--comfort-points",
+        "4000",
+        "--out",
+        sweep.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&sweep).unwrap();
+    let table = crate::util::csv_table(&text);
+    let header: Vec<&str> = table[0].split(',').collect();
+    let variant0: Vec<&str> = table[1].split(',').collect();
+    assert_eq!(variant0[1], "750", "variant 0 is the scene's own body mass");
+    let csv = dir.path().join("run.csv");
+    for name in ["rigid", "fe", "fe_loaded"] {
+        let doc = run_json(&[
+            "simulate",
+            scene,
+            "--quiet",
+            "--model",
+            name,
+            "--speed-kmh",
+            "80",
+            "--duration-s",
+            &duration,
+            "--output-hz",
+            "1000",
+            "--csv",
+            csv.to_str().unwrap(),
+            "--json",
+        ]);
+        let ride = &doc["runs"][0]["ride"];
+        let static_n = ride["static_wheel_load_n"].as_f64().unwrap();
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let rows = crate::util::csv_table(&text);
+        let cols: Vec<&str> = rows[0].split(',').collect();
+        let at = |c: &str| cols.iter().position(|h| *h == c).unwrap();
+        let (t, f) = (at("time_s"), at("tire_force_n"));
+        let force: Vec<f64> = rows[1..]
+            .iter()
+            .map(|l| l.split(',').collect::<Vec<_>>())
+            .filter(|r| r[t].parse::<f64>().unwrap() >= settle_s)
+            .map(|r| r[f].parse().unwrap())
+            .collect();
+        // one whole road period: drop the last sample (t = T)
+        let force = &force[..force.len() - 1];
+        let rms = (force.iter().map(|x| x * x).sum::<f64>() / force.len() as f64).sqrt();
+        let column = format!("comfort.{name}.80kmh.tire_load_rms_ratio");
+        let spectral: f64 = variant0[header.iter().position(|h| *h == column).unwrap()]
+            .parse()
+            .unwrap();
+        eprintln!(
+            "{name}: time domain {:.6}, sweep {spectral:.6}",
+            rms / static_n
+        );
+        assert!(rel(rms / static_n, spectral) < 1e-3, "{name}");
+        // the JSON's whole-run figure is the same ratio over every sample
+        let all: Vec<f64> = rows[1..]
+            .iter()
+            .map(|l| l.split(',').nth(f).unwrap().parse().unwrap())
+            .collect();
+        let rms_all = (all.iter().map(|x| x * x).sum::<f64>() / all.len() as f64).sqrt();
+        let whole = ride["tire_load_rms_ratio"].as_f64().unwrap();
+        assert!(rel(rms_all / static_n, whole) < 1e-9, "{name}: {whole}");
     }
 }

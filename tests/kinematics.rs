@@ -222,7 +222,7 @@ fn the_csv_has_one_row_per_sweep_point_and_the_json_values() {
         path.to_str().unwrap(),
     ]);
     let csv = std::fs::read_to_string(&path).unwrap();
-    let lines: Vec<&str> = csv.lines().collect();
+    let lines = crate::util::csv_table(&csv);
     assert_eq!(lines.len(), 1 + 3 * 7);
     let header: Vec<&str> = lines[0].split(',').collect();
     assert_eq!(header[0], "sweep");

@@ -236,7 +236,7 @@ fn modes_of_the_passenger_car_list_the_multibody_last() {
 
 fn csv_rows(path: &std::path::Path) -> (Vec<String>, Vec<Vec<String>>) {
     let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
+    let mut lines = crate::util::csv_table(&text).into_iter();
     let header = lines.next().unwrap().split(',').map(String::from).collect();
     let rows = lines
         .map(|l| l.split(',').map(String::from).collect())

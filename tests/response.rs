@@ -220,7 +220,7 @@ fn csv_has_one_row_per_step_and_the_promised_columns() {
         String::from_utf8_lossy(&out.stderr)
     );
     let text = std::fs::read_to_string(dir.path().join("fe.csv")).unwrap();
-    let mut lines = text.lines();
+    let mut lines = crate::util::csv_table(&text).into_iter();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     for col in [
         "time_s",

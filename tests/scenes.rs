@@ -4,7 +4,7 @@
 
 use crate::util::{repo_root, run_json};
 use wishbone::scene::build::solve_scene;
-use wishbone::scene::{THESIS_SCENE, load};
+use wishbone::scene::load;
 
 fn shipped_scenes() -> Vec<std::path::PathBuf> {
     let mut out = Vec::new();
@@ -39,13 +39,20 @@ fn every_shipped_scene_loads_and_solves() {
 
 #[test]
 fn the_embedded_default_is_scenes_thesis_toml() {
-    assert_eq!(
-        THESIS_SCENE,
-        std::fs::read_to_string(repo_root().join("scenes/thesis.toml")).unwrap()
-    );
     let file = repo_root().join("scenes/thesis.toml");
-    let explicit = run_json(&["modes", "--json", file.to_str().unwrap()]);
-    assert_eq!(run_json(&["modes", "--json"]), explicit);
+    let mut explicit = run_json(&["modes", "--json", file.to_str().unwrap()]);
+    let mut default = run_json(&["modes", "--json"]);
+    // the same bytes (the file read now, the embedded copy built in) ...
+    assert_eq!(
+        default["provenance"]["scene_sha256"],
+        explicit["provenance"]["scene_sha256"]
+    );
+    assert_eq!(explicit["provenance"]["scene"], file.to_str().unwrap());
+    // ... and the same results; only the scene's name differs
+    for doc in [&mut explicit, &mut default] {
+        doc["provenance"]["scene"] = serde_json::Value::Null;
+    }
+    assert_eq!(default, explicit);
 }
 
 fn keys(prefix: &str, value: &toml::Value, out: &mut Vec<String>) {

@@ -523,7 +523,7 @@ fn parquet_columns_carry_their_units() {
     };
     assert_eq!(unit("comfort.fe.120kmh.a_w_m_s2").as_deref(), Some("m/s²"));
     assert_eq!(
-        unit("comfort.fe.120kmh.deflection_rms_m").as_deref(),
+        unit("comfort.fe.120kmh.suspension_deflection_rms_m").as_deref(),
         Some("m")
     );
     assert_eq!(unit("modes.rigid.2.omega_rad_s").as_deref(), Some("rad/s"));

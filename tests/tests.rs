@@ -17,6 +17,7 @@ mod loads;
 mod multibody;
 mod numerical_guards;
 mod presentation_files;
+mod provenance;
 mod readme;
 mod reference_frames;
 mod response;

@@ -60,3 +60,9 @@ pub fn run_json(args: &[&str]) -> serde_json::Value {
 pub fn rel(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
 }
+
+/// The header and rows of a CSV file the program wrote: its leading `#`
+/// lines (the provenance) left out.
+pub fn csv_table(text: &str) -> Vec<&str> {
+    text.lines().skip_while(|l| l.starts_with('#')).collect()
+}

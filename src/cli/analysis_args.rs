@@ -2,6 +2,7 @@
 //! share: output flags, model selection, flag checks and CSV writing.
 
 use super::output::{AtomicFile, print_json};
+use crate::provenance::Provenance;
 use anyhow::Context;
 use clap::Args;
 use std::io::Write;
@@ -19,20 +20,25 @@ pub struct OutputArgs {
 }
 
 impl OutputArgs {
-    /// Writes the CSV (header + rows) if asked, then prints JSON or runs `table`.
+    /// Writes the CSV (the `#` provenance lines, header and rows) if asked,
+    /// then prints JSON (with its `provenance`) or runs `table`.
     pub fn emit(
         &self,
+        provenance: &Provenance,
         csv: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
         json: impl FnOnce() -> serde_json::Value,
         table: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
     ) -> anyhow::Result<()> {
         if let Some(path) = &self.csv {
             let mut file = AtomicFile::create(path)?;
-            csv(file.writer()).with_context(|| format!("cannot write {}", path.display()))?;
+            provenance
+                .write_csv_lines(file.writer())
+                .and_then(|()| csv(file.writer()))
+                .with_context(|| format!("cannot write {}", path.display()))?;
             file.commit()?;
         }
         if self.json {
-            print_json(&json())
+            print_json(&provenance.stamp(json()))
         } else {
             table(&mut std::io::stdout().lock())?;
             Ok(())

@@ -67,6 +67,7 @@ pub fn run(args: &ComfortArgs) -> anyhow::Result<ExitCode> {
         ));
     }
     args.out.emit(
+        &args.scene.provenance("comfort")?,
         |w| write_csv(w, &results),
         || to_json(class, speed_kmh, f_min, f_max, &results),
         |w| print_table(w, class, speed_kmh, &results),

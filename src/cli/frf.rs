@@ -81,6 +81,7 @@ pub fn run(args: &FrfArgs) -> anyhow::Result<ExitCode> {
         });
     }
     args.out.emit(
+        &args.scene.provenance("frf")?,
         |w| write_csv(w, &results),
         || to_json(f_min, f_max, &results),
         |w| print_table(w, &results),

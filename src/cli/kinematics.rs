@@ -138,6 +138,7 @@ pub fn run(args: &KinematicsArgs) -> anyhow::Result<ExitCode> {
         scene: s,
     };
     args.out.emit(
+        &args.scene.provenance("kinematics")?,
         |w| write_csv(w, &k),
         || to_json(&k),
         |w| print_table(w, &scene.title, &k),

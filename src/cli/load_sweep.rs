@@ -97,6 +97,7 @@ pub fn run(args: &LoadSweepArgs) -> anyhow::Result<ExitCode> {
         .collect::<Result<Vec<_>, _>>()?;
     let labels = &model.dof_labels;
     args.out.emit(
+        &args.scene.provenance("load-sweep")?,
         |w| write_csv(w, &sweeps),
         || to_json(&model_name, labels, &sweeps),
         |w| print_table(w, &model_name, &sweeps),

@@ -52,7 +52,7 @@ pub fn run(args: &LoadsArgs) -> anyhow::Result<ExitCode> {
         .into());
     }
     if args.json {
-        output::print_json(&doc)?;
+        output::print_json(&args.scene.provenance("loads")?.stamp(doc))?;
     } else {
         let out = &mut std::io::stdout().lock();
         print_table(out, &report)?;

@@ -57,7 +57,7 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<ExitCode> {
             doc["suspension"] = json::suspension(&s.rates);
             doc["static_sag"] = json::static_sag(s);
         }
-        output::print_json(&doc)?;
+        output::print_json(&args.scene.provenance("modes")?.stamp(doc))?;
     } else {
         let out = &mut std::io::stdout().lock();
         writeln!(out, "{}", scene.title)?;

@@ -1,5 +1,6 @@
 //! The scene arguments every command shares.
 
+use crate::provenance::Provenance;
 use crate::scene::error::dotted_key;
 use crate::scene::{self, Scene, SceneError};
 use clap::Args;
@@ -87,6 +88,30 @@ impl SceneArgs {
             key: "--set".into(),
             problem: format!("{}: expected `dotted.key=value`; {hint}", bare.trim()),
         })
+    }
+
+    /// What an output of `command` on this scene records of its inputs. The
+    /// scene is read again for its digest (it loaded, so it is readable).
+    pub fn provenance(&self, command: &str) -> anyhow::Result<Provenance> {
+        let (name, bytes) = match &self.scene {
+            Some(path) => (
+                path.display().to_string(),
+                std::fs::read(path).map_err(|e| {
+                    anyhow::anyhow!("{}: cannot read the scene file: {e}", path.display())
+                })?,
+            ),
+            None => (
+                crate::scene::load::EMBEDDED_NAME.to_string(),
+                crate::scene::load::THESIS_SCENE.as_bytes().to_vec(),
+            ),
+        };
+        Ok(Provenance::new(
+            command,
+            &name,
+            &bytes,
+            &self.set,
+            &self.flags,
+        ))
     }
 
     fn attribute(&self, mut e: SceneError) -> SceneError {

@@ -116,8 +116,10 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     select_models(&scene.file, Vec::new(), &args.models)?;
     let multibody = super::json_multibody::solve_wanted(&scene, &args.models)?;
     let (models, failed) = super::partial::solve(&scene, &args.models)?;
+    let provenance = scene_args.provenance("simulate")?;
     let mut csv = args.csv.as_deref().map(AtomicFile::create).transpose()?;
     if let Some(file) = csv.as_mut() {
+        provenance.write_csv_lines(file.writer())?;
         write_csv_header(file.writer(), multibody.is_some())?;
     }
     let spec = s.simulation.spec();
@@ -207,7 +209,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<ExitCode> {
                 .iter()
                 .map(super::simulate_multibody::run_json),
         );
-        print_json(&json!({ "runs": list }))?;
+        print_json(&provenance.stamp(json!({ "runs": list })))?;
     } else {
         let out = &mut std::io::stdout().lock();
         if !runs.is_empty() || multibody_runs.is_empty() {

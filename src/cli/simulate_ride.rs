@@ -40,7 +40,7 @@ pub fn ride_json(r: &ResponseSummary, s: &WishboneScene) -> Value {
     let f = &r.ride;
     json!({
         "static_wheel_load_n": r.static_load_n,
-        "tyre_load_rms_over_static": f.tyre_load_rms_over_static,
+        "tire_load_rms_ratio": f.tire_load_rms_ratio,
         "lift_off_s": r.lift_off.map(|l| l.0),
         "airborne_s": r.lift_off.map(|l| l.1).unwrap_or(0.0),
         "tire_contact": if s.tire_contact == crate::scene::TireContact::Unilateral { "unilateral" } else { "linear" },
@@ -87,7 +87,7 @@ pub fn print_ride(out: &mut dyn Write, s: &WishboneScene, runs: &[Run]) -> std::
             "  {:<10} {:>7}   {:>10.4} {:>10} {:>10}   {:>10.3} {:>10.3} {:>10.3}   {:>10.4} {:>10.4}",
             m,
             v,
-            f.tyre_load_rms_over_static,
+            f.tire_load_rms_ratio,
             lift,
             air,
             f.deflection_rms_m * 1e3,

@@ -102,6 +102,7 @@ pub fn run(args: &SpeedMapArgs) -> anyhow::Result<ExitCode> {
         maps.push((m.model.name.clone(), map));
     }
     args.out.emit(
+        &args.scene.provenance("speed-map")?,
         |w| write_csv(w, &maps),
         || to_json(road, &speeds, &maps),
         |w| print_table(w, &maps),

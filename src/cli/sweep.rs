@@ -121,6 +121,7 @@ fn request(args: &SweepArgs) -> anyhow::Result<SweepRequest> {
             2,
             super::analysis_args::MAX_POINTS,
         )?,
+        provenance: Some(args.scene.provenance("sweep")?),
     })
 }
 
@@ -330,7 +331,9 @@ fn variant_response(
     simulate(
         &m.model,
         &road_input(&s.road, speed_kmh),
-        &s.simulation.spec(),
+        // the duration `simulate` runs this road for (a bump or step road:
+        // until the event has settled)
+        &crate::scene::durations::run_spec(&s, &solved, speed_kmh),
         &mut collect,
     )?;
     Ok(crate::viz::sweep::VariantResponse {

@@ -20,7 +20,7 @@ pub struct RideMetrics {
     /// Output step, s.
     step_s: f64,
     samples: u64,
-    tyre_sq: f64,
+    tire_sq: f64,
     travel_sq: f64,
     travel_max: f64,
     travel_min: f64,
@@ -35,8 +35,8 @@ pub struct RideMetrics {
 /// The figures of one run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RideSummary {
-    /// RMS dynamic tyre load over the static wheel load.
-    pub tyre_load_rms_over_static: f64,
+    /// RMS dynamic tire load over the static wheel load g·uᵀMu (the same ratio as the sweep's `comfort.….tire_load_rms_ratio`).
+    pub tire_load_rms_ratio: f64,
     /// RMS of the suspension deflection channel, m.
     pub deflection_rms_m: f64,
     /// Largest compression, m (≥ 0 unless it never compressed).
@@ -58,7 +58,7 @@ impl RideMetrics {
             static_load_n,
             step_s,
             samples: 0,
-            tyre_sq: 0.0,
+            tire_sq: 0.0,
             travel_sq: 0.0,
             travel_max: f64::NEG_INFINITY,
             travel_min: f64::INFINITY,
@@ -73,7 +73,7 @@ impl RideMetrics {
     pub fn summary(&self) -> RideSummary {
         let n = self.samples.max(1) as f64;
         RideSummary {
-            tyre_load_rms_over_static: (self.tyre_sq / n).sqrt() / self.static_load_n,
+            tire_load_rms_ratio: (self.tire_sq / n).sqrt() / self.static_load_n,
             deflection_rms_m: (self.travel_sq / n).sqrt(),
             deflection_max_bump_m: self.travel_max,
             deflection_max_rebound_m: -self.travel_min,
@@ -87,7 +87,7 @@ impl Observer for RideMetrics {
     fn observe(&mut self, s: &Sample) -> ControlFlow<()> {
         let c = ChannelSample::new(&self.outputs, s);
         self.samples += 1;
-        self.tyre_sq += c.tire_force_n.powi(2);
+        self.tire_sq += c.tire_force_n.powi(2);
         let d = c.suspension_deflection_m;
         self.travel_sq += d * d;
         self.travel_max = self.travel_max.max(d);
@@ -139,7 +139,7 @@ mod tests {
             "{} vs {vdv}",
             s.body_vdv_m_s175
         );
-        assert_eq!(s.tyre_load_rms_over_static, 0.0);
+        assert_eq!(s.tire_load_rms_ratio, 0.0);
         assert!(r.first_unloaded_s.is_none());
     }
 }

@@ -62,7 +62,7 @@ impl CarpetSpec {
         let names = [
             a_w,
             format!("{stem}tire_load_rms_ratio"),
-            format!("{stem}deflection_rms_m"),
+            format!("{stem}suspension_deflection_rms_m"),
         ];
         let metrics = names.clone().map(|n| {
             header
@@ -130,12 +130,13 @@ mod tests {
                         [
                             col(&format!("comfort.{m}.{v}.a_w_m_s2"), "m/s²"),
                             col(&format!("comfort.{m}.{v}.tire_load_rms_ratio"), "1"),
-                            col(&format!("comfort.{m}.{v}.deflection_rms_m"), "m"),
+                            col(&format!("comfort.{m}.{v}.suspension_deflection_rms_m"), "m"),
                         ]
                     })
                 })
                 .collect(),
             pareto: vec![],
+            provenance: None,
         };
         let mut spec = CarpetSpec::new(&header, "fe", Some("b")).unwrap();
         let row = |id: u64, error: Option<&str>| Row {

@@ -1,5 +1,5 @@
-//! CSV sweep files: two `#` comment lines (the sweep hash and variant count;
-//! the unit of each column), the header, then one row per variant. Numbers in
+//! CSV sweep files: `#` comment lines (the sweep hash and variant count; the
+//! provenance, `# key: value`; the unit of each column), the header, then one row per variant. Numbers in
 //! shortest round-trip form, empty cells where there is no value, the error
 //! quoted. Readers skip `#` lines (`pandas.read_csv(f, comment="#")`).
 
@@ -17,6 +17,9 @@ pub fn write_header(w: &mut dyn Write, h: &Header) -> std::io::Result<()> {
         h.parameters.len(),
         h.pareto.join(",")
     )?;
+    if let Some(p) = &h.provenance {
+        p.write_csv_lines(w)?;
+    }
     writeln!(w, "# units,{}", h.column_units()[1..].join(","))?;
     writeln!(w, "{}", h.column_names().join(","))
 }
@@ -110,12 +113,15 @@ pub fn read(
     } else {
         pareto_text.split(',').map(str::to_string).collect()
     };
-    let units_line = next("units line")?;
-    let units: Vec<String> = split(
-        units_line
-            .strip_prefix("# units,")
-            .ok_or_else(|| anyhow::anyhow!("{file}: the second line is not `# units,…`"))?,
-    );
+    let mut units_line = next("units line")?;
+    let mut provenance_lines = Vec::new();
+    while !units_line.starts_with("# units,") && units_line.starts_with("# ") {
+        provenance_lines.push(units_line);
+        units_line = next("units line")?;
+    }
+    let units: Vec<String> = split(units_line.strip_prefix("# units,").ok_or_else(|| {
+        anyhow::anyhow!("{file}: no `# units,…` line after the `#` lines of the header")
+    })?);
     let names = split(&next("column names")?);
     let extra = 2 + usize::from(!pareto.is_empty());
     anyhow::ensure!(
@@ -139,6 +145,9 @@ pub fn read(
             })
             .collect(),
         pareto,
+        provenance: crate::provenance::Provenance::from_csv_lines(
+            provenance_lines.iter().map(String::as_str),
+        ),
     };
     header_fn(&header)?;
     let nm = header.metrics.len();

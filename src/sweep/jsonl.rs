@@ -16,13 +16,16 @@ pub fn write_header(w: &mut dyn Write, h: &Header) -> std::io::Result<()> {
         .zip(h.column_units())
         .map(|(n, u)| json!({ "name": n, "unit": u }))
         .collect();
-    let v = json!({ "wishbone_sweep": {
+    let mut v = json!({ "wishbone_sweep": {
         "sweep_hash": h.sweep_hash,
         "variants": h.variants,
         "parameters": h.parameters,
         "pareto": h.pareto,
         "columns": columns,
     }});
+    if let Some(p) = &h.provenance {
+        v["wishbone_sweep"]["provenance"] = serde_json::to_value(p).expect("strings serialise");
+    }
     writeln!(w, "{v}")
 }
 
@@ -102,6 +105,7 @@ pub fn read(
         parameters,
         metrics,
         pareto,
+        provenance: serde_json::from_value(s["provenance"].clone()).ok(),
     };
     header_fn(&header)?;
     for (k, line) in lines.enumerate() {

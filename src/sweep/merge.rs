@@ -68,7 +68,7 @@ pub fn merge(
                         first.sweep_hash,
                         first_path.display()
                     ),
-                    Some((first, first_path)) if first != h => anyhow::bail!(
+                    Some((first, first_path)) if !first.same_columns(h) => anyhow::bail!(
                         "{name}: its columns differ from those of {} (same sweep hash: a damaged file?)",
                         first_path.display()
                     ),

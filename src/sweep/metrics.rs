@@ -9,7 +9,7 @@
 //! |---|---|---|
 //! | `modes` | `modes.<model>.<i>.omega_rad_s`, `….damping_ratio` | eq 3.41 ([`crate::modal`]), eq 3.37 |
 //! | `ride` | `ride.<model>.frequency_hz` (mode 1), `ride.<model>.body_transmissibility` (\|X_body\| at ω₁) | eq 3.41, eq 3.40 |
-//! | `comfort` | `comfort.<model>.<V>kmh.a_w_m_s2`, `….tire_load_rms_ratio`, `….deflection_rms_m` | ISO 2631-1, ISO 8608 ([`super::road_holding`]) |
+//! | `comfort` | `comfort.<model>.<V>kmh.a_w_m_s2`, `….tire_load_rms_ratio`, `….suspension_deflection_rms_m` | ISO 2631-1, ISO 8608 ([`super::road_holding`]) |
 //! | `buckling` | `buckling.<case>.lambda_cr`, `buckling.lambda_cr_min`, `buckling.max_load_ratio` | (K + λS₁)φ = 0 |
 //! | `kinematics` | `kinematics.<name>` at design: spring and damper motion ratio, wheel and ride rate, ride frequency, camber gain, bump steer, roll-centre height (the `kinematics --json` design values) | [`crate::kinematics::scene::design_metrics`] |
 //!
@@ -216,7 +216,7 @@ impl Comfort {
                     "1",
                 ));
                 columns.push(Column::new(
-                    format!("comfort.{n}.{v}kmh.deflection_rms_m"),
+                    format!("comfort.{n}.{v}kmh.suspension_deflection_rms_m"),
                     "m",
                 ));
             }
@@ -240,11 +240,16 @@ impl MetricGroup for Comfort {
         &self.columns
     }
     fn evaluate(&self, v: &Solved, out: &mut Vec<f64>) -> Result<(), String> {
-        let qc = &v.scene.quarter_car;
-        let static_n = (qc.body_mass_kg + qc.wheel_mass_kg) * v.scene.vehicle.gravity_m_s2;
         for name in &self.models {
             let m = model_of(v, name)?;
             let err = |e: crate::analysis::AnalysisError| format!("model `{name}`: {e}");
+            // g·uᵀMu, as `simulate` reports it (the tire carries every mass
+            // that rises with the road: the links' too on the FE models).
+            let static_n = crate::scene::build_suspension::static_wheel_load_n(
+                &m.model,
+                v.scene.vehicle.gravity_m_s2,
+            )
+            .ok_or_else(|| format!("model `{name}`: K + S is singular: no static wheel load"))?;
             let frf = frequency_response(&m.model, &self.grid).map_err(err)?;
             let channel = |c: Channel| &frf.channel(c).expect("every channel").values;
             for &kmh in &self.speeds_kmh {

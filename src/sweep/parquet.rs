@@ -37,7 +37,7 @@ fn schema(h: &Header) -> SchemaRef {
         fields.push(Field::new("pareto", DataType::Boolean, true));
     }
     fields.push(Field::new("error", DataType::Utf8, true));
-    let meta = HashMap::from([
+    let mut meta = HashMap::from([
         ("wishbone.sweep_hash".to_string(), h.sweep_hash.clone()),
         ("wishbone.variants".to_string(), h.variants.to_string()),
         (
@@ -49,6 +49,12 @@ fn schema(h: &Header) -> SchemaRef {
             serde_json::to_string(&h.pareto).expect("strings"),
         ),
     ]);
+    if let Some(p) = &h.provenance {
+        meta.insert(
+            "wishbone.provenance".to_string(),
+            serde_json::to_string(p).expect("strings serialise"),
+        );
+    }
     Arc::new(Schema::new_with_metadata(fields, meta))
 }
 
@@ -166,6 +172,9 @@ pub fn read(
         parameters,
         metrics,
         pareto,
+        provenance: meta
+            .get("wishbone.provenance")
+            .and_then(|p| serde_json::from_str(p).ok()),
     };
     header_fn(&header)?;
     let (np, nm) = (header.parameters.len(), header.metrics.len());

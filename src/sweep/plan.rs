@@ -38,6 +38,8 @@ pub struct SweepRequest {
     pub pareto: Vec<String>,
     /// Points of the comfort grid.
     pub comfort_points: usize,
+    /// What the output files record of the sweep's inputs.
+    pub provenance: Option<crate::provenance::Provenance>,
 }
 
 /// A planned sweep.
@@ -114,6 +116,7 @@ impl Plan {
             parameters: design.axes().iter().map(|a| a.key.clone()).collect(),
             metrics,
             pareto: req.pareto.clone(),
+            provenance: req.provenance.clone(),
         };
         super::pareto::objectives(&header.pareto, &header)?;
         let identity = format!(

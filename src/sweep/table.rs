@@ -5,6 +5,7 @@
 //! `error` (empty unless the variant failed; its metrics are then empty).
 
 use super::metrics::Column;
+use crate::provenance::Provenance;
 
 /// What a sweep file is.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -19,6 +20,10 @@ pub struct Header {
     pub metrics: Vec<Column>,
     /// The `--pareto` objectives (`name` minimised, `max:name` maximised), if any.
     pub pareto: Vec<String>,
+    /// What the sweep ran from (program version, scene file and digest,
+    /// `--set`), when the file records it; not part of a sweep's identity
+    /// (the hash is), so shards run from different folders still merge.
+    pub provenance: Option<Provenance>,
 }
 
 impl Header {
@@ -45,6 +50,15 @@ impl Header {
         }
         out.push(String::new());
         out
+    }
+
+    /// The same sweep and columns as `other` (the provenance aside).
+    pub fn same_columns(&self, other: &Header) -> bool {
+        let bare = |h: &Header| Header {
+            provenance: None,
+            ..h.clone()
+        };
+        bare(self) == bare(other)
     }
 
     /// Index of metric `name`.
