@@ -13,7 +13,9 @@ fn readme_commands() -> Vec<Vec<String>> {
         // a live stream needs a server started by hand first
         .filter(|rest| !rest.contains("--connect"))
         // without the viewer layer there is no `run` command
-        .filter(|rest| cfg!(feature = "viz") || !rest.starts_with("run"))
+        .filter(|rest| {
+            cfg!(feature = "viz") || !(rest.starts_with("run") || rest.starts_with("snapshot"))
+        })
         // nor recordings of a sweep
         .filter(|rest| cfg!(feature = "viz") || !rest.contains("--save"))
         .map(|rest| {

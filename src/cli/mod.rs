@@ -28,6 +28,8 @@ mod simulate_multibody;
 mod simulate_ride;
 #[cfg(feature = "viz")]
 mod sinks;
+#[cfg(feature = "viz")]
+mod snapshot;
 mod speed_map;
 mod steady;
 mod sweep;
@@ -73,6 +75,12 @@ enum Command {
         after_help = "Example:\n  wishbone run --save wishbone.rrd && rerun wishbone.rrd\n  wishbone run --connect rerun+http://127.0.0.1:9876/proxy --realtime"
     )]
     Run(run::RunArgs),
+    /// One PNG per tab of the recording, taken by the real Rerun viewer (headless under xvfb-run).
+    #[cfg(feature = "viz")]
+    #[command(
+        after_help = "Example:\n  wishbone snapshot --out shots\n  wishbone snapshot scenes/passenger_car.toml --tab modes --tab kinematics --out shots --size 1280x720"
+    )]
+    Snapshot(snapshot::SnapshotArgs),
     /// Frequency response per unit road amplitude, natural frequencies marked, and the Rayleigh ξ(ω) curve (eqs 3.37, 3.40).
     #[command(
         after_help = "Example:\n  wishbone frf --json --model rigid\n  wishbone frf --f-min-hz 0.5 --f-max-hz 50 --points 800 --csv frf.csv"
@@ -182,6 +190,8 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(Command::Export(args)) => export::run(&args),
         #[cfg(feature = "viz")]
         Some(Command::Run(args)) => run::run(&args),
+        #[cfg(feature = "viz")]
+        Some(Command::Snapshot(args)) => snapshot::run(&args),
         #[cfg(feature = "viz")]
         None => run::run(&run::RunArgs::defaults()),
         #[cfg(not(feature = "viz"))]

@@ -41,6 +41,11 @@ pub struct RunArgs {
     /// Simulated seconds per wall-clock second with --realtime.
     #[arg(long, value_name = "F", default_value_t = 1.0, requires = "realtime")]
     speed_factor: f64,
+    /// The tab the recording opens on, on that tab's own timeline: time,
+    /// modes, analyses (its figures), frf, speed-map, load-sweep, comfort,
+    /// kinematics or table.
+    #[arg(long, value_name = "TAB", value_parser = crate::viz::tabs::Tab::parse)]
+    open_tab: Option<crate::viz::tabs::Tab>,
     #[command(flatten)]
     sinks: SinkArgs,
 }
@@ -122,10 +127,11 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     let mut sinks = args.sinks.open()?;
     let (models, failed) = super::partial::solve(&scene, &[])?;
     let loads = load_report(&s.vehicle, &s.joints, &s.speeds_kmh);
-    let rec = sinks.stream(
-        "wishbone",
-        &viz::blueprint::layout_for(&s, &models, Default::default()),
-    )?;
+    let layout = match args.open_tab {
+        Some(tab) => tab.layout(&s, &models),
+        None => viz::blueprint::layout_for(&s, &models, Default::default()),
+    };
+    let rec = sinks.stream("wishbone", &layout)?;
     let mut stop = sinks.stop_check();
     let result = log_before_simulation(&rec, &scene.file, &scene.title, &s, &models, &loads)
         .and_then(|()| simulate_all(&rec, &s, &models, args, &mut stop));
@@ -176,5 +182,15 @@ impl RunArgs {
     /// The arguments of a bare `wishbone` (the embedded scene, default sinks).
     pub fn defaults() -> RunArgs {
         <Defaults as clap::Parser>::parse_from(["wishbone"]).args
+    }
+
+    /// `wishbone run SCENE --save FILE --open-tab TAB`, as `snapshot` runs it.
+    pub fn saving(scene: SceneArgs, file: &std::path::Path, tab: crate::viz::tabs::Tab) -> RunArgs {
+        RunArgs {
+            scene,
+            open_tab: Some(tab),
+            sinks: SinkArgs::save_only(file),
+            ..RunArgs::defaults()
+        }
     }
 }

@@ -234,7 +234,7 @@ fn spawn_viewer(timeout: Duration) -> anyhow::Result<(String, GrpcSink)> {
 
 /// Whether a window can open: on Linux and the BSDs a `DISPLAY` or
 /// `WAYLAND_DISPLAY`; elsewhere assumed.
-fn has_display() -> bool {
+pub fn has_display() -> bool {
     if cfg!(any(
         target_os = "linux",
         target_os = "freebsd",
@@ -297,6 +297,17 @@ fn reach(url: &str, timeout: Duration) -> anyhow::Result<GrpcSink> {
 }
 
 impl SinkArgs {
+    /// Only `--save FILE`.
+    pub fn save_only(file: &Path) -> SinkArgs {
+        SinkArgs {
+            spawn: false,
+            save: Some(file.to_path_buf()),
+            stdout: false,
+            connect: None,
+            connect_timeout_s: 3.0,
+        }
+    }
+
     /// Checks and opens every sink asked for (or the default: spawn a viewer
     /// if one is on PATH, else save [`FALLBACK_RRD`]).
     pub fn open(&self) -> anyhow::Result<Sinks> {

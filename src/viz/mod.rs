@@ -37,6 +37,7 @@ pub mod scene3d;
 pub mod series;
 pub mod sweep;
 pub mod table;
+pub mod tabs;
 
 pub use analyses::log_analyses;
 pub use kinematics::log_kinematics;

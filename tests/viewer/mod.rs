@@ -12,6 +12,7 @@ mod kinematics;
 mod memory;
 mod no_display;
 mod presentation;
+mod snapshot;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
