@@ -9,7 +9,6 @@ fn main() -> ExitCode {
     match wishbone::cli::main() {
         Ok(code) => code,
         Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
-        #[cfg(feature = "viz")]
         Err(e) if e.is::<wishbone::cli::Interrupted>() => {
             eprintln!("error: {e:#}");
             ExitCode::from(130)

@@ -722,11 +722,8 @@ fn an_interrupted_sweep_writes_nothing() {
     assert!(kill.success());
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(
-        out.status.code(),
-        Some(if cfg!(feature = "viz") { 130 } else { 2 }),
-        "{err}"
-    );
+    // 130, with or without the viewer layer
+    assert_eq!(out.status.code(), Some(130), "{err}");
     assert!(err.contains("no output written"), "{err}");
     let left: Vec<_> = std::fs::read_dir(dir.path())
         .unwrap()

@@ -11,6 +11,7 @@ mod figures;
 mod frf;
 mod import;
 mod init;
+mod interrupted;
 mod json;
 mod json_multibody;
 mod kinematics;
@@ -37,9 +38,8 @@ mod sweep;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
+pub use interrupted::Interrupted;
 pub use scene_args::SceneArgs;
-#[cfg(feature = "viz")]
-pub use sinks::Interrupted;
 
 /// Quarter-car double wishbone suspension: loads, modes, road response, live 3-D view.
 #[derive(Debug, Parser)]

@@ -27,6 +27,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Once};
 use std::time::{Duration, Instant};
 
+use super::Interrupted;
 use crate::dynamics::{Observer, Sample};
 
 /// The recording written when no sink is given and no viewer is on PATH.
@@ -51,18 +52,6 @@ pub struct SinkArgs {
     #[arg(long, value_name = "S", default_value_t = 3.0)]
     connect_timeout_s: f64,
 }
-
-/// The error of a run stopped by Ctrl-C before it recorded anything; exit 130.
-#[derive(Debug)]
-pub struct Interrupted;
-
-impl std::fmt::Display for Interrupted {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("interrupted")
-    }
-}
-
-impl std::error::Error for Interrupted {}
 
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 static HANDLER: Once = Once::new();

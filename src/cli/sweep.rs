@@ -140,13 +140,10 @@ fn install_ctrlc() {
     });
 }
 
-/// The error of an interrupted sweep (exit 130 with the viewer layer, else 2).
+/// The error of an interrupted sweep (exit 130).
 fn interrupted(done: u64, total: u64) -> anyhow::Error {
     let message = format!("interrupted after {done} of {total} variants: no output written");
-    #[cfg(feature = "viz")]
-    return anyhow::Error::new(super::Interrupted).context(message);
-    #[cfg(not(feature = "viz"))]
-    anyhow::anyhow!(message)
+    anyhow::Error::new(super::Interrupted).context(message)
 }
 
 /// Runs the command.
