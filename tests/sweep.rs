@@ -523,7 +523,7 @@ fn parquet_columns_carry_their_units() {
     };
     assert_eq!(unit("comfort.fe.120kmh.a_w_m_s2").as_deref(), Some("m/s²"));
     assert_eq!(
-        unit("comfort.fe.120kmh.deflection_rms_m").as_deref(),
+        unit("comfort.fe.120kmh.suspension_deflection_rms_m").as_deref(),
         Some("m")
     );
     assert_eq!(unit("modes.rigid.2.omega_rad_s").as_deref(), Some("rad/s"));
@@ -722,11 +722,8 @@ fn an_interrupted_sweep_writes_nothing() {
     assert!(kill.success());
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(
-        out.status.code(),
-        Some(if cfg!(feature = "viz") { 130 } else { 2 }),
-        "{err}"
-    );
+    // 130, with or without the viewer layer
+    assert_eq!(out.status.code(), Some(130), "{err}");
     assert!(err.contains("no output written"), "{err}");
     let left: Vec<_> = std::fs::read_dir(dir.path())
         .unwrap()

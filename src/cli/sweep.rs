@@ -124,6 +124,7 @@ fn request(args: &SweepArgs) -> anyhow::Result<SweepRequest> {
             2,
             super::analysis_args::MAX_POINTS,
         )?,
+        provenance: Some(args.scene.provenance("sweep")?),
     })
 }
 
@@ -142,13 +143,10 @@ fn install_ctrlc() {
     });
 }
 
-/// The error of an interrupted sweep (exit 130 with the viewer layer, else 2).
+/// The error of an interrupted sweep (exit 130).
 fn interrupted(done: u64, total: u64) -> anyhow::Error {
     let message = format!("interrupted after {done} of {total} variants: no output written");
-    #[cfg(feature = "viz")]
-    return anyhow::Error::new(super::Interrupted).context(message);
-    #[cfg(not(feature = "viz"))]
-    anyhow::anyhow!(message)
+    anyhow::Error::new(super::Interrupted).context(message)
 }
 
 /// Runs the command.
@@ -333,7 +331,9 @@ fn variant_response(
     simulate(
         &m.model,
         &road_input(&s.road, speed_kmh),
-        &s.simulation.spec(),
+        // the duration `simulate` runs this road for (a bump or step road:
+        // until the event has settled)
+        &crate::scene::durations::run_spec(&s, &solved, speed_kmh),
         &mut collect,
     )?;
     Ok(crate::viz::sweep::VariantResponse {
