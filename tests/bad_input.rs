@@ -1038,17 +1038,26 @@ const CASES: &[Case] = &[
         "the arm has zero length",
     ),
     arb(
-        &["--set", "anti_roll_bar.drop_link_lower_m=[-0.06, 0.65, 0.42]"],
+        &[
+            "--set",
+            "anti_roll_bar.drop_link_lower_m=[-0.06, 0.65, 0.42]",
+        ],
         "anti_roll_bar.drop_link_lower_m",
         "the drop link must be at least 1 mm long, got 0 m",
     ),
     arb(
-        &["--set", "anti_roll_bar.drop_link_lower_m=[-0.31, 0.88, 0.42]"],
+        &[
+            "--set",
+            "anti_roll_bar.drop_link_lower_m=[-0.31, 0.88, 0.42]",
+        ],
         "anti_roll_bar.drop_link_lower_m",
         "from square to the path of the bar arm's end (in line with the arm or along the bar's axis: over centre",
     ),
     arb(
-        &["--set", "anti_roll_bar.drop_link_lower_m=[0.2, 0.36, 0.155]"],
+        &[
+            "--set",
+            "anti_roll_bar.drop_link_lower_m=[0.2, 0.36, 0.155]",
+        ],
         "anti_roll_bar.drop_link_lower_m",
         "does not move along the link with the wheel",
     ),
@@ -1068,17 +1077,26 @@ const CASES: &[Case] = &[
         "given together with torsional_rate_n_m_per_deg: pick one: delete `torsional_rate_n_m_per_deg` to use the solid bar's G·J/L, or delete `diameter_m`, `active_length_m` to use the rate",
     ),
     arb(
-        &["--set", "anti_roll_bar={bar_pivot_m=[0.19, 0.42, 0.42], bar_arm_end_m=[-0.06, 0.65, 0.42], drop_link_lower_m=[-0.06, 0.66, 0.16]}"],
+        &[
+            "--set",
+            "anti_roll_bar={bar_pivot_m=[0.19, 0.42, 0.42], bar_arm_end_m=[-0.06, 0.65, 0.42], drop_link_lower_m=[-0.06, 0.66, 0.16]}",
+        ],
         "anti_roll_bar.torsional_rate_n_m_per_deg",
         "missing: give the bar's torsional_rate_n_m_per_deg, or a solid bar's diameter_m and active_length_m",
     ),
     arb(
-        &["--set", "anti_roll_bar={bar_pivot_m=[0.19, 0.42, 0.42], bar_arm_end_m=[-0.06, 0.65, 0.42], drop_link_lower_m=[-0.06, 0.66, 0.16], diameter_m=0.02}"],
+        &[
+            "--set",
+            "anti_roll_bar={bar_pivot_m=[0.19, 0.42, 0.42], bar_arm_end_m=[-0.06, 0.65, 0.42], drop_link_lower_m=[-0.06, 0.66, 0.16], diameter_m=0.02}",
+        ],
         "anti_roll_bar.active_length_m",
         "missing: the solid bar needs diameter_m and active_length_m",
     ),
     arb(
-        &["--set", "anti_roll_bar={bar_pivot_m=[0.19, 0.42, 0.42], bar_arm_end_m=[-0.06, 0.65, 0.42], drop_link_lower_m=[-0.06, 0.66, 0.16], torsional_rate_n_m_per_deg=-30}"],
+        &[
+            "--set",
+            "anti_roll_bar={bar_pivot_m=[0.19, 0.42, 0.42], bar_arm_end_m=[-0.06, 0.65, 0.42], drop_link_lower_m=[-0.06, 0.66, 0.16], torsional_rate_n_m_per_deg=-30}",
+        ],
         "anti_roll_bar.torsional_rate_n_m_per_deg",
         "must be > 0, got -30",
     ),

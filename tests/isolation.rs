@@ -180,17 +180,38 @@ fn allow_silences_one_named_warning_not_all() {
         String::from_utf8_lossy(&out.stderr).into_owned()
     };
     let all = warn(&[]);
-    for w in ["looks like N/mm", "the ride frequency is", "cornering, inner wheels load"] {
+    for w in [
+        "looks like N/mm",
+        "the ride frequency is",
+        "cornering, inner wheels load",
+    ] {
         assert!(all.contains(w), "{all}");
     }
-    assert!(all.contains("(if this is meant: --allow spring_rate_units)"), "{all}");
+    assert!(
+        all.contains("(if this is meant: --allow spring_rate_units)"),
+        "{all}"
+    );
     let some = warn(&["--allow", "spring_rate_units"]);
     assert!(!some.contains("looks like N/mm"), "{some}");
-    assert!(some.contains("the ride frequency is") && some.contains("cornering, inner wheels load"), "{some}");
-    let fewer = warn(&["--allow", "spring_rate_units", "--allow", "negative_wheel_load"]);
-    assert!(!fewer.contains("cornering, inner wheels load") && fewer.contains("the ride frequency is"), "{fewer}");
+    assert!(
+        some.contains("the ride frequency is") && some.contains("cornering, inner wheels load"),
+        "{some}"
+    );
+    let fewer = warn(&[
+        "--allow",
+        "spring_rate_units",
+        "--allow",
+        "negative_wheel_load",
+    ]);
+    assert!(
+        !fewer.contains("cornering, inner wheels load") && fewer.contains("the ride frequency is"),
+        "{fewer}"
+    );
     let scene = warn(&["--set", "warnings.allow=[\"ride_frequency\"]"]);
-    assert!(!scene.contains("the ride frequency is") && scene.contains("looks like N/mm"), "{scene}");
+    assert!(
+        !scene.contains("the ride frequency is") && scene.contains("looks like N/mm"),
+        "{scene}"
+    );
 }
 
 /// `vehicle.class` sets the ride band (race 2–5 Hz): the thesis car's 1.45 Hz
@@ -202,13 +223,29 @@ fn the_vehicle_class_sets_the_ride_band_and_the_warning_names_the_key_set() {
     let e = String::from_utf8_lossy(&out.stderr);
     assert!(e.contains("warning: <embedded scenes/thesis.toml>: quarter_car.spring_rate_n_per_m, quarter_car.body_mass_kg: the ride frequency is 1.452 Hz, outside the usual 2–5 Hz of vehicle.class = \"race\" (if this is meant: --allow ride_frequency)"), "{e}");
     let (out, _dir) = run(&["modes", "--set", "vehicle.class=\"passenger\""]);
-    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let car = crate::util::scene_path("passenger_car.toml");
     let car = car.to_str().unwrap();
-    let (out, _dir) = run(&["modes", car, "--set", "quarter_car.wheel_rate_n_per_m=30", "--set", "vehicle.class=\"off_road\""]);
+    let (out, _dir) = run(&[
+        "modes",
+        car,
+        "--set",
+        "quarter_car.wheel_rate_n_per_m=30",
+        "--set",
+        "vehicle.class=\"off_road\"",
+    ]);
     let e = String::from_utf8_lossy(&out.stderr);
     assert!(e.contains("quarter_car.wheel_rate_n_per_m: 30.00 N/m looks like N/mm entered as N/m (did you mean 30000 N/m?)"), "{e}");
-    assert!(e.contains("quarter_car.wheel_rate_n_per_m, quarter_car.body_mass_kg: the ride frequency is"), "{e}");
+    assert!(
+        e.contains(
+            "quarter_car.wheel_rate_n_per_m, quarter_car.body_mass_kg: the ride frequency is"
+        ),
+        "{e}"
+    );
     assert!(!e.contains("spring_rate_n_per_m"), "{e}");
 }
 

@@ -391,10 +391,10 @@ fn a_sweep_beyond_reach_keeps_the_others_and_exits_3() {
         let complete = {
             // the same sweeps, the failing one's range cut to what the default gives
             let mut a = args.clone();
-            a.retain(|x| !["-80:500", "-300:300", "-20:20"].contains(x) && ![
-                "--bump-mm", "--rack-mm", "--roll-deg"
-            ]
-            .contains(x));
+            a.retain(|x| {
+                !["-80:500", "-300:300", "-20:20"].contains(x)
+                    && !["--bump-mm", "--rack-mm", "--roll-deg"].contains(x)
+            });
             a.push("--json");
             let (o, _d) = run(&a);
             o
@@ -415,14 +415,25 @@ fn a_sweep_beyond_reach_keeps_the_others_and_exits_3() {
         let u = &doc["unreached"][0];
         assert_eq!(u["sweep"], sweep);
         assert_eq!(u["flag"], flag);
-        assert!(lines[0].ends_with(&format!("{} (the other sweeps' results are printed)", u["reason"].as_str().unwrap())), "{u} {}", lines[0]);
+        assert!(
+            lines[0].ends_with(&format!(
+                "{} (the other sweeps' results are printed)",
+                u["reason"].as_str().unwrap()
+            )),
+            "{u} {}",
+            lines[0]
+        );
         // the unreached points are null beyond the reached value, numbers up to it
         let (block, param, value) = match sweep {
             "bump" => ("bump", "travel_m", "camber_deg"),
             "roll" => ("roll", "roll_deg", "camber_deg"),
             _ => ("steer", "rack_m", "toe_left_deg"),
         };
-        let scale = if sweep == "roll" { 1f64.to_degrees() } else { 1.0 };
+        let scale = if sweep == "roll" {
+            1f64.to_degrees()
+        } else {
+            1.0
+        };
         // each side's reach (the whole range where that side did not stop)
         let mut reach = [f64::NEG_INFINITY, f64::INFINITY];
         for u in doc["unreached"].as_array().unwrap() {
@@ -440,7 +451,11 @@ fn a_sweep_beyond_reach_keeps_the_others_and_exits_3() {
         for (p, v) in params.iter().zip(values) {
             let p = p.as_f64().unwrap();
             let beyond = p > reach[1] || p < reach[0];
-            assert_eq!(v.is_null(), beyond, "{block}.{value} at {p}: {v} (reach {reach:?})");
+            assert_eq!(
+                v.is_null(),
+                beyond,
+                "{block}.{value} at {p}: {v} (reach {reach:?})"
+            );
             nulls += v.is_null() as usize;
         }
         assert!(nulls > 0);
@@ -459,8 +474,14 @@ fn a_sweep_beyond_reach_keeps_the_others_and_exits_3() {
     assert_eq!(o.status.code(), Some(3));
     let table = String::from_utf8_lossy(&o.stdout);
     assert!(table.contains("   500.0 beyond reach"), "{table}");
-    assert!(table.contains("beyond reach (--bump-mm): the upper arm passes over centre"), "{table}");
-    assert!(table.contains("\nRoll\n") && table.contains("\nSteer\n"), "{table}");
+    assert!(
+        table.contains("beyond reach (--bump-mm): the upper arm passes over centre"),
+        "{table}"
+    );
+    assert!(
+        table.contains("\nRoll\n") && table.contains("\nSteer\n"),
+        "{table}"
+    );
 }
 
 /// The number of sides that stopped short in a `kinematics --json` output.

@@ -157,7 +157,9 @@ fn bar_along(
         .collect();
     Some(bar_roll(&s.corner, &a.bar, &reached).map(|pts| {
         let mut it = pts.into_iter();
-        roll.iter().map(|p| p.as_ref().and_then(|_| it.next())).collect()
+        roll.iter()
+            .map(|p| p.as_ref().and_then(|_| it.next()))
+            .collect()
     }))
 }
 

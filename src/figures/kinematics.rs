@@ -84,7 +84,10 @@ pub fn kinematics(s: &WishboneScene, bump_travel_m: Option<(f64, f64)>) -> anyho
     let ctx = context(s);
     let travel = grid(lo, hi);
     let (bump, bump_errors) = curves::bump_partial(&s.corner, &ctx, &travel);
-    let roll_rad: Vec<f64> = grid(-ROLL_DEG, ROLL_DEG).iter().map(|d| d.to_radians()).collect();
+    let roll_rad: Vec<f64> = grid(-ROLL_DEG, ROLL_DEG)
+        .iter()
+        .map(|d| d.to_radians())
+        .collect();
     let (roll, roll_errors) = curves::roll_partial(&s.corner, &roll_rad);
     let rack: Vec<f64> = grid(-RACK_MM / 1e3, RACK_MM / 1e3);
     let (steer, steer_errors) = curves::steer_partial(&s.corner, &ctx, &rack);
@@ -146,17 +149,26 @@ pub fn kinematics(s: &WishboneScene, bump_travel_m: Option<(f64, f64)>) -> anyho
         panel(
             travel_label,
             "camber (°)",
-            vec![series("camber γ: top inboard −", over_bump(&|p| deg(p.metrics.camber_rad)))],
+            vec![series(
+                "camber γ: top inboard −",
+                over_bump(&|p| deg(p.metrics.camber_rad)),
+            )],
         ),
         panel(
             travel_label,
             "toe (°)",
-            vec![series("toe (bump steer): toe-in +", over_bump(&|p| deg(p.metrics.toe_rad)))],
+            vec![series(
+                "toe (bump steer): toe-in +",
+                over_bump(&|p| deg(p.metrics.toe_rad)),
+            )],
         ),
         panel(
             travel_label,
             "half-track (mm)",
-            vec![series("half-track change: outward +", over_bump(&|p| p.half_track_change_m * 1e3))],
+            vec![series(
+                "half-track change: outward +",
+                over_bump(&|p| p.half_track_change_m * 1e3),
+            )],
         ),
         panel(
             travel_label,
@@ -174,13 +186,23 @@ pub fn kinematics(s: &WishboneScene, bump_travel_m: Option<(f64, f64)>) -> anyho
                 series(
                     "roll-centre height in roll",
                     roll.iter()
-                        .map(|p| (deg(p.roll_rad), p.roll_centre.map_or(f64::NAN, |c| c[1] * 1e3)))
+                        .map(|p| {
+                            (
+                                deg(p.roll_rad),
+                                p.roll_centre.map_or(f64::NAN, |c| c[1] * 1e3),
+                            )
+                        })
                         .collect(),
                 ),
                 series(
                     "roll-centre lateral migration (y, left +)",
                     roll.iter()
-                        .map(|p| (deg(p.roll_rad), p.roll_centre.map_or(f64::NAN, |c| c[0] * 1e3)))
+                        .map(|p| {
+                            (
+                                deg(p.roll_rad),
+                                p.roll_centre.map_or(f64::NAN, |c| c[0] * 1e3),
+                            )
+                        })
                         .collect(),
                 ),
             ],
@@ -191,11 +213,17 @@ pub fn kinematics(s: &WishboneScene, bump_travel_m: Option<(f64, f64)>) -> anyho
             vec![
                 series(
                     "steer angle left wheel: left turn +",
-                    steer.iter().map(|p| (p.rack_m * 1e3, deg(p.steer_left_rad))).collect(),
+                    steer
+                        .iter()
+                        .map(|p| (p.rack_m * 1e3, deg(p.steer_left_rad)))
+                        .collect(),
                 ),
                 series(
                     "steer angle right wheel: left turn +",
-                    steer.iter().map(|p| (p.rack_m * 1e3, deg(p.steer_right_rad))).collect(),
+                    steer
+                        .iter()
+                        .map(|p| (p.rack_m * 1e3, deg(p.steer_right_rad)))
+                        .collect(),
                 ),
             ],
         ),
@@ -204,7 +232,10 @@ pub fn kinematics(s: &WishboneScene, bump_travel_m: Option<(f64, f64)>) -> anyho
             "Ackermann (%)",
             vec![series(
                 "Ackermann % (100: ideal)",
-                steer.iter().map(|p| (p.rack_m * 1e3, p.ackermann_percent)).collect(),
+                steer
+                    .iter()
+                    .map(|p| (p.rack_m * 1e3, p.ackermann_percent))
+                    .collect(),
             )],
         ),
     ];
@@ -257,16 +288,27 @@ mod tests {
         let fig = kinematics(&s, None).unwrap();
         let camber = &fig.panels[0].series[0];
         let (lo, hi) = x_range(camber);
-        assert!((lo + st.rebound.travel_m * 1e3).abs() < 1e-9 && (hi - st.bump.travel_m * 1e3).abs() < 1e-9, "{lo} {hi}");
+        assert!(
+            (lo + st.rebound.travel_m * 1e3).abs() < 1e-9
+                && (hi - st.bump.travel_m * 1e3).abs() < 1e-9,
+            "{lo} {hi}"
+        );
         let fig = kinematics(&s, Some((-0.05, 0.03))).unwrap();
         let (lo, hi) = x_range(&fig.panels[0].series[0]);
         assert!((lo + 50.0).abs() < 1e-9 && (hi - 30.0).abs() < 1e-9);
-        for (file, curves) in [("scenes/passenger_car_arb.toml", 12), ("scenes/thesis.toml", 11)] {
+        for (file, curves) in [
+            ("scenes/passenger_car_arb.toml", 12),
+            ("scenes/thesis.toml", 11),
+        ] {
             let fig = kinematics(&scene(file), None).unwrap();
             let all: Vec<&Series> = fig.panels.iter().flat_map(|p| &p.series).collect();
             assert_eq!(all.len(), curves, "{file}");
             for (i, a) in all.iter().enumerate() {
-                assert!(all[..i].iter().all(|b| b.rgb != a.rgb), "{file}: {} repeats a colour", a.name);
+                assert!(
+                    all[..i].iter().all(|b| b.rgb != a.rgb),
+                    "{file}: {} repeats a colour",
+                    a.name
+                );
                 assert!(a.points.len() > 100, "{}", a.name);
             }
             assert_eq!(fig.panels.len(), 8);

@@ -52,7 +52,9 @@ pub fn bump(
 }
 
 /// All the points or the first error.
-fn complete<T>((points, mut errors): (Vec<Option<T>>, Vec<ReachError>)) -> Result<Vec<T>, ReachError> {
+fn complete<T>(
+    (points, mut errors): (Vec<Option<T>>, Vec<ReachError>),
+) -> Result<Vec<T>, ReachError> {
     if errors.is_empty() {
         Ok(points.into_iter().flatten().collect())
     } else {
@@ -107,7 +109,10 @@ fn both_sides(
     linkage: &Linkage,
     values: &[f64],
     input: impl Fn(f64) -> Input + Copy,
-) -> (Vec<Option<(super::solver::State, super::solver::State)>>, Vec<ReachError>) {
+) -> (
+    Vec<Option<(super::solver::State, super::solver::State)>>,
+    Vec<ReachError>,
+) {
     let mirrored: Vec<f64> = values.iter().map(|r| -r).collect();
     let (left, mut errors) = sweep_partial(linkage, values, input);
     let (right, right_errors) = sweep_partial(linkage, &mirrored, input);

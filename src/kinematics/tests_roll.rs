@@ -71,12 +71,19 @@ fn a_vertical_drop_link_on_a_lever_arm_gives_the_closed_form_roll_stiffness() {
         let y_w = c.wheel_center.y;
         // the upright translates: the link's lower end rises f per unit wheel travel
         assert!((r.drop_link_motion_ratio - f).abs() < 1e-12, "{r:?}");
-        assert!((r.bar_motion_ratio_rad_per_m - f / a).abs() < 1e-10, "{r:?}");
+        assert!(
+            (r.bar_motion_ratio_rad_per_m - f / a).abs() < 1e-10,
+            "{r:?}"
+        );
         assert!((r.bar_lever_m - a).abs() < 1e-12);
         // K_bar = k·(2·f·y_W/a)², Milliken's k_wheel·t²/2 with the bar's
         // anti-phase wheel rate 2·k·(f/a)² and t = 2·y_W
         let closed = K_BAR * (2.0 * f * y_w / a).powi(2);
-        assert!(rel(r.bar_n_m_per_rad, closed) < 1e-10, "{} {closed}", r.bar_n_m_per_rad);
+        assert!(
+            rel(r.bar_n_m_per_rad, closed) < 1e-10,
+            "{} {closed}",
+            r.bar_n_m_per_rad
+        );
         assert!(rel(r.bar_wheel_rate_n_per_m * 2.0 * y_w * y_w, closed) < 1e-10);
         // springs: k_w·t²/2; tyres in series
         assert!(rel(r.springs_n_m_per_rad, 30e3 * (2.0 * y_w).powi(2) / 2.0) < 1e-12);
@@ -91,7 +98,10 @@ fn a_vertical_drop_link_on_a_lever_arm_gives_the_closed_form_roll_stiffness() {
         let twist = 2.0 * f / a * y_w * phi;
         assert!(rel(-r.twist_at_1deg_rad, twist) < 1e-3, "{r:?}");
         let arm = r.twist_at_1deg_rad / 2.0;
-        assert!(rel(r.drop_link_force_at_1deg_n, K_BAR * twist / a) < arm * arm, "{r:?}");
+        assert!(
+            rel(r.drop_link_force_at_1deg_n, K_BAR * twist / a) < arm * arm,
+            "{r:?}"
+        );
         assert!(r.drop_link_force_at_1deg_n > 0.0);
     }
 }
@@ -109,9 +119,16 @@ fn the_bar_motion_ratio_equals_the_finite_difference_of_its_angle_on_every_part(
             ..Input::default()
         };
         let st = sweep(&linkage, &[h, -h], bump).unwrap();
-        let (p, m) = (b.pose(&linkage, &st[0]).unwrap(), b.pose(&linkage, &st[1]).unwrap());
+        let (p, m) = (
+            b.pose(&linkage, &st[0]).unwrap(),
+            b.pose(&linkage, &st[1]).unwrap(),
+        );
         let fd = (p.angle_rad - m.angle_rad) / (2.0 * h);
-        assert!(rel(r.bar_motion_ratio_rad_per_m, fd) < 1e-7, "{on:?}: {} vs {fd}", r.bar_motion_ratio_rad_per_m);
+        assert!(
+            rel(r.bar_motion_ratio_rad_per_m, fd) < 1e-7,
+            "{on:?}: {} vs {fd}",
+            r.bar_motion_ratio_rad_per_m
+        );
         // the drop link's travel: the arm end's motion along the link (it is rigid)
         let design = b.pose(&linkage, &State::design()).unwrap();
         let e = design.link_axis();
@@ -139,7 +156,11 @@ fn the_bar_roll_stiffness_equals_the_second_difference_of_its_energy_over_the_ex
             .map(|p| 0.5 * K_BAR * p.twist_rad * p.twist_rad)
             .collect();
         let fd = (u[0] - 2.0 * u[1] + u[2]) / (h * h);
-        assert!(rel(r.bar_n_m_per_rad, fd) < 1e-5, "{on:?}: {} vs {fd}", r.bar_n_m_per_rad);
+        assert!(
+            rel(r.bar_n_m_per_rad, fd) < 1e-5,
+            "{on:?}: {} vs {fd}",
+            r.bar_n_m_per_rad
+        );
         assert_eq!(pts[1].twist_rad, 0.0);
     }
 }
@@ -169,7 +190,11 @@ fn the_springs_roll_stiffness_equals_the_second_difference_of_their_energy() {
         })
         .collect();
     let fd = (u[0] - 2.0 * u[1] + u[2]) / (h * h);
-    assert!(rel(r.springs_n_m_per_rad, fd) < 1e-5, "{} vs {fd}", r.springs_n_m_per_rad);
+    assert!(
+        rel(r.springs_n_m_per_rad, fd) < 1e-5,
+        "{} vs {fd}",
+        r.springs_n_m_per_rad
+    );
 }
 
 #[test]
@@ -253,8 +278,10 @@ fn the_roll_gradient_balances_the_roll_moment_of_the_displaced_cg() {
         phi = w * h1 * (1.0 + phi) / (2.0 * r.axle_n_m_per_rad);
     }
     assert!(rel(r.roll_gradient_rad_per_g, phi) < 1e-12, "{r:?}");
-    assert!(axle_roll(&c, &bar_on_parallelogram(0.5, 0.2), &inputs(), None)
-        .unwrap()
-        .roll_gradient_rad_per_g
-        .is_nan());
+    assert!(
+        axle_roll(&c, &bar_on_parallelogram(0.5, 0.2), &inputs(), None)
+            .unwrap()
+            .roll_gradient_rad_per_g
+            .is_nan()
+    );
 }

@@ -121,11 +121,8 @@ pub fn wishbone(file: &str, raw: RawWishbone) -> Result<Scene, SceneError> {
         raw.quarter_car.tire_damping_n_s_per_m,
         &scene,
     )?;
-    scene.anti_roll_bar = super::validate_anti_roll_bar::anti_roll_bar(
-        &c,
-        raw.anti_roll_bar.as_ref(),
-        &scene,
-    )?;
+    scene.anti_roll_bar =
+        super::validate_anti_roll_bar::anti_roll_bar(&c, raw.anti_roll_bar.as_ref(), &scene)?;
     super::reference_digest::check(&mut scene);
     Ok(Scene {
         file: file.into(),
