@@ -23,6 +23,9 @@ pub enum ModelKind {
     Rigid,
     /// Plane frame finite elements (thesis Sections 3.2, 3.3.3).
     Frame,
+    /// The 3-D multibody corner linearised at its static equilibrium
+    /// (issue 18, docs/multibody.md §7, [`crate::multibody::linear_model`]).
+    Multibody,
 }
 
 impl ModelKind {
@@ -31,6 +34,7 @@ impl ModelKind {
         match self {
             ModelKind::Rigid => "rigid",
             ModelKind::Frame => "frame",
+            ModelKind::Multibody => "multibody",
         }
     }
 }
@@ -90,6 +94,13 @@ pub struct QuarterCarOutputs {
     /// off instead of pulling): the dynamic tire force is then
     /// max(k_t·s, −F₀). `None`: the linear tyre of the thesis.
     pub tire_static_load_n: Option<f64>,
+    /// Tyre damping c_t, N·s/m, between the wheel and the road (0 but for
+    /// the multibody's linearisation, `quarter_car.tire_damping_n_s_per_m`):
+    /// C gains c_t on the wheel coordinate, the road input c_t·ẏ_g, the
+    /// dynamic tire force c_t·(ẏ_g − q̇_w). The linear time integrators do
+    /// not take a road velocity and refuse it ([`crate::dynamics::system`]);
+    /// the frequency-domain analyses carry it.
+    pub tire_damping_n_s_per_m: f64,
     /// Axial force increment of each link, N, tension positive (empty for the
     /// rigid model, whose links carry no elastic axial strain).
     pub link_axial_force_n: Vec<Probe>,
@@ -135,13 +146,29 @@ impl Model {
     }
 
     /// The damping matrix C = a₁ M + a₂ (K + S) (eq 3.36), plus c·ℓℓᵀ for
-    /// a damper of (linear) coefficient c on the suspension line ℓ.
+    /// a damper of (linear) coefficient c on the suspension line ℓ, plus
+    /// the tyre's damping c_t on the wheel coordinate.
     pub fn damping_matrix(&self) -> DMatrix<f64> {
         let mut c = &self.mass * self.damping.a1_per_s + self.total_stiffness() * self.damping.a2_s;
         if let Some(s) = &self.suspension {
             c += &s.line * s.line.transpose() * s.linear_damper_n_s_per_m();
         }
+        if let Some(o) = self
+            .outputs
+            .as_ref()
+            .filter(|o| o.tire_damping_n_s_per_m != 0.0)
+        {
+            c[(o.wheel_dof, o.wheel_dof)] += o.tire_damping_n_s_per_m;
+        }
         c
+    }
+
+    /// The tyre damping c_t on the wheel coordinate, N·s/m (0 for every
+    /// model but the multibody's linearisation).
+    pub fn tire_damping_n_s_per_m(&self) -> f64 {
+        self.outputs
+            .as_ref()
+            .map_or(0.0, |o| o.tire_damping_n_s_per_m)
     }
 
     /// Whether the damping is Rayleigh alone (what the exact integrator and
@@ -150,6 +177,7 @@ impl Model {
         self.suspension
             .as_ref()
             .is_none_or(|s| s.linear_damper_n_s_per_m() == 0.0 && !s.is_nonlinear())
+            && self.tire_damping_n_s_per_m() == 0.0
     }
 
     /// Whether a stop, a unilateral tyre or a damper curve makes the model nonlinear.
@@ -168,6 +196,13 @@ impl Model {
             if c != 0.0 {
                 xi += c * s.line.dot(phi).powi(2) / (2.0 * omega_rad_s);
             }
+        }
+        if let Some(o) = self
+            .outputs
+            .as_ref()
+            .filter(|o| o.tire_damping_n_s_per_m != 0.0)
+        {
+            xi += o.tire_damping_n_s_per_m * phi[o.wheel_dof].powi(2) / (2.0 * omega_rad_s);
         }
         xi
     }

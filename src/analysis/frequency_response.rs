@@ -10,7 +10,9 @@
 //! metre of road amplitude: body and wheel displacement transmissibility
 //! X_body, X_wheel (m/m), body acceleration −ω² X_body (m/s² per m),
 //! suspension deflection (probe · X, m/m) and dynamic tire force
-//! k_t (1 − X_wheel) (N/m, compression positive).
+//! k_t (1 − X_wheel) (N/m, compression positive). A damped tyre (the
+//! multibody's linearisation, c_t) adds iωc_t to the wheel's road input and
+//! to the tire force's k_t.
 
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -190,7 +192,15 @@ pub(crate) fn solve_dynamic(
             omega_rad_s * damping[(i, j)],
         )
     });
-    let r = model.road_input_n_per_m.map(|v| Complex::new(v, 0.0));
+    let mut r = model.road_input_n_per_m.map(|v| Complex::new(v, 0.0));
+    // a damped tyre: the road's velocity iω·y_g through c_t on the wheel
+    if let Some(o) = model
+        .outputs
+        .as_ref()
+        .filter(|o| o.tire_damping_n_s_per_m != 0.0)
+    {
+        r[o.wheel_dof] += Complex::new(0.0, omega_rad_s * o.tire_damping_n_s_per_m);
+    }
     let x = dynamic
         .lu()
         .solve(&r)
@@ -225,7 +235,15 @@ pub(crate) fn outputs_from(
         wheel_displacement: wheel,
         body_acceleration: body * (-omega_rad_s * omega_rad_s),
         suspension_deflection: deflection,
-        tire_force: (Complex::new(1.0, 0.0) - wheel) * outputs.tire_stiffness_n_per_m,
+        tire_force: if outputs.tire_damping_n_s_per_m == 0.0 {
+            (Complex::new(1.0, 0.0) - wheel) * outputs.tire_stiffness_n_per_m
+        } else {
+            (Complex::new(1.0, 0.0) - wheel)
+                * Complex::new(
+                    outputs.tire_stiffness_n_per_m,
+                    omega_rad_s * outputs.tire_damping_n_s_per_m,
+                )
+        },
     }
 }
 

@@ -22,7 +22,8 @@
 //! (O(n³)). Before it is used, Φᵀ M Φ = I and the diagonality of Φᵀ (K + S) Φ
 //! and of Φᵀ C_Rayleigh Φ are checked to [`DIAGONAL_TOLERANCE`]; a model
 //! that fails (or of at most [`crate::linalg::DENSE_MAX_DOFS`] coordinates,
-//! which keeps the dense results bit for bit) is solved by the dense LU.
+//! which keeps the dense results bit for bit) is solved by the dense LU, and
+//! so is one with a damped tyre (its road input r + iωc_t·e_w is complex).
 
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -85,7 +86,11 @@ impl ModalResponse {
     pub fn new(model: &Model, modes: &Modes) -> Option<ModalResponse> {
         let phi = &modes.shapes;
         let n = model.dof_count();
-        if phi.shape() != (n, n) || modes.omega_rad_s.len() != n {
+        // a damped tyre makes the road input complex: the dense LU carries it
+        if phi.shape() != (n, n)
+            || modes.omega_rad_s.len() != n
+            || model.tire_damping_n_s_per_m() != 0.0
+        {
             return None;
         }
         let mass = phi.transpose() * (&model.mass * phi);

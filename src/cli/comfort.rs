@@ -5,11 +5,9 @@
 
 use super::SceneArgs;
 use super::analysis_args::{MAX_POINTS, OutputArgs, band, count, num, speed_in_range};
-use super::simulate::select_models;
 use crate::analysis::frequency_response::log_grid;
 use crate::analysis::ride_comfort::{RideComfort, RoadClass, ride_comfort_of_model};
 use crate::dynamics::road::RoadProfile;
-use crate::scene::build::solve_scene;
 use clap::Args;
 use serde_json::{Value, json};
 use std::io::Write;
@@ -20,7 +18,7 @@ use std::process::ExitCode;
 pub struct ComfortArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// Model (repeatable): rigid, fe, fe_loaded. Default: all.
+    /// Model (repeatable): rigid, fe, fe_loaded, multibody (with a `[multibody]` table). Default: all.
     #[arg(long = "model", value_name = "NAME")]
     models: Vec<String>,
     /// ISO 8608 road class A–H (default: the scene's ISO 8608 road, else C).
@@ -60,7 +58,7 @@ pub fn run(args: &ComfortArgs) -> anyhow::Result<ExitCode> {
     };
     let grid = log_grid(f_min, f_max, points)?;
     let mut results = Vec::new();
-    for m in select_models(&scene.file, solve_scene(&scene)?, &args.models)? {
+    for m in super::json_multibody::linear_models(&scene, &args.models)? {
         results.push((
             m.model.name.clone(),
             ride_comfort_of_model(&m.model, class, speed_kmh / 3.6, &grid)?,

@@ -6,13 +6,12 @@
 
 use super::SceneArgs;
 use super::analysis_args::{MAX_POINTS, OutputArgs, band, count, num};
-use super::simulate::select_models;
 use crate::analysis::frequency_response::{
     FrequencyResponse, QuarterCarResponse, frequency_response, log_grid, quarter_car_response,
 };
 use crate::analysis::rayleigh_curve::{RayleighCurve, rayleigh_curve};
 use crate::dynamics::Channel;
-use crate::scene::build::{SolvedModel, solve_scene};
+use crate::scene::build::SolvedModel;
 use clap::Args;
 use nalgebra::Complex;
 use serde_json::{Map, Value, json};
@@ -25,7 +24,7 @@ use std::process::ExitCode;
 pub struct FrfArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// Model (repeatable): rigid, fe, fe_loaded. Default: all.
+    /// Model (repeatable): rigid, fe, fe_loaded, multibody (with a `[multibody]` table). Default: all.
     #[arg(long = "model", value_name = "NAME")]
     models: Vec<String>,
     /// Lowest grid frequency, Hz.
@@ -63,7 +62,7 @@ pub fn run(args: &FrfArgs) -> anyhow::Result<ExitCode> {
     let grid = log_grid(f_min, f_max, points)?;
     let omega_grid: Vec<f64> = grid.iter().map(|f| 2.0 * PI * f).collect();
     let mut results = Vec::new();
-    for solved in select_models(&scene.file, solve_scene(&scene)?, &args.models)? {
+    for solved in super::json_multibody::linear_models(&scene, &args.models)? {
         let response = frequency_response(&solved.model, &grid)?;
         let mut resonances = Vec::new();
         for (i, &w) in solved.modes.omega_rad_s.iter().enumerate() {

@@ -226,3 +226,23 @@ pub fn solve_wanted(
         m => Ok(m),
     }
 }
+
+/// The linear models `frf`, `speed-map` and `comfort` analyse: the scene's
+/// `rigid`, `fe`, `fe_loaded` and, where the scene has a `[multibody]`
+/// table, the multibody corner linearised at rest (the model `multibody`,
+/// last), those of `wanted` (all when empty).
+pub fn linear_models(
+    scene: &crate::scene::Scene,
+    wanted: &[String],
+) -> anyhow::Result<Vec<crate::scene::build::SolvedModel>> {
+    super::simulate::select_models(&scene.file, Vec::new(), wanted)?;
+    let mut models = super::simulate::select_models(
+        &scene.file,
+        crate::scene::build::solve_scene(scene)?,
+        wanted,
+    )?;
+    if let Some(m) = solve_wanted(scene, wanted)? {
+        models.push(m.linear_model);
+    }
+    Ok(models)
+}

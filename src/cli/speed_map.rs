@@ -5,11 +5,9 @@
 
 use super::SceneArgs;
 use super::analysis_args::{MAX_POINTS, OutputArgs, count, num, positive, speed_in_range};
-use super::simulate::select_models;
 use crate::analysis::speed_map::{SinusoidalRoad, SpeedMap, speed_grid_km_h, speed_map};
 use crate::dynamics::Channel;
 use crate::dynamics::road::RoadProfile;
-use crate::scene::build::solve_scene;
 use clap::Args;
 use serde_json::{Value, json};
 use std::io::Write;
@@ -20,7 +18,7 @@ use std::process::ExitCode;
 pub struct SpeedMapArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// Model (repeatable): rigid, fe, fe_loaded. Default: all.
+    /// Model (repeatable): rigid, fe, fe_loaded, multibody (with a `[multibody]` table). Default: all.
     #[arg(long = "model", value_name = "NAME")]
     models: Vec<String>,
     /// Lowest speed, km/h.
@@ -97,7 +95,7 @@ pub fn run(args: &SpeedMapArgs) -> anyhow::Result<ExitCode> {
         args.speeds_kmh.clone()
     };
     let mut maps = Vec::new();
-    for m in select_models(&scene.file, solve_scene(&scene)?, &args.models)? {
+    for m in super::json_multibody::linear_models(&scene, &args.models)? {
         let map = speed_map(&m.model, road, &speeds, &m.modes.omega_rad_s)?;
         maps.push((m.model.name.clone(), map));
     }

@@ -51,6 +51,7 @@ pub fn thesis_rigid_2dof() -> Model {
             },
             tire_stiffness_n_per_m: kt,
             tire_static_load_n: None,
+            tire_damping_n_s_per_m: 0.0,
             link_axial_force_n: vec![],
         }),
     }

@@ -70,6 +70,9 @@ impl LinearSystem {
         {
             return Err(SystemError::RoadInput { expected: n });
         }
+        if model.tire_damping_n_s_per_m() != 0.0 {
+            return Err(SystemError::TireDamping);
+        }
         let d = model.damping;
         if !d.a1_per_s.is_finite() || !d.a2_s.is_finite() {
             return Err(SystemError::RayleighNotFinite);

@@ -42,6 +42,12 @@ pub enum SystemError {
         /// The number of coordinates.
         expected: usize,
     },
+    /// The model has a damped tyre, whose road-velocity input the linear
+    /// integrators do not take (the multibody model integrates its own).
+    #[error(
+        "the tyre is damped (c_t ≠ 0): the linear integrators take no road velocity; simulate the model `multibody` itself"
+    )]
+    TireDamping,
     /// a₁ or a₂ is NaN or infinite.
     #[error("Rayleigh coefficients must be finite")]
     RayleighNotFinite,

@@ -236,6 +236,7 @@ pub fn wishbone_model(
         },
         tire_stiffness_n_per_m: spec.quarter_car.tire_rate_n_per_m,
         tire_static_load_n: None,
+        tire_damping_n_s_per_m: 0.0,
         link_axial_force_n,
     });
     Ok(built)

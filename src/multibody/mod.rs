@@ -23,6 +23,7 @@
 //! | [`joints`] | the force at every joint from Newton–Euler on each part (eqs 18–21) |
 //! | [`statics`] | the static equilibrium under gravity (eqs 22–24) |
 //! | [`linear`] | M, C, K at rest, natural frequencies, damping ratios, mode shapes (eqs 25–28) |
+//! | [`linear_model`] | that linearisation as a [`crate::model::Model`] in (z_b, z_w) for `frf`, `speed-map`, `comfort`, the sweep |
 //! | [`simulate`] | the time response over a road, tyre lift-off and stop contacts located (eqs 29–30) |
 //! | `stepping` | one stretch of the integration, the reach watch, the event test (eqs 29–30) |
 //!
@@ -43,13 +44,14 @@
 //!
 //! This module uses only `kinematics`, `dynamics::dopri` (the integrator),
 //! `dynamics::damper` (the damper law), `dynamics::nonlinear::elements`
-//! (the stop law) and nalgebra; no command, scene,
+//! (the stop law), `model` (the linear model type) and nalgebra; no command, scene,
 //! viewer or drawing types.
 
 pub mod channels;
 pub mod error;
 pub mod joints;
 pub mod linear;
+pub mod linear_model;
 pub mod model;
 pub mod motion;
 pub mod params;

@@ -76,6 +76,20 @@ pub fn loaded_link_forces(s: &WishboneScene) -> LinkForces {
     }
 }
 
+/// [`solve_scene`]'s models and, when the scene has a `[multibody]` table,
+/// the multibody corner, whose linearisation is appended to the list as the
+/// model `multibody` (after `rigid`, `fe`, `fe_loaded`).
+pub fn solve_scene_and_multibody(
+    scene: &Scene,
+) -> Result<(Vec<SolvedModel>, Option<SolvedMultibody>), SceneError> {
+    let mut models = solve_scene(scene)?;
+    let multibody = solve_multibody(scene).transpose()?;
+    if let Some(m) = &multibody {
+        models.push(m.linear_model.clone());
+    }
+    Ok((models, multibody))
+}
+
 /// Builds and solves every model of `scene`; the first model that fails is the error.
 pub fn solve_scene(scene: &Scene) -> Result<Vec<SolvedModel>, SceneError> {
     solve_each(scene)?
@@ -254,6 +268,10 @@ pub struct SolvedMultibody {
     pub linear: crate::multibody::linear::Linearised,
     /// Its modes, ascending.
     pub modes: Vec<crate::multibody::linear::Mode>,
+    /// The linearisation as a linear model in (z_b, z_w), named
+    /// `multibody`, with its undamped modes: what `frf`, `speed-map`,
+    /// `comfort` and the sweep take ([`crate::multibody::linear_model`]).
+    pub linear_model: SolvedModel,
 }
 
 /// The model name of the multibody corner.
@@ -275,11 +293,26 @@ pub fn solve_multibody(scene: &Scene) -> Option<Result<SolvedMultibody, SceneErr
         let equilibrium = crate::multibody::static_equilibrium(&model).map_err(error)?;
         let linear = crate::multibody::linear::linearise(&model, &equilibrium);
         let modes = linear.modes();
+        let as_model =
+            crate::multibody::linear_model::quarter_car_model(&model, &equilibrium, &linear);
+        let model_modes = modal::solve(&as_model).map_err(|e| SceneError {
+            file: scene.file.clone(),
+            key: "multibody".into(),
+            problem: format!("the model linearised at rest: {e}"),
+        })?;
         Ok(SolvedMultibody {
             model,
             equilibrium,
             linear,
             modes,
+            linear_model: SolvedModel {
+                id: None,
+                model: as_model,
+                modes: model_modes,
+                layout: None,
+                rayleigh_from_ratio: None,
+                link_forces: None,
+            },
         })
     })())
 }

@@ -157,7 +157,8 @@ pub fn attach(model: &mut Model, s: &WishboneScene) -> Result<(), SuspensionErro
             l[wheel_dof] = mr;
             l
         }
-        ModelKind::Frame => outputs.suspension_deflection.weights.clone(),
+        // the multibody's linear model carries its own damper line
+        ModelKind::Frame | ModelKind::Multibody => outputs.suspension_deflection.weights.clone(),
     };
     let damper = match &s.damper {
         None => None,

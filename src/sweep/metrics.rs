@@ -13,6 +13,13 @@
 //! | `buckling` | `buckling.<case>.lambda_cr`, `buckling.lambda_cr_min`, `buckling.max_load_ratio` | (K + λS₁)φ = 0 |
 //! | `kinematics` | `kinematics.<name>` at design: spring and damper motion ratio, wheel and ride rate, ride frequency, camber gain, bump steer, roll-centre height (the `kinematics --json` design values) | [`crate::kinematics::scene::design_metrics`] |
 //!
+//! A scene with a `[multibody]` table adds the model `multibody` (its
+//! linearisation at rest, [`crate::multibody::linear_model`]) to the
+//! `modes`, `ride` and `comfort` groups: its `modes.multibody.*` are those
+//! of `modes --json` (|λ| and −Re λ/|λ| of the damped eigenvalues), its
+//! `ride.multibody.frequency_hz` the undamped ω₁/2π as for every model, its
+//! tyre-load ratio over the static tyre load of its own equilibrium.
+//!
 //! A new group implements [`MetricGroup`] and joins [`group_names`] / [`build_group`].
 
 use super::road_holding::random_road_rms;
@@ -23,7 +30,8 @@ use crate::analysis::ride_comfort::{RoadClass, ride_comfort};
 use crate::analysis::suite::{COMFORT_F_MAX_HZ, COMFORT_F_MIN_HZ};
 use crate::dynamics::Channel;
 use crate::scene::WishboneScene;
-use crate::scene::build::SolvedModel;
+use crate::scene::build::{MULTIBODY, SolvedModel, SolvedMultibody};
+use std::f64::consts::TAU;
 
 /// One output column.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -47,8 +55,12 @@ impl Column {
 pub struct Solved<'a> {
     /// The wishbone scene of the variant.
     pub scene: &'a WishboneScene,
-    /// Its models (`rigid`, `fe`, `fe_loaded`).
+    /// Its models (`rigid`, `fe`, `fe_loaded`, and `multibody`'s
+    /// linearisation when the scene has a `[multibody]` table).
     pub models: &'a [SolvedModel],
+    /// The multibody corner, when the scene has one: its modes from the
+    /// complex eigenvalues and its static tyre load.
+    pub multibody: Option<&'a SolvedMultibody>,
 }
 
 /// A named group of metric columns.
@@ -141,6 +153,16 @@ impl MetricGroup for Modes {
     fn evaluate(&self, v: &Solved, out: &mut Vec<f64>) -> Result<(), String> {
         for (name, n) in &self.models {
             let m = model_of(v, name)?;
+            if let (true, Some(mb)) = (name == MULTIBODY, v.multibody) {
+                // as `modes --json` gives them: |λ| and −Re λ/|λ|
+                for i in 0..*n {
+                    match mb.modes.get(i) {
+                        Some(x) => out.extend([x.natural_hz * TAU, x.damping_ratio]),
+                        None => out.extend([f64::NAN, f64::NAN]),
+                    }
+                }
+                continue;
+            }
             let w = &m.modes.omega_rad_s;
             for i in 0..*n {
                 match w.get(i) {
@@ -241,9 +263,14 @@ impl MetricGroup for Comfort {
     }
     fn evaluate(&self, v: &Solved, out: &mut Vec<f64>) -> Result<(), String> {
         let qc = &v.scene.quarter_car;
-        let static_n = (qc.body_mass_kg + qc.wheel_mass_kg) * v.scene.vehicle.gravity_m_s2;
+        let quarter_car_n = (qc.body_mass_kg + qc.wheel_mass_kg) * v.scene.vehicle.gravity_m_s2;
         for name in &self.models {
             let m = model_of(v, name)?;
+            // the multibody's tyre carries its own parts' weight (arms included)
+            let static_n = match (name == MULTIBODY, v.multibody) {
+                (true, Some(mb)) => mb.equilibrium.tire_force_n,
+                _ => quarter_car_n,
+            };
             let err = |e: crate::analysis::AnalysisError| format!("model `{name}`: {e}");
             let frf = frequency_response(&m.model, &self.grid).map_err(err)?;
             let channel = |c: Channel| &frf.channel(c).expect("every channel").values;

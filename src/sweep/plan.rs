@@ -10,7 +10,7 @@ use super::metrics::{MetricGroup, MetricOptions, Solved, build_group, group_name
 use super::table::{Header, Row, fnv1a};
 use crate::analysis::ride_comfort::RoadClass;
 use crate::dynamics::road::RoadProfile;
-use crate::scene::build::solve_scene;
+use crate::scene::build::solve_scene_and_multibody;
 use crate::scene::load::{from_table, parse_table};
 use crate::scene::{Scene, SceneKind, overrides};
 use rayon::prelude::*;
@@ -84,10 +84,12 @@ impl Plan {
             (None, RoadProfile::Random(r)) => r.class,
             (None, _) => RoadClass::C,
         };
-        let models = solve_scene(&base).map_err(|e| format!("the base scene: {e}"))?;
+        let (models, multibody) =
+            solve_scene_and_multibody(&base).map_err(|e| format!("the base scene: {e}"))?;
         let solved = Solved {
             scene: s,
             models: &models,
+            multibody: multibody.as_ref(),
         };
         let names: Vec<String> = match &req.metrics {
             Some(list) => list.clone(),
@@ -169,10 +171,11 @@ impl Plan {
         let SceneKind::DoubleWishbone(s) = &scene.kind else {
             return Err("not a double_wishbone scene".into());
         };
-        let models = solve_scene(&scene).map_err(|e| e.to_string())?;
+        let (models, multibody) = solve_scene_and_multibody(&scene).map_err(|e| e.to_string())?;
         let solved = Solved {
             scene: s,
             models: &models,
+            multibody: multibody.as_ref(),
         };
         let mut out = Vec::with_capacity(self.header.metrics.len());
         for g in &self.groups {

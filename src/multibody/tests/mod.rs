@@ -6,6 +6,7 @@ mod dynamics;
 mod errors;
 mod kinematic;
 mod linear;
+mod linear_model;
 mod params;
 mod statics;
 
