@@ -15,6 +15,7 @@ mod kinematics;
 mod large_mesh;
 mod loads;
 mod multibody;
+mod multibody_exudyn;
 mod multibody_linear;
 mod numerical_guards;
 mod presentation_files;

@@ -26,19 +26,38 @@ The corner, every number from INPUT.json (vehicle frame, SI):
 - gravity on every part.
 
 It computes the static equilibrium (Exudyn's static solver, Newton), the
-undamped eigenfrequencies of the model linearised there
-(ComputeODE2Eigenvalues, projected onto the constraints' null space), and
-with --bump a time response over the bump from rest (generalized-α, fixed
-step `bump.step_s`), and prints JSON:
+undamped eigenfrequencies of Exudyn's linearisation there
+(ComputeODE2Eigenvalues, projected onto the constraints' null space; it
+agrees with wishbone without preload and not with it, 0.4 % low on the
+passenger car's body mode: evidently it leaves out the geometric stiffness of
+the preloaded constraints' forces), with a `free_vibration` entry in
+the input the undamped frequencies of a small free vibration about the
+equilibrium (Exudyn's time integration, which carries the constraint forces
+in full: the finite-amplitude linearisation), and with --bump a time
+response over the bump from rest (generalized-α at ρ∞ = 1, fixed step
+`bump.step_s`), and prints JSON:
 
-    {"static": {"body_displacement_m", "wheel_travel_m", "spring_length_m",
-                "spring_force_n", "tire_force_n",
+    {"exudyn_version",
+     "static": {"body_displacement_m", "wheel_travel_m", "spring_length_m",
+                "spring_force_n", "tire_force_n", "upright_balance_n",
+                "arm_balance_n_nm": {"lca": [N, N·m], "uca": [...]},
                 "joint_forces_n": {"lca_outer", "uca_outer", "lca_front",
                                    "lca_rear", "uca_front", "uca_rear",
                                    "tierod_n"}},
-     "frequencies_hz": [...],
+     "eigenvalues_hz": [...],
+     "free_vibration": {"frequencies_hz", "uncorrected_hz", "fit_rms",
+                        "step_s", "duration_s"},
      "bump": {"t_s", "body_displacement_m", "wheel_displacement_m",
-              "tire_force_n", "wall_s"}}
+              "tire_force_n", "step_s", "wall_s"}}
+
+Input keys: "hardpoints" {name: [x, y, z]} (the scene's names less `_m`),
+"spring_arm", "body_mass_kg", "parts" {"lower_arm", "upper_arm",
+"upright": {"mass_kg", "com_m", "inertia_kg_m2": [Ixx, Iyy, Izz, Ixy, Ixz,
+Iyz]}}, "spring" {"rate_n_per_m", "free_length_m"}, "damper_n_s_per_m",
+"tire_rate_n_per_m", "tire_damping_n_s_per_m", "gravity_m_s2", optional
+"free_vibration" {"load_n": [body, wheel], "duration_s", "step_s"} and
+"bump" {"speed_m_s", "start_m", "length_m", "height_m", "duration_s",
+"step_s", "output_dt_s"}.
 
 Joint forces as wishbone gives them: the ball joints' force of the arm on
 the upright, the revolute joint's force and moment (body on arm) split onto
@@ -311,8 +330,8 @@ def dynamic_settings(duration_s, step_s):
     settings.timeIntegration.newton.absoluteTolerance = 1e-8
     settings.timeIntegration.generalizedAlpha.spectralRadius = 1.0
     settings.timeIntegration.verboseMode = 0
-    settings.solutionSettings.writeSolutionToFile = False
-    settings.solutionSettings.sensorsWritePeriod = step_s
+    settings.solution.file.write = False
+    settings.solution.sensors.writePeriod = step_s
     settings.linearSolver.solverType = exu.LinearSolverType.EXUdense
     return settings
 
@@ -467,7 +486,7 @@ def run_bump(data, bump):
         "wheel": position(mbs, c.items["upright"], c.refs["upright"], c.hp["wheel_center"])[2],
     }
     settings = dynamic_settings(bump["duration_s"], bump["step_s"])
-    settings.solutionSettings.sensorsWritePeriod = bump["output_dt_s"]
+    settings.solution.sensors.writePeriod = bump["output_dt_s"]
     started = time.perf_counter()
     ok = mbs.SolveDynamic(settings)
     wall = time.perf_counter() - started
