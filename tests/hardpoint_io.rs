@@ -718,7 +718,7 @@ fn every_command_in_docs_hardpoints_md_runs() {
         let args: Vec<String> = cmd
             .split_whitespace()
             .map(|w| {
-                ["tests/hardpoints/", "scenes/"]
+                ["tests/hardpoints/", "tests/chrono/", "scenes/"]
                     .iter()
                     .find(|p| w.starts_with(*p))
                     .map_or(w.to_string(), |_| root.join(w).display().to_string())

@@ -156,7 +156,12 @@ fn run_engine(python: &PathBuf, input: &Value, bump: bool) -> Value {
     std::fs::write(&path, serde_json::to_string_pretty(input).unwrap()).unwrap();
     let script = repo_root().join("tests/exudyn/quarter_car.py");
     let mut cmd = Command::new(python);
-    cmd.arg("-W").arg("ignore").arg(&script).arg(&path);
+    // Exudyn may write solution files: into the scratch directory
+    cmd.current_dir(dir.path())
+        .arg("-W")
+        .arg("ignore")
+        .arg(&script)
+        .arg(&path);
     if bump {
         cmd.arg("--bump");
     }
@@ -176,7 +181,10 @@ fn f(v: &Value) -> f64 {
 /// wishbone's undamped frequencies of the multibody, Hz: det(K − ω²M) = 0
 /// (eq 28) of the M and K that `modes --json` prints, solved here.
 fn undamped_hz(extra: &[String]) -> Vec<f64> {
-    let modes = wishbone(&["modes", &scene(), "--json", "--model", "multibody"], extra);
+    let modes = wishbone(
+        &["modes", &scene(), "--json", "--model", "multibody"],
+        extra,
+    );
     let l = &modes["models"][0]["linearised"];
     let mat = |k: &str| -> [[f64; 2]; 2] { [0, 1].map(|r| [0, 1].map(|c| f(&l[k][r][c]))) };
     let (m, k) = (mat("mass_kg"), mat("stiffness_n_per_m"));

@@ -1,6 +1,6 @@
 //! The README stays true: every `cargo run --release -- …` command it shows
-//! runs as shown (in a scratch directory, with `scenes/` paths pointing at
-//! the repository's), except those that need a live viewer.
+//! runs as shown (in a scratch directory, with `scenes/` and `tests/` paths
+//! pointing at the repository's), except those that need a live viewer.
 
 use crate::util::{repo_root, run_in};
 
@@ -18,7 +18,10 @@ fn readme_commands() -> Vec<Vec<String>> {
         .filter(|rest| cfg!(feature = "viz") || !rest.contains("--save"))
         .map(|rest| {
             rest.split_whitespace()
-                .map(|w| w.replacen("scenes/", &format!("{}/", root.display()), 1))
+                .map(|w| match w.strip_prefix("tests/") {
+                    Some(rest) => repo_root().join("tests").join(rest).display().to_string(),
+                    None => w.replacen("scenes/", &format!("{}/", root.display()), 1),
+                })
                 .collect()
         })
         .collect()

@@ -3,6 +3,7 @@
 
 mod analysis;
 mod bad_input;
+mod chrono_import;
 mod closed_form;
 mod cluster;
 mod determinism;

@@ -1,6 +1,8 @@
-//! `wishbone import adams|csv FILE [--out scene.toml]`: a scene from another
+//! `wishbone import adams|csv|chrono FILE [--out scene.toml]`: a scene from another
 //! tool's hardpoints (docs/hardpoints.md). The file is read
-//! (`hardpoints::adams`, `hardpoints::csv`), converted to ISO 8855 metres
+//! (`hardpoints::adams`, `hardpoints::csv`, `hardpoints::chrono`; a Chrono
+//! file's masses, spring and shock also go into a `[multibody]` table,
+//! [`super::import_chrono`]), converted to ISO 8855 metres
 //! with the ground at z = 0 (`hardpoints::convert`), checked for the points
 //! the scene needs, written as a commented scene on the starter template
 //! (`hardpoints::scene_writer`), loaded back as every command would load
@@ -36,6 +38,23 @@ enum Format {
         after_help = "Example:\n  wishbone import csv points.csv --frame x-rearward,y-right,z-up --units mm --out car.toml\n  wishbone import csv points.csv --frame x-forward,y-left,z-up --units m --ground-z 0"
     )]
     Csv(CsvArgs),
+    /// A Project Chrono DoubleWishbone suspension (.json): hardpoints, masses, inertias, spring and shock, Chrono's suspension frame (ISO 8855 axes, m); the scene gets a [multibody] table.
+    #[command(
+        after_help = "Example:\n  wishbone import chrono HMMWV_DoubleWishboneFront.json --tire-radius-m 0.4699 --out hmmwv.toml\n  wishbone import chrono DoubleWishbone.json --ground-z -0.47 --body-mass-kg 520 --wheel-mass-kg 60 --out car.toml"
+    )]
+    Chrono(ChronoArgs),
+}
+
+#[derive(Debug, Args)]
+struct ChronoArgs {
+    #[command(flatten)]
+    common: Common,
+    /// The sprung mass on this corner, kg (Chrono's suspension file has none). Default: the mass that holds the design pose in static equilibrium on the file's spring.
+    #[arg(long, value_name = "KG")]
+    body_mass_kg: Option<f64>,
+    /// Wheel and tyre mass, kg, added to the upright and spindle at the wheel centre (Chrono keeps them in its wheel and tyre files). Default: none.
+    #[arg(long, value_name = "KG")]
+    wheel_mass_kg: Option<f64>,
 }
 
 /// What both importers take.
@@ -90,6 +109,7 @@ pub fn run(args: &ImportArgs) -> anyhow::Result<ExitCode> {
     let (common, kind) = match &args.format {
         Format::Adams(a) => (&a.common, "adams"),
         Format::Csv(c) => (&c.common, "csv"),
+        Format::Chrono(c) => (&c.common, "chrono"),
     };
     let file = common.file.display().to_string();
     let option_error = |field: &str, problem: String| ImportError::new(&file, None, field, problem);
@@ -104,6 +124,7 @@ pub fn run(args: &ImportArgs) -> anyhow::Result<ExitCode> {
     }
     let text = std::fs::read_to_string(&common.file)
         .map_err(|e| option_error("", format!("cannot read the file: {e}")))?;
+    let mut chrono = None;
     let (table, frame, units, description): (SourceTable, Frame, Units, String) = match &args.format
     {
         Format::Adams(a) => {
@@ -153,6 +174,43 @@ pub fn run(args: &ImportArgs) -> anyhow::Result<ExitCode> {
             );
             (table, frame, units, d)
         }
+        Format::Chrono(c) => {
+            for (flag, v) in [
+                ("--body-mass-kg", c.body_mass_kg),
+                ("--wheel-mass-kg", c.wheel_mass_kg),
+            ] {
+                if let Some(v) = v
+                    && !(v.is_finite() && v > 0.0)
+                {
+                    return Err(option_error(flag, format!("must be > 0, got {v}")).into());
+                }
+            }
+            if common.ground_z.is_none() && common.tire_radius_m.is_none() {
+                return Err(option_error(
+                    "--tire-radius-m",
+                    "a Chrono suspension file has no tyre and its origin is the suspension's reference, not the ground: give the tyre's unloaded radius (--tire-radius-m, from Chrono's tire file) or the ground's height in the file's frame (--ground-z)".into(),
+                )
+                .into());
+            }
+            let sus = hardpoints::chrono::read(&file, &text)?;
+            let d = format!(
+                "a Project Chrono DoubleWishbone suspension{}; Chrono's suspension frame x-forward,y-left,z-up (ISO 8855), its origin the suspension's reference; lengths in m",
+                if sus.name.is_empty() {
+                    String::new()
+                } else {
+                    format!(" \"{}\"", sus.name.replace(['"', '\\'], ""))
+                }
+            );
+            let table = sus.table.clone();
+            chrono = Some((
+                sus,
+                super::import_chrono::ChronoOptions {
+                    body_mass_kg: c.body_mass_kg,
+                    wheel_mass_kg: c.wheel_mass_kg,
+                },
+            ));
+            (table, Frame::ISO, Units::M, d)
+        }
     };
     let ground = match &common.ground_z {
         Some(z) => {
@@ -170,7 +228,7 @@ pub fn run(args: &ImportArgs) -> anyhow::Result<ExitCode> {
             return Err(option_error(flag, format!("must be > 0, got {v}")).into());
         }
     }
-    let imported = hardpoints::convert(
+    let mut imported = hardpoints::convert(
         &table,
         &Conversion {
             frame,
@@ -180,6 +238,9 @@ pub fn run(args: &ImportArgs) -> anyhow::Result<ExitCode> {
             tire_width_m: common.tire_width_m,
         },
     )?;
+    let centres = chrono
+        .as_ref()
+        .map(|_| super::import_chrono::take_centres(&mut imported));
     let missing = hardpoints::missing(&imported);
     if !missing.is_empty()
         && (!common.fill_missing || missing.iter().any(|m| m.suggestion.is_none()))
@@ -207,12 +268,31 @@ pub fn run(args: &ImportArgs) -> anyhow::Result<ExitCode> {
         .out
         .as_ref()
         .map_or("<stdout>".to_string(), |p| p.display().to_string());
+    let text = match (&chrono, centres) {
+        (Some((sus, options)), Some(centres)) => {
+            for n in &sus.notes {
+                eprintln!("note: {file}: {n}");
+            }
+            for w in &sus.warnings {
+                eprintln!("warning: {file}: {w}");
+            }
+            super::import_chrono::finish(&text, &file, sus, &imported, centres, *options, |t| {
+                scene::load::parse(&name, t, &[]).map_err(|e| {
+                    anyhow::anyhow!(
+                        "{file}: the imported scene does not load, so nothing was written: {e}"
+                    )
+                })
+            })?
+        }
+        _ => text,
+    };
     // the scene must load as every command loads it
     let loaded = scene::load::parse(&name, &text, &[]).map_err(|e| {
         anyhow::anyhow!(
             "{file}: the imported scene does not load, so nothing was written: {e}\n(the points are read as {}, lengths in {}; check the frame, the unit and the point names)",
             match kind {
                 "adams" => "Adams' frame x-rearward,y-right,z-up".to_string(),
+                "chrono" => "Chrono's suspension frame x-forward,y-left,z-up".to_string(),
                 _ => format!("--frame {}", frame.name()),
             },
             units.name()

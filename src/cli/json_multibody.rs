@@ -242,7 +242,7 @@ pub fn linear_models(
         wanted,
     )?;
     if let Some(m) = solve_wanted(scene, wanted)? {
-        models.push(m.linear_model);
+        models.push(m.linear_model?);
     }
     Ok(models)
 }

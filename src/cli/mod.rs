@@ -10,6 +10,7 @@ mod export;
 mod figures;
 mod frf;
 mod import;
+mod import_chrono;
 mod init;
 mod json;
 mod json_multibody;

@@ -2,7 +2,8 @@
 //! and written back (`wishbone import`, `wishbone export`; docs/hardpoints.md).
 //!
 //! A reader ([`adams`]: an Adams/Car subsystem file; [`csv`]: a `name,x,y,z`
-//! table) gives a [`SourceTable`] — the points as the file wrote them, in its
+//! table; [`chrono`]: a Project Chrono `DoubleWishbone` suspension, whose
+//! masses, spring and shock [`chrono_scene`] adds as a `[multibody]` table) gives a [`SourceTable`] — the points as the file wrote them, in its
 //! own frame and length unit, each with the line it came from. [`convert`]
 //! maps the names to the scene keys, the frame to ISO 8855 (x forward, y
 //! left, z up) and the unit to metres ([`frame`]), puts the ground at z = 0
@@ -14,6 +15,8 @@
 //! (`hpl_` for the left side).
 
 pub mod adams;
+pub mod chrono;
+pub mod chrono_scene;
 pub mod csv;
 pub mod frame;
 pub mod scene_writer;

@@ -153,3 +153,21 @@ pub fn static_equilibrium(model: &Multibody) -> Result<StaticEquilibrium, Params
         reason: format!("Newton's method did not converge in {MAX_ITERATIONS} iterations"),
     })
 }
+
+/// The sprung body's mass that puts the design pose in static equilibrium
+/// with the model's spring and free length, kg (what an importer gives a
+/// suspension file that names no sprung mass): the residual of eq 22 at
+/// s = 0, g·(m_tot − Σ m c′_z) + F_s L_s′, is linear in the body's mass,
+/// so m_b = m_b,given − r/g. `None` without gravity, or where no positive
+/// mass balances the spring (it pulls, or carries less than the unsprung
+/// parts' own weight).
+pub fn body_mass_for_design(model: &Multibody) -> Option<f64> {
+    let g = model.params.gravity_m_s2;
+    if g <= 0.0 {
+        return None;
+    }
+    let m = model.motion_at(0.0).ok()?;
+    let (r, _) = residual_and_slope(model, &m);
+    let mass = model.params.body_mass_kg - r / g;
+    (mass.is_finite() && mass > 0.0).then_some(mass)
+}

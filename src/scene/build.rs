@@ -85,7 +85,7 @@ pub fn solve_scene_and_multibody(
     let mut models = solve_scene(scene)?;
     let multibody = solve_multibody(scene).transpose()?;
     if let Some(m) = &multibody {
-        models.push(m.linear_model.clone());
+        models.push(m.linear_model.clone()?);
     }
     Ok((models, multibody))
 }
@@ -270,8 +270,10 @@ pub struct SolvedMultibody {
     pub modes: Vec<crate::multibody::linear::Mode>,
     /// The linearisation as a linear model in (z_b, z_w), named
     /// `multibody`, with its undamped modes: what `frf`, `speed-map`,
-    /// `comfort` and the sweep take ([`crate::multibody::linear_model`]).
-    pub linear_model: SolvedModel,
+    /// `comfort` and the sweep take ([`crate::multibody::linear_model`]);
+    /// an error where its stiffness is not positive definite (an unstable
+    /// rest), which `modes` still shows from the complex eigenvalues.
+    pub linear_model: Result<SolvedModel, SceneError>,
 }
 
 /// The model name of the multibody corner.
@@ -295,24 +297,28 @@ pub fn solve_multibody(scene: &Scene) -> Option<Result<SolvedMultibody, SceneErr
         let modes = linear.modes();
         let as_model =
             crate::multibody::linear_model::quarter_car_model(&model, &equilibrium, &linear);
-        let model_modes = modal::solve(&as_model).map_err(|e| SceneError {
-            file: scene.file.clone(),
-            key: "multibody".into(),
-            problem: format!("the model linearised at rest: {e}"),
-        })?;
-        Ok(SolvedMultibody {
-            model,
-            equilibrium,
-            linear,
-            modes,
-            linear_model: SolvedModel {
+        let linear_model = modal::solve(&as_model)
+            .map(|model_modes| SolvedModel {
                 id: None,
                 model: as_model,
                 modes: model_modes,
                 layout: None,
                 rayleigh_from_ratio: None,
                 link_forces: None,
-            },
+            })
+            .map_err(|e| SceneError {
+                file: scene.file.clone(),
+                key: "multibody".into(),
+                problem: format!(
+                    "the model linearised at rest has no undamped modes for the frequency-domain analyses: {e}"
+                ),
+            });
+        Ok(SolvedMultibody {
+            model,
+            equilibrium,
+            linear,
+            modes,
+            linear_model,
         })
     })())
 }

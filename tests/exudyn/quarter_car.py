@@ -318,6 +318,7 @@ def static_settings():
     settings.staticSolver.numberOfLoadSteps = 1
     settings.staticSolver.verboseMode = 0
     settings.linearSolver.solverType = exu.LinearSolverType.EXUdense
+    settings.solution.file.write = False
     return settings
 
 
