@@ -20,6 +20,7 @@ mod multibody_exudyn;
 mod multibody_linear;
 mod numerical_guards;
 mod presentation_files;
+mod provenance;
 mod readme;
 mod reference_frames;
 mod response;
