@@ -11,7 +11,7 @@ depend on the machine. docs/multibody.md §10.1 records one run.
 
 WISHBONE_BINARY defaults to target/release/wishbone; run it with the Python
 that has exudyn and scipy (e.g. .ci/run's venv). Exudyn runs at steps of
-0.2 ms and 0.1 ms (its bump response within 6e-5 and 1.5e-5 of the peaks of
+0.2, 0.1 and 0.05 ms (its bump response within 6e-5, 1.5e-5 and 4e-6 of the peaks of
 wishbone's, which integrates to rtol 1e-9); each timing is the least of
 --repeat runs (default 5).
 """
@@ -114,14 +114,15 @@ def main():
             repeat,
         )
         with open(csv) as f:
-            header = f.readline().strip().split(",")
-            rows = [line.strip().split(",") for line in f]
+            lines = [line.strip() for line in f if not line.startswith("#")]
+        header = lines[0].split(",")
+        rows = [line.split(",") for line in lines[1:]]
         col = header.index("wheel_displacement_m")
         wheel = [float(r[col]) for r in rows]
         data = engine_input(wishbone)
         script = os.path.join(ROOT, "tests", "exudyn", "quarter_car.py")
         report = {"wishbone_process_s": ours, "exudyn": []}
-        for step in (2e-4, 1e-4):
+        for step in (2e-4, 1e-4, 5e-5):
             data["bump"]["step_s"] = step
             path = os.path.join(d, f"in_{step}.json")
             with open(path, "w") as f:
