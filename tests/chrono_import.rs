@@ -216,10 +216,10 @@ fn the_hmmwv_front_imports_and_its_multibody_runs() {
         let excess = m[2] - m[0] - m[1];
         assert!(excess > 0.0, "{key}: the file's moments are unphysical");
         let want = [m[0] + excess / 2.0, m[1] + excess / 2.0, m[2]];
-        for r in 0..3 {
-            for c in 0..3 {
+        for (r, row) in body.iter().enumerate() {
+            for (c, v) in row.iter().enumerate() {
                 let w = if r == c { want[r] } else { 0.0 };
-                close(body[r][c], w, 1e-9, &format!("{key} [{r}][{c}]"));
+                close(*v, w, 1e-9, &format!("{key} [{r}][{c}]"));
             }
         }
     }

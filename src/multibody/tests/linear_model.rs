@@ -34,8 +34,8 @@ fn the_model_is_the_linearisation_in_body_and_wheel_coordinates() {
     // the undamped modes of M_x, K_x are those of eq 28
     let modes = crate::modal::solve(&m).unwrap();
     let want = lin.undamped_rad_s();
-    for i in 0..2 {
-        let rel = (modes.omega_rad_s[i] - want[i]).abs() / want[i];
+    for (i, w) in want.iter().enumerate() {
+        let rel = (modes.omega_rad_s[i] - w).abs() / w;
         assert!(rel < 1e-12, "mode {i}: {rel:e}");
     }
     // the response in (z_b, s) by its own 2×2 complex solve,
