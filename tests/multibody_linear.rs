@@ -226,6 +226,21 @@ fn frf_speed_map_and_comfort_carry_the_printed_linearisation() {
         let got = m["natural_frequencies_rad_s"][i].as_f64().unwrap();
         assert!(rel(got, w2.sqrt()) < 1e-9, "mode {i}: {got}");
     }
+    // the resonances' ξ: the diagonal modal estimate φᵀCφ/(2ω) of the
+    // printed M, C, K, φ the undamped mode with φᵀMφ = 1
+    for res in m["resonances"].as_array().unwrap() {
+        let w = res["omega_rad_s"].as_f64().unwrap();
+        let d = [0, 1].map(|i| [0, 1].map(|j| l.k[i][j] - w * w * l.m[i][j]));
+        let phi = [d[0][1], -d[0][0]];
+        let quad = |a: &[[f64; 2]; 2]| {
+            (0..2)
+                .map(|i| (0..2).map(|j| phi[i] * a[i][j] * phi[j]).sum::<f64>())
+                .sum::<f64>()
+        };
+        let xi = quad(&l.c) / quad(&l.m) / (2.0 * w);
+        let got = res["damping_ratio"].as_f64().unwrap();
+        assert!(rel(got, xi) < 1e-7, "mode {}: ξ {got} vs {xi}", res["mode"]);
+    }
     // speed-map: Y·|X_body(2πV/L)| at chosen speeds
     let map = run_json(&[
         "speed-map",

@@ -88,6 +88,19 @@ pub fn run(args: &FrfArgs) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// The damping ratio shown at mode `mode` (from 1) of frequency `w`: the
+/// Rayleigh ratio of eq 3.37 (the thesis' models), or for the multibody,
+/// whose damping is its damper's and its tyre's, the diagonal modal estimate
+/// of [`crate::model::Model::damping_ratio`] (`modes` gives the exact ξ
+/// from the complex eigenvalues).
+fn resonance_ratio(r: &ModelFrf, mode: usize, w: f64) -> f64 {
+    let m = &r.solved.model;
+    match m.kind {
+        crate::model::ModelKind::Multibody => m.damping_ratio(w, &r.solved.modes.shape(mode - 1)),
+        _ => m.damping.ratio_at(w),
+    }
+}
+
 fn mag_phase(h: Complex<f64>) -> Value {
     json!({ "magnitude": h.norm(), "phase_rad": h.arg() })
 }
@@ -105,7 +118,7 @@ fn to_json(f_min: f64, f_max: f64, results: &[ModelFrf]) -> Value {
                 .resonances
                 .iter()
                 .map(|(mode, w, h)| {
-                    let mut v = json!({ "mode": mode, "omega_rad_s": w, "frequency_hz": w / (2.0 * PI), "damping_ratio": m.damping.ratio_at(*w) });
+                    let mut v = json!({ "mode": mode, "omega_rad_s": w, "frequency_hz": w / (2.0 * PI), "damping_ratio": resonance_ratio(r, *mode, *w) });
                     for c in CHANNELS {
                         v[c.key()] = mag_phase(h.value(c, *w));
                     }
@@ -191,7 +204,7 @@ fn print_table(w: &mut dyn Write, results: &[ModelFrf]) -> std::io::Result<()> {
                 "  {:>6} {:>10.4} {:>7.4}  {:>10.4} {:>10.4} {:>12.4} {:>10.4} {:>12.1}",
                 mode,
                 omega / (2.0 * PI),
-                m.damping.ratio_at(*omega),
+                resonance_ratio(r, *mode, *omega),
                 h.body_displacement.norm(),
                 h.wheel_displacement.norm(),
                 h.body_acceleration.norm(),
