@@ -38,6 +38,12 @@ fn every_wishbone_command_in_the_readme_runs() {
         commands.len()
     );
     let dir = tempfile::tempdir().unwrap();
+    // `snapshot` runs the viewer under `xvfb-run -a`, whose choice of a
+    // display races with the screenshot tests'
+    #[cfg(feature = "viz")]
+    let _display = crate::viewer::XVFB
+        .lock()
+        .unwrap_or_else(|e| e.into_inner());
     for args in commands {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let out = run_in(dir.path(), &args);

@@ -170,6 +170,9 @@ fn a_screenshot_of_the_default_layout_shows_geometry() {
             "-a",
             rerun.to_str().unwrap(),
             "out.rrd",
+            // its own port: a viewer or server another test left on 9876 would take the data
+            "--port",
+            "auto",
             "--screenshot-to",
             "shot.png",
             "--window-size",
