@@ -238,6 +238,7 @@ fn sweeps() {
             class: None,
             pareto: vec![],
             comfort_points,
+            links: vec![],
         })
         .unwrap()
     };

@@ -36,6 +36,7 @@
 //! | input | [`hardpoints`] | hardpoint files of other tools (Adams/Car `.sub`, `name,x,y,z` tables) in and out: frames, units, the imported scene |
 //! | analyses | [`analysis`] | frequency response, speed map, load sweep to buckling, ride comfort |
 //! | studies | [`sweep`] | design studies over scene keys: grid / Latin hypercube, metric groups, shards, files, Pareto front |
+//! | studies | [`optimize`] | scene keys moved within bounds toward kinematic targets (Nelder–Mead, argmin) |
 //! | presentation | [`drawing`] | the parts of a drawn suspension as plain 2-D polylines (front / iso), mode captions |
 //! | presentation | [`figures`] | static figures with plotters (SVG, PNG) |
 //! | presentation | [`animate`] | CPU-rendered GIF / MP4 animations (tiny-skia, gif, ffmpeg) |
@@ -73,7 +74,7 @@
 //! ## The dependency rule
 //! The physics core (`model`, `linalg`, `vehicle`, `coil_spring`, `rigid`, `fe`,
 //! `modal`, `damping`, `dynamics`, `kinematics`, `multibody`, `scene`, `hardpoints`, `analysis`,
-//! `sweep`) and the viewer-free presentation layer (`drawing`, `figures`,
+//! `sweep`, `optimize`) and the viewer-free presentation layer (`drawing`, `figures`,
 //! `animate`: plotters, tiny-skia, gif) use no viewer types.
 //! Only `viz` and the viewer parts of `cli` (`cli/run.rs`, the `run`
 //! command, and `cli/sinks.rs`, where its recording goes), all built with the
@@ -98,6 +99,7 @@ pub mod modal;
 pub mod model;
 pub mod model_id;
 pub mod multibody;
+pub mod optimize;
 pub mod rigid;
 pub mod scene;
 pub mod sweep;

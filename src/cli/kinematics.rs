@@ -162,7 +162,6 @@ fn pair(v: Option<[f64; 2]>) -> Value {
 pub fn design_json(s: &WishboneScene, ctx: &Context) -> Value {
     let d = &s.kinematics;
     let m = &d.metrics;
-    let anti_dive = 100.0 * ctx.wheelbase_m / ctx.cg_height_m * ctx.front_brake_fraction;
     let mut design = json!({
         "camber_deg": deg(m.camber_rad),
         "toe_deg": deg(m.toe_rad),
@@ -176,10 +175,11 @@ pub fn design_json(s: &WishboneScene, ctx: &Context) -> Value {
         "fv_swing_arm_m": opt(Some(m.swing_arm_m())),
         "roll_centre_height_m": opt(m.roll_centre_height_m()),
         "sv_instant_centre_m": pair(m.sv_instant_centre),
-        "anti_dive_percent": opt(Some(anti_dive * m.sv_tan_angle)),
+        "anti_dive_percent": opt(Some(ctx.anti_dive_percent(m.sv_tan_angle))),
         "front_brake_fraction": ctx.front_brake_fraction,
         "camber_gain_deg_per_m": deg(d.camber_gain_rad_per_m),
         "bump_steer_deg_per_m": deg(d.bump_steer_rad_per_m),
+        "roll_camber_deg_per_deg": opt(curves::roll_camber(&s.corner).ok()),
     });
     // The rates as in the `suspension` block of `modes --json` / `loads --json`.
     if let (Value::Object(design), Value::Object(rates)) =
@@ -383,10 +383,11 @@ fn print_table(w: &mut dyn Write, title: &str, k: &Kinematics) -> std::io::Resul
     )?;
     writeln!(
         w,
-        "  roll-centre height {} mm  camber gain {:.3}°/m  bump steer {:.3}°/m",
+        "  roll-centre height {} mm  camber gain {:.3}°/m  bump steer {:.3}°/m  roll camber {}°/°",
         or_dash(m.roll_centre_height_m(), 1e3, 1),
         deg(d.camber_gain_rad_per_m),
-        deg(d.bump_steer_rad_per_m)
+        deg(d.bump_steer_rad_per_m),
+        or_dash(curves::roll_camber(&s.corner).ok(), 1.0, 3)
     )?;
     writeln!(
         w,

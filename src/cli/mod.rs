@@ -18,6 +18,7 @@ mod load_sweep;
 mod loads;
 mod merge;
 mod modes;
+mod optimize;
 mod output;
 mod partial;
 #[cfg(feature = "viz")]
@@ -108,6 +109,11 @@ enum Command {
         after_help = "Example:\n  wishbone kinematics\n  wishbone kinematics scenes/passenger_car.toml --json --bump-mm -60:60 --points 25\n  wishbone kinematics --csv kinematics.csv\n\nSigns (SAE J670 / ISO 8855, left wheel): bump +up; camber − top inboard; toe + toe-in; caster + top rearward; KPI + top inboard; scrub + axis inboard of the contact patch at the ground; trail + ahead; roll + left side up; rack + toward the left; steer + left turn. Full list: --help."
     )]
     Kinematics(kinematics::KinematicsArgs),
+    /// Move scene keys within bounds until the exact kinematics meet targets: camber gain, bump steer, toe over a travel range, roll centre, motion ratio, anti-dive, Ackermann …; writes the optimised scene.
+    #[command(
+        after_help = "Example:\n  wishbone optimize scenes/passenger_car.toml --target bump_steer_deg_per_m=0 --free hardpoints.tierod_inner_m.2=0.17:0.21\n  wishbone optimize scenes/passenger_car.toml --target camber_gain_deg_per_m=-25 --target toe_deg@-25:25mm=0 --free hardpoints.uca_front_m.2=0.46:0.52 --link hardpoints.uca_rear_m.2=hardpoints.uca_front_m.2 --free hardpoints.tierod_inner_m.2=0.17:0.21 --out tuned.toml\n\nThe metrics, where they are read and their default tolerances: --help. docs/optimize.md."
+    )]
+    Optimize(optimize::OptimizeArgs),
     /// Publication figures (SVG/PNG) without the viewer: Figs 4.1–4.4, Bode, mode shapes, load sweep, speed map, damping, comfort.
     #[command(
         after_help = "Example:\n  wishbone figures --out figures\n  wishbone figures --format both --only bode --only mode_sheet\n  wishbone figures --only list"
@@ -175,6 +181,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(Command::Sweep(args)) => sweep::run(&args),
         Some(Command::Merge(args)) => merge::run(&args),
         Some(Command::Kinematics(args)) => kinematics::run(&args),
+        Some(Command::Optimize(args)) => optimize::run(&args),
         Some(Command::Figures(args)) => figures::run(&args),
         Some(Command::Animate(args)) => animate::run(&args),
         Some(Command::Init(args)) => init::run(&args),

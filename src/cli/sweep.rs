@@ -37,7 +37,7 @@ pub struct SweepArgs {
     /// Seed of the Latin hypercube.
     #[arg(long, default_value_t = 0, requires = "lhs")]
     seed: u64,
-    /// Metric groups, comma-separated: modes, ride, comfort, buckling (default: all).
+    /// Metric groups, comma-separated: modes, ride, comfort, buckling, kinematics (default: all).
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
     metrics: Option<Vec<String>>,
     /// ISO 8608 road class A–H of the comfort metrics (default: the scene's ISO 8608 road, else C).
@@ -58,6 +58,9 @@ pub struct SweepArgs {
     /// Worker threads (default: every core).
     #[arg(long, value_name = "T")]
     threads: Option<usize>,
+    /// A key that follows another: `KEY=SOURCE` keeps the scene's KEY − SOURCE, `KEY=SOURCE+OFFSET` sets it (repeatable), e.g. a pivot axis moved as a whole.
+    #[arg(long = "link", value_name = "KEY=SOURCE[+OFFSET]")]
+    link: Vec<String>,
     /// Mark the non-dominated variants of these metrics (minimised; `max:NAME` maximised).
     #[arg(long, value_delimiter = ',', value_name = "M,M")]
     pareto: Vec<String>,
@@ -115,6 +118,12 @@ fn request(args: &SweepArgs) -> anyhow::Result<SweepRequest> {
         metrics: args.metrics.clone(),
         class,
         pareto: args.pareto.clone(),
+        links: args
+            .link
+            .iter()
+            .map(|l| crate::sweep::link::parse_link(l))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(anyhow::Error::msg)?,
         comfort_points: super::analysis_args::count(
             "--comfort-points",
             args.comfort_points,

@@ -21,6 +21,15 @@ pub struct Context {
     pub front_brake_fraction: f64,
 }
 
+impl Context {
+    /// Anti-dive, %, of a pose whose side-view force line rises toward the
+    /// rear by `sv_tan_angle` (outboard brakes): 100 · tan θ · L/h · β
+    /// (docs/kinematics.md §3).
+    pub fn anti_dive_percent(&self, sv_tan_angle: f64) -> f64 {
+        100.0 * self.wheelbase_m / self.cg_height_m * self.front_brake_fraction * sv_tan_angle
+    }
+}
+
 /// One bump point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BumpPoint {
@@ -55,8 +64,6 @@ pub fn bump(
     };
     let states = sweep(&linkage, travel_m, input)?;
     let design = metrics(&linkage, &super::solver::State::design(), &Input::default());
-    let anti_dive =
-        100.0 * context.wheelbase_m / context.cg_height_m * context.front_brake_fraction;
     Ok(travel_m
         .iter()
         .zip(&states)
@@ -70,7 +77,7 @@ pub fn bump(
                 metrics: m,
                 half_track_change_m: m.contact_patch.y - design.contact_patch.y,
                 wheel_recession_m: -(m.wheel_center.x - design.wheel_center.x),
-                anti_dive_percent: anti_dive * m.sv_tan_angle,
+                anti_dive_percent: context.anti_dive_percent(m.sv_tan_angle),
                 spring_motion_ratio: spring,
                 damper_motion_ratio: damper,
                 wheel_rate_n_per_m: context.spring_rate_n_per_m * spring * spring,
@@ -131,6 +138,26 @@ pub fn roll(corner: &Corner, roll_rad: &[f64]) -> Result<Vec<RollPoint>, ReachEr
             }
         })
         .collect())
+}
+
+/// Half the body-roll step of [`roll_camber`], rad.
+pub const ROLL_CAMBER_STEP_RAD: f64 = 1e-3;
+
+/// Roll camber at design: the left wheel's camber change (road frame) per
+/// unit body roll, dγ/dφ, rad/rad, by a central difference of the exact roll
+/// solution at ±[`ROLL_CAMBER_STEP_RAD`] (truncation error O(h²), about 1e-7
+/// of the value). A parallelogram linkage keeps the wheel parallel to the
+/// body: −1 (the body's roll, left side up, tips the left wheel's top inboard).
+pub fn roll_camber(corner: &Corner) -> Result<f64, ReachError> {
+    let linkage = Linkage::new(corner);
+    let input = |phi| Input {
+        roll_rad: phi,
+        ..Input::default()
+    };
+    let h = ROLL_CAMBER_STEP_RAD;
+    let states = sweep(&linkage, &[-h, h], input)?;
+    let camber = |i: usize, phi: f64| metrics(&linkage, &states[i], &input(phi)).camber_rad;
+    Ok((camber(1, h) - camber(0, -h)) / (2.0 * h))
 }
 
 /// Where the lines `p + s·d` and `q + t·e` meet (`None`: parallel).

@@ -1,6 +1,7 @@
 //! The kinematics of a validated `double_wishbone` scene: the context the
 //! curves need from the vehicle (anti-dive, Ackermann) and the design-point
-//! metrics other analyses read (docs/kinematics.md §4–§5).
+//! metrics other analyses read (docs/kinematics.md §4–§5): a sweep's
+//! `kinematics` columns, the optimiser's design-point targets.
 
 use super::curves::Context;
 use crate::scene::WishboneScene;
@@ -40,12 +41,31 @@ pub struct DesignMetrics {
     pub ride_rate_n_per_m: f64,
     /// Ride frequency, Hz.
     pub ride_frequency_hz: f64,
+    /// Static camber, degrees.
+    pub camber_deg: f64,
+    /// Static toe, degrees, toe-in positive.
+    pub toe_deg: f64,
+    /// Caster, degrees.
+    pub caster_deg: f64,
+    /// Kingpin inclination, degrees.
+    pub kingpin_deg: f64,
+    /// Scrub radius, m.
+    pub scrub_radius_m: f64,
+    /// Mechanical trail, m.
+    pub mechanical_trail_m: f64,
+    /// Anti-dive, % (NaN when the side-view arms are parallel and level).
+    pub anti_dive_percent: f64,
+    /// Roll camber dγ/dφ, degrees of camber per degree of body roll
+    /// ([`super::curves::roll_camber`]); NaN where the roll cannot be solved.
+    pub roll_camber_deg_per_deg: f64,
 }
 
 /// The design-point metrics of a scene (computed when it was validated).
 pub fn design_metrics(s: &WishboneScene) -> DesignMetrics {
     let d = &s.kinematics;
     let r = &s.rates;
+    let m = &d.metrics;
+    let finite = |v: f64| if v.is_finite() { v } else { f64::NAN };
     DesignMetrics {
         spring_motion_ratio: d.spring_motion_ratio,
         damper_motion_ratio: d.damper_motion_ratio,
@@ -55,6 +75,14 @@ pub fn design_metrics(s: &WishboneScene) -> DesignMetrics {
         wheel_rate_n_per_m: r.wheel_rate_n_per_m,
         ride_rate_n_per_m: r.ride_rate_n_per_m,
         ride_frequency_hz: r.ride_frequency_hz,
+        camber_deg: m.camber_rad.to_degrees(),
+        toe_deg: m.toe_rad.to_degrees(),
+        caster_deg: m.caster_rad.to_degrees(),
+        kingpin_deg: m.kingpin_rad.to_degrees(),
+        scrub_radius_m: m.scrub_radius_m,
+        mechanical_trail_m: m.mechanical_trail_m,
+        anti_dive_percent: finite(context(s).anti_dive_percent(m.sv_tan_angle)),
+        roll_camber_deg_per_deg: super::curves::roll_camber(&s.corner).unwrap_or(f64::NAN),
     }
 }
 

@@ -11,7 +11,7 @@
 //! | `ride` | `ride.<model>.frequency_hz` (mode 1), `ride.<model>.body_transmissibility` (\|X_body\| at ω₁) | eq 3.41, eq 3.40 |
 //! | `comfort` | `comfort.<model>.<V>kmh.a_w_m_s2`, `….tire_load_rms_ratio`, `….deflection_rms_m` | ISO 2631-1, ISO 8608 ([`super::road_holding`]) |
 //! | `buckling` | `buckling.<case>.lambda_cr`, `buckling.lambda_cr_min`, `buckling.max_load_ratio` | (K + λS₁)φ = 0 |
-//! | `kinematics` | `kinematics.<name>` at design: spring and damper motion ratio, wheel and ride rate, ride frequency, camber gain, bump steer, roll-centre height (the `kinematics --json` design values) | [`crate::kinematics::scene::design_metrics`] |
+//! | `kinematics` | `kinematics.<name>` at design: spring and damper motion ratio, wheel and ride rate, ride frequency, camber gain, bump steer, roll-centre height, static camber, toe, caster, KPI, scrub radius, trail, anti-dive, roll camber (the `kinematics --json` design values) | [`crate::kinematics::scene::design_metrics`] |
 //!
 //! A new group implements [`MetricGroup`] and joins [`group_names`] / [`build_group`].
 
@@ -345,7 +345,7 @@ struct KinematicsGroup {
 }
 
 /// The kinematics group's columns: name and unit.
-const KINEMATICS_COLUMNS: [(&str, &str); 8] = [
+const KINEMATICS_COLUMNS: [(&str, &str); 16] = [
     ("spring_motion_ratio", "m/m"),
     ("damper_motion_ratio", "m/m"),
     ("wheel_rate_n_per_m", "N/m"),
@@ -354,6 +354,14 @@ const KINEMATICS_COLUMNS: [(&str, &str); 8] = [
     ("camber_gain_deg_per_m", "°/m"),
     ("bump_steer_deg_per_m", "°/m"),
     ("roll_centre_height_m", "m"),
+    ("camber_deg", "°"),
+    ("toe_deg", "°"),
+    ("caster_deg", "°"),
+    ("kingpin_deg", "°"),
+    ("scrub_radius_m", "m"),
+    ("mechanical_trail_m", "m"),
+    ("anti_dive_percent", "%"),
+    ("roll_camber_deg_per_deg", "°/°"),
 ];
 
 impl KinematicsGroup {
@@ -384,6 +392,14 @@ impl MetricGroup for KinematicsGroup {
             d.camber_gain_deg_per_m,
             d.bump_steer_deg_per_m,
             d.roll_centre_height_m,
+            d.camber_deg,
+            d.toe_deg,
+            d.caster_deg,
+            d.kingpin_deg,
+            d.scrub_radius_m,
+            d.mechanical_trail_m,
+            d.anti_dive_percent,
+            d.roll_camber_deg_per_deg,
         ]);
         Ok(())
     }

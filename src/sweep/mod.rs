@@ -7,6 +7,7 @@
 //! | module | concept |
 //! |---|---|
 //! | [`spec`] | `--vary KEY=START:STOP[:N]`, checked against the scene |
+//! | [`link`] | `--link KEY=SOURCE[+OFFSET]`: a key that follows another |
 //! | [`design`] | grid and Latin hypercube (McKay et al. 1979) values per variant id |
 //! | [`shard`] | `--shard I/N`, Slurm job arrays, Kubernetes Indexed Jobs |
 //! | [`metrics`] | named metric groups (`modes`, `ride`, `comfort`, `buckling`) |
@@ -21,6 +22,7 @@ pub mod carpet;
 pub mod csv;
 pub mod design;
 pub mod jsonl;
+pub mod link;
 pub mod merge;
 pub mod metrics;
 pub mod output;

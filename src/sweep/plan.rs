@@ -38,6 +38,8 @@ pub struct SweepRequest {
     pub pareto: Vec<String>,
     /// Points of the comfort grid.
     pub comfort_points: usize,
+    /// `--link` keys that follow a varied (or any) key.
+    pub links: Vec<super::link::Link>,
 }
 
 /// A planned sweep.
@@ -45,6 +47,7 @@ pub struct Plan {
     file: String,
     table: toml::Table,
     design: Design,
+    links: Vec<super::link::Link>,
     groups: Vec<Box<dyn MetricGroup>>,
     /// The header of its output.
     pub header: Header,
@@ -72,6 +75,9 @@ impl Plan {
         for a in axes.iter_mut() {
             super::spec::check_axis(&req.file, &table, a)?;
         }
+        let mut links = req.links.clone();
+        let varied: Vec<String> = axes.iter().map(|a| a.key.clone()).collect();
+        super::link::resolve(&req.file, &table, &varied, "--vary", &mut links)?;
         let base = from_table(&req.file, table.clone()).map_err(|e| e.to_string())?;
         let SceneKind::DoubleWishbone(s) = &base.kind else {
             return Err(format!(
@@ -117,11 +123,16 @@ impl Plan {
         };
         super::pareto::objectives(&header.pareto, &header)?;
         let identity = format!(
-            "wishbone {}\nscene {}\nset {:?}\ndesign {}\nmetrics {:?}\nclass {:?}\ncomfort points {}\npareto {:?}\ncolumns {:?}",
+            "wishbone {}\nscene {}\nset {:?}\ndesign {}{}\nmetrics {:?}\nclass {:?}\ncomfort points {}\npareto {:?}\ncolumns {:?}",
             env!("CARGO_PKG_VERSION"),
             req.text,
             req.sets,
             design.canonical(),
+            // no line for no links: the hashes of sweeps without links stay
+            links
+                .iter()
+                .map(|l| format!("\nlink {}", l.canonical()))
+                .collect::<String>(),
             names,
             class,
             req.comfort_points,
@@ -133,6 +144,7 @@ impl Plan {
             file: req.file.clone(),
             table,
             design,
+            links,
             groups,
             header,
             class,
@@ -151,17 +163,25 @@ impl Plan {
             overrides::apply(&mut table, &a.assignment(v))
                 .map_err(|e| format!("{}: {e}", a.key))?;
         }
+        super::link::apply_links(&mut table, &self.links)?;
         from_table(&self.file, table).map_err(|e| e.to_string())
     }
 
     /// The `--set` overrides that give variant `id` from the base scene.
     pub fn assignments(&self, id: u64) -> Vec<String> {
-        self.design
-            .axes()
-            .iter()
-            .zip(self.design.values(id))
-            .map(|(a, v)| a.assignment(v))
-            .collect()
+        let mut table = self.table.clone();
+        let mut out = Vec::new();
+        for (a, v) in self.design.axes().iter().zip(self.design.values(id)) {
+            let set = a.assignment(v);
+            let _ = overrides::apply(&mut table, &set);
+            out.push(set);
+        }
+        if let Ok(values) = super::link::apply_links(&mut table, &self.links) {
+            for (l, v) in self.links.iter().zip(values) {
+                out.push(format!("{}={v:?}", l.key));
+            }
+        }
+        out
     }
 
     fn metrics(&self, id: u64) -> Result<Vec<f64>, String> {

@@ -99,7 +99,7 @@ pub fn parse_axis(text: &str, lhs: bool) -> Result<Axis, String> {
 }
 
 /// The value at dotted `key` of `table`, if it is there.
-fn lookup<'a>(table: &'a toml::Table, key: &str) -> Option<&'a toml::Value> {
+pub fn lookup<'a>(table: &'a toml::Table, key: &str) -> Option<&'a toml::Value> {
     let mut parts = key.split('.');
     let mut here = table.get(parts.next()?)?;
     for p in parts {
@@ -117,27 +117,47 @@ fn lookup<'a>(table: &'a toml::Table, key: &str) -> Option<&'a toml::Value> {
 /// scene must know the key: setting START and STOP must not fail as an
 /// unknown key or a wrong type. Marks whole-number keys.
 pub fn check_axis(file: &str, table: &toml::Table, axis: &mut Axis) -> Result<(), String> {
-    let bad = |problem: String| format!("--vary {}: {problem}", axis.key);
-    match lookup(table, &axis.key) {
-        Some(toml::Value::Integer(_)) => axis.integer = true,
-        Some(toml::Value::Float(_)) => {}
+    let ends = [axis.start, axis.stop];
+    axis.integer = check_key("--vary", file, table, &axis.key, &ends)?;
+    Ok(())
+}
+
+/// Checks that dotted `key` of the parsed scene `table` (named `file`) is a
+/// numeric key the scene knows: it holds a number there or is absent, and
+/// setting it to each of `values` fails neither as an unknown key nor as a
+/// wrong type (a value out of its valid range is not refused here). Errors
+/// read `FLAG KEY: problem`; `Ok(true)` for a whole-number key.
+pub fn check_key(
+    flag: &str,
+    file: &str,
+    table: &toml::Table,
+    key: &str,
+    values: &[f64],
+) -> Result<bool, String> {
+    let bad = |problem: String| format!("{flag} {key}: {problem}");
+    let integer = match lookup(table, key) {
+        Some(toml::Value::Integer(_)) => true,
+        Some(toml::Value::Float(_)) | None => false,
         Some(other) => {
             return Err(bad(format!(
                 "the scene value is a {}, not a number",
                 other.type_str()
             )));
         }
-        None => {}
-    }
-    for end in [axis.start, axis.stop] {
+    };
+    for &v in values {
+        let assignment = if integer {
+            format!("{key}={}", v.round() as i64)
+        } else {
+            format!("{key}={v:?}")
+        };
         let mut t = table.clone();
-        overrides::apply(&mut t, &axis.assignment(end)).map_err(|e| bad(e.to_string()))?;
+        overrides::apply(&mut t, &assignment).map_err(|e| bad(e.to_string()))?;
         if let Err(e) = from_table(file, t) {
             // An unknown key or one that is not a number is refused; a value
             // out of its valid range is a failing variant (a row with its error).
-            let related = e.key == axis.key
-                || e.key.is_empty()
-                || axis.key.starts_with(&format!("{}.", e.key));
+            let related =
+                e.key == key || e.key.is_empty() || key.starts_with(&format!("{}.", e.key));
             let shape = e.problem.starts_with("unknown field")
                 || e.problem.starts_with("invalid type")
                 || e.problem.contains("not a table or array")
@@ -147,7 +167,7 @@ pub fn check_axis(file: &str, table: &toml::Table, axis: &mut Axis) -> Result<()
             }
         }
     }
-    Ok(())
+    Ok(integer)
 }
 
 #[cfg(test)]
