@@ -26,12 +26,17 @@
 //! The multibody part (`multibody.rs`) times the multibody corner's static
 //! solve, linearisation and a simulated second over a bump.
 //!
+//! The optimiser part (`optimize.rs`) times `wishbone optimize` on a
+//! 6-variable problem to convergence.
+//!
 //! Run with `cargo bench --no-default-features --bench bench`
 //! (`-- large_mesh` for the first part alone, `-- sweeps` for the design
-//! studies alone, `-- multibody` for the multibody part).
+//! studies alone, `-- multibody` for the multibody part, `-- optimize` for
+//! the optimiser).
 
 mod kinematics;
 mod multibody;
+mod optimize;
 
 use nalgebra::DVector;
 use std::hint::black_box;
@@ -407,6 +412,11 @@ fn main() {
         sweeps();
         return;
     }
+    // `cargo bench --bench bench -- optimize`: the optimiser's time to converge alone.
+    if std::env::args().any(|a| a == "optimize") {
+        optimize::run();
+        return;
+    }
     // `cargo bench --bench bench -- multibody` runs the multibody part only.
     if std::env::args().any(|a| a == "multibody") {
         multibody::run();
@@ -419,6 +429,7 @@ fn main() {
     }
     kinematics::run();
     kinematics::animation();
+    optimize::run();
     multibody::run();
     presentation();
     sweeps();

@@ -47,7 +47,7 @@ impl Scene {
 
 /// One bad input.
 struct Case {
-    /// The command (`modes`, `loads` or `simulate`).
+    /// The command (`modes`, `loads`, `simulate`, `kinematics`, `optimize`).
     command: &'static str,
     scene: Scene,
     /// Further arguments (`--set k=v`, flags).
@@ -1025,6 +1025,166 @@ const CASES: &[Case] = &[
         &["--set", "links.elements_per_arm=100000000000000000000"],
         "links.elements_per_arm",
         "a number out of range",
+    ),
+    // --- wishbone optimize ----------------------------------------------
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_gian_deg_per_m=1",
+            "--free",
+            "hardpoints.uca_front_m.2=0.4:0.6",
+            "--out",
+            "o.toml",
+        ],
+        "--target `camber_gian_deg_per_m=1`",
+        "unknown metric `camber_gian_deg_per_m`: did you mean `camber_gain_deg_per_m`?",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_gain_deg_per_m",
+            "--free",
+            "hardpoints.uca_front_m.2=0.4:0.6",
+            "--out",
+            "o.toml",
+        ],
+        "--target `camber_gain_deg_per_m`",
+        "expected METRIC[@AT]=VALUE[±TOL]",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "toe_deg@25=0",
+            "--free",
+            "hardpoints.uca_front_m.2=0.4:0.6",
+        ],
+        "--target `toe_deg@25=0`",
+        "give the place with its unit",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_gain_deg_per_m=-20±0",
+            "--free",
+            "hardpoints.uca_front_m.2=0.4:0.6",
+        ],
+        "--target `camber_gain_deg_per_m=-20±0`",
+        "TOL `0` must be a number > 0",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_gain_deg_per_m=-20",
+            "--free",
+            "hardpoints.uca_front_m.2=0.6:0.4",
+            "--out",
+            "o.toml",
+        ],
+        "--free `hardpoints.uca_front_m.2=0.6:0.4`",
+        "MIN (0.6) must be less than MAX (0.4)",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_gain_deg_per_m=-20",
+            "--free",
+            "hardpoints.uca_frnt_m.2=0.4:0.6",
+            "--out",
+            "o.toml",
+        ],
+        "--free hardpoints.uca_frnt_m.2",
+        "unknown field `uca_frnt_m`",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_gain_deg_per_m=-20",
+            "--free",
+            "hardpoints.spring_arm=0:1",
+        ],
+        "--free hardpoints.spring_arm",
+        "the scene value is a string, not a number",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_gain_deg_per_m=-20",
+            "--free",
+            "links.elements_per_arm=1:4",
+        ],
+        "--free links.elements_per_arm",
+        "whole number",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_gain_deg_per_m=-20",
+            "--free",
+            "hardpoints.uca_front_m.2=0.6:0.7",
+        ],
+        "--free hardpoints.uca_front_m.2",
+        "the scene's value 0.51384 lies outside MIN:MAX = 0.6:0.7",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_gain_deg_per_m=-20",
+            "--free",
+            "hardpoints.uca_front_m.2=0.4:0.6",
+            "--link",
+            "hardpoints.uca_rear_m.2=hardpoints.uca_front_m.2+x",
+        ],
+        "--link `hardpoints.uca_rear_m.2=hardpoints.uca_front_m.2+x`",
+        "OFFSET `+x` is not a finite number",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_gain_deg_per_m=-20",
+            "--free",
+            "hardpoints.uca_front_m.2=0.4:0.6",
+            "--link",
+            "hardpoints.uca_front_m.2=hardpoints.uca_rear_m.2",
+        ],
+        "--link hardpoints.uca_front_m.2",
+        "the key is also given to --free",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_gain_deg_per_m=-20",
+            "--free",
+            "hardpoints.uca_front_m.2=0.4:0.6",
+            "--weight",
+            "caster_deg=2",
+        ],
+        "--weight `caster_deg=2`",
+        "no --target reads `caster_deg`",
+    ),
+    thesis(
+        "optimize",
+        &[
+            "--target",
+            "camber_deg@-450mm=0",
+            "--free",
+            "hardpoints.uca_front_m.2=0.4:0.6",
+            "--out",
+            "o.toml",
+        ],
+        "--target camber_deg@-450mm=0",
+        "cannot be read on the scene as given, where the optimiser starts: the linkage cannot reach -450.0 mm of bump travel",
     ),
     Case {
         command: "modes",

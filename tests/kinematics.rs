@@ -347,3 +347,55 @@ fn the_design_metrics_for_parameter_studies_are_those_kinematics_prints() {
     let fd = (f(&camber[2]) - f(&camber[0])) / 2e-5;
     assert!((fd - m.camber_gain_deg_per_m).abs() < 1e-5 * m.camber_gain_deg_per_m.abs());
 }
+
+/// Roll camber: the thesis' parallelogram keeps the wheel parallel to the
+/// body, so the left wheel's camber follows the body roll, −1°/° (closed
+/// form); the passenger car's against a central difference of the printed
+/// roll curve at ±0.01° (a second, larger step); the sweep's and the
+/// design metrics' value is the printed one.
+#[test]
+fn roll_camber_is_minus_one_for_a_parallelogram_and_the_roll_curve_slope_otherwise() {
+    let thesis = run_json(&["kinematics", "--json", "--points", "3"]);
+    let r = f(&thesis["design"]["roll_camber_deg_per_deg"]);
+    assert!((r + 1.0).abs() < 1e-9, "{r}");
+    let scene = scene_path("passenger_car.toml");
+    let k = run_json(&[
+        "kinematics",
+        scene.to_str().unwrap(),
+        "--json",
+        "--roll-deg",
+        "-0.01:0.01",
+        "--points",
+        "3",
+    ]);
+    let camber = &k["roll"]["camber_deg"];
+    let fd = (f(&camber[2]) - f(&camber[0])) / 0.02;
+    let exact = f(&k["design"]["roll_camber_deg_per_deg"]);
+    assert!((fd - exact).abs() < 1e-6 * exact.abs(), "{fd} vs {exact}");
+    assert!(
+        exact < -0.3 && exact > -1.0,
+        "a SLA corner gains less than the roll: {exact}"
+    );
+    let loaded = wishbone::scene::load(&scene, &[]).unwrap();
+    let wishbone::scene::SceneKind::DoubleWishbone(s) = loaded.kind else {
+        panic!("wishbone scene")
+    };
+    let m = wishbone::kinematics::scene::design_metrics(&s);
+    assert!((m.roll_camber_deg_per_deg - exact).abs() <= 4.0 * f64::EPSILON * exact.abs());
+    let d = &k["design"];
+    for (name, v) in [
+        ("camber_deg", m.camber_deg),
+        ("toe_deg", m.toe_deg),
+        ("caster_deg", m.caster_deg),
+        ("kingpin_deg", m.kingpin_deg),
+        ("scrub_radius_m", m.scrub_radius_m),
+        ("mechanical_trail_m", m.mechanical_trail_m),
+        ("anti_dive_percent", m.anti_dive_percent),
+    ] {
+        let p = f(&d[name]);
+        assert!(
+            (p - v).abs() <= 4.0 * f64::EPSILON * v.abs().max(1e-9),
+            "{name}: {p} vs {v}"
+        );
+    }
+}

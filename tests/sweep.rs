@@ -261,6 +261,14 @@ fn a_row_equals_the_single_run_commands_json() {
             "camber_gain_deg_per_m",
             "bump_steer_deg_per_m",
             "roll_centre_height_m",
+            "camber_deg",
+            "toe_deg",
+            "caster_deg",
+            "kingpin_deg",
+            "scrub_radius_m",
+            "mechanical_trail_m",
+            "anti_dive_percent",
+            "roll_camber_deg_per_deg",
         ] {
             let col = format!("kinematics.{name}");
             same(
@@ -774,4 +782,76 @@ fn merged_shards_carry_the_front_of_the_whole_sweep() {
     assert!(bytes(&d.join("merged.csv")) == bytes(&d.join("whole.csv")));
     let (_, rows) = rows(&d.join("whole.csv"));
     assert!(rows.iter().filter(|r| r.pareto == Some(true)).count() >= 2);
+}
+
+/// `--link`: a key follows a varied one, keeping the scene's offset or
+/// taking the one given; each row equals the kinematics of the scene with
+/// both keys set by hand; a bad link is refused naming it.
+#[test]
+fn a_linked_key_follows_the_varied_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = crate::util::scene_path("passenger_car.toml");
+    let scene = scene.to_str().unwrap();
+    for (link, offset) in [
+        ("hardpoints.uca_rear_m.2=hardpoints.uca_front_m.2", 0.015),
+        (
+            "hardpoints.uca_rear_m.2=hardpoints.uca_front_m.2-0.01",
+            -0.01,
+        ),
+    ] {
+        sweep(
+            dir.path(),
+            &[
+                scene,
+                "--vary",
+                "hardpoints.uca_front_m.2=0.475:0.495:3",
+                "--link",
+                link,
+                "--metrics",
+                "kinematics",
+                "--out",
+                "k.csv",
+            ],
+        );
+        let (h, rows) = rows(&dir.path().join("k.csv"));
+        assert_eq!(rows.len(), 3);
+        for r in &rows {
+            let z = r.parameters[0];
+            let front = format!("hardpoints.uca_front_m.2={z:?}");
+            let rear = format!("hardpoints.uca_rear_m.2={:?}", z + offset);
+            let k = run_json(&[
+                "kinematics",
+                scene,
+                "--json",
+                "--points",
+                "3",
+                "--set",
+                &front,
+                "--set",
+                &rear,
+            ]);
+            same(
+                metric(&h, r, "kinematics.camber_gain_deg_per_m"),
+                k["design"]["camber_gain_deg_per_m"].as_f64().unwrap(),
+                link,
+            );
+        }
+    }
+    let out = run_in(
+        dir.path(),
+        &[
+            "sweep",
+            scene,
+            "--vary",
+            "hardpoints.uca_front_m.2=0.475:0.495:3",
+            "--link",
+            "hardpoints.uca_front_m.2=hardpoints.uca_rear_m.2",
+        ],
+    );
+    assert_eq!(out.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        e.contains("--link hardpoints.uca_front_m.2: the key is also given to --vary"),
+        "{e}"
+    );
 }

@@ -16,6 +16,7 @@ mod large_mesh;
 mod loads;
 mod multibody;
 mod numerical_guards;
+mod optimize;
 mod presentation_files;
 mod readme;
 mod reference_frames;

@@ -8,10 +8,10 @@
 use super::SceneArgs;
 use super::output::{AtomicFile, print_json};
 use crate::optimize::metric::{At, Sweep};
-use crate::optimize::objective::Problem;
+use crate::optimize::objective::{Problem, Request};
 use crate::optimize::solve::{Bound, Outcome, Settings, optimize};
-use crate::optimize::{free, target, write};
-use crate::scene::load::{EMBEDDED_NAME, THESIS_SCENE, parse, parse_table};
+use crate::optimize::write;
+use crate::scene::load::{EMBEDDED_NAME, THESIS_SCENE, parse};
 use crate::sweep::link;
 use anyhow::Context;
 use clap::Args;
@@ -27,10 +27,20 @@ pub struct OptimizeArgs {
     #[command(flatten)]
     scene: SceneArgs,
     /// A target: `METRIC[@AT]=VALUE[±TOL]` (`+-` for `±`), e.g. `camber_gain_deg_per_m=-20±0.2`, `toe_deg@-25:25mm=0` (repeatable; the metrics: --help).
-    #[arg(long = "target", value_name = "METRIC[@AT]=VALUE[±TOL]", required = true, allow_hyphen_values = true)]
+    #[arg(
+        long = "target",
+        value_name = "METRIC[@AT]=VALUE[±TOL]",
+        required = true,
+        allow_hyphen_values = true
+    )]
     target: Vec<String>,
     /// A key the optimiser may move, with its bounds: `KEY=MIN:MAX`, e.g. `hardpoints.tierod_inner_m.2=0.17:0.21` (repeatable).
-    #[arg(long = "free", value_name = "KEY=MIN:MAX", required = true, allow_hyphen_values = true)]
+    #[arg(
+        long = "free",
+        value_name = "KEY=MIN:MAX",
+        required = true,
+        allow_hyphen_values = true
+    )]
     free: Vec<String>,
     /// A key that follows another: `KEY=SOURCE` keeps the scene's KEY − SOURCE, `KEY=SOURCE+OFFSET` sets it (repeatable), e.g. a pivot axis moved as a whole.
     #[arg(long = "link", value_name = "KEY=SOURCE[+OFFSET]")]
@@ -51,49 +61,24 @@ pub struct OptimizeArgs {
 
 /// Runs the command.
 pub fn run(args: &OptimizeArgs) -> anyhow::Result<ExitCode> {
-    let mut targets = args
-        .target
-        .iter()
-        .map(|t| target::parse_target(t))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(anyhow::Error::msg)?;
-    for w in &args.weight {
-        target::apply_weight(&mut targets, w).map_err(anyhow::Error::msg)?;
-    }
-    let mut frees = args
-        .free
-        .iter()
-        .map(|f| free::parse_free(f))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(anyhow::Error::msg)?;
-    let mut links = args
-        .link
-        .iter()
-        .map(|l| link::parse_link(l))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(anyhow::Error::msg)?;
     super::analysis_args::count("--max-evaluations", args.max_evaluations, 10, 10_000_000)?;
+    let (file, text) = match &args.scene.scene {
+        Some(p) => (p.display().to_string(), std::fs::read_to_string(p).ok()),
+        None => (EMBEDDED_NAME.to_string(), Some(THESIS_SCENE.to_string())),
+    };
     let base = args.scene.load()?;
     super::loads::wishbone_scene(&base, "optimize")?;
-    let (file, text) = match &args.scene.scene {
-        Some(p) => (
-            p.display().to_string(),
-            std::fs::read_to_string(p)
-                .with_context(|| format!("{}: cannot read the scene file", p.display()))?,
-        ),
-        None => (EMBEDDED_NAME.to_string(), THESIS_SCENE.to_string()),
-    };
-    let table = parse_table(&file, &text, &args.scene.set)?;
-    free::resolve(&file, &table, &mut frees).map_err(anyhow::Error::msg)?;
-    let keys: Vec<String> = frees.iter().map(|f| f.key.clone()).collect();
-    link::resolve(&file, &table, &keys, "--free", &mut links).map_err(anyhow::Error::msg)?;
-    let problem = Problem {
-        file: file.clone(),
-        table,
-        free: frees,
-        links,
-        targets,
-    };
+    let text = text.expect("a scene that loaded was read");
+    let problem = Problem::new(&Request {
+        file: &file,
+        text: &text,
+        sets: &args.scene.set,
+        targets: &args.target,
+        weights: &args.weight,
+        free: &args.free,
+        links: &args.link,
+    })
+    .map_err(|e| anyhow::anyhow!("{file}: {e}"))?;
     let bar = progress_bar(args.max_evaluations as u64);
     let outcome = optimize(
         &problem,
@@ -273,6 +258,9 @@ fn moved_points(problem: &Problem, outcome: &Outcome) -> Vec<(String, [f64; 3])>
 
 fn limit_text(problem: &Problem, outcome: &Outcome, j: usize) -> String {
     let keys = &outcome.limited_by[j];
+    if outcome.unmoved[j] {
+        return "none of the free keys moves it: free a key it depends on".into();
+    }
     if keys.is_empty() {
         return "the best compromise: no bound stops it (the targets pull against each other, or the free keys cannot move it further)".into();
     }
@@ -393,7 +381,7 @@ fn print_table(
     let met = best.readings.iter().filter(|r| r.met).count();
     writeln!(
         w,
-        "{title}: {met} of {} targets met, {} free keys, {} linked ({} evaluations, {} rounds, {})",
+        "{title}: {met} of {} targets met; free keys {}, linked {} ({} evaluations, {} rounds, {})",
         problem.targets.len(),
         problem.free.len(),
         problem.links.len(),

@@ -59,9 +59,7 @@ pub fn parse_free(text: &str) -> Result<Free, String> {
     };
     let (min, max) = (number("MIN", lo)?, number("MAX", hi)?);
     if min >= max {
-        return Err(bad(format!(
-            "MIN ({min}) must be less than MAX ({max})"
-        )));
+        return Err(bad(format!("MIN ({min}) must be less than MAX ({max})")));
     }
     Ok(Free {
         key: key.into(),

@@ -257,16 +257,16 @@ pub fn read(s: &WishboneScene, asks: &[Ask]) -> Result<Vec<Vec<f64>>, String> {
                     s,
                     design.as_ref().expect("computed when asked"),
                 )],
-                At::Point(sweep, _) | At::Range(sweep, _, _) => a
-                    .at
-                    .values()
-                    .into_iter()
-                    .map(|v| match sweep {
-                        Sweep::Bump => bump_value(name, &bump[index(&bump_at, v)]),
-                        Sweep::Roll => roll_value(name, &roll[index(&roll_at, v)]),
-                        Sweep::Steer => steer_value(name, &steer[index(&steer_at, v)]),
-                    })
-                    .collect(),
+                At::Point(sweep, _) | At::Range(sweep, _, _) => {
+                    a.at.values()
+                        .into_iter()
+                        .map(|v| match sweep {
+                            Sweep::Bump => bump_value(name, &bump[index(&bump_at, v)]),
+                            Sweep::Roll => roll_value(name, &roll[index(&roll_at, v)]),
+                            Sweep::Steer => steer_value(name, &steer[index(&steer_at, v)]),
+                        })
+                        .collect()
+                }
             }
         })
         .collect())
@@ -276,11 +276,7 @@ fn none(v: Option<f64>) -> f64 {
     v.unwrap_or(f64::NAN)
 }
 
-fn design_value(
-    name: &str,
-    s: &WishboneScene,
-    d: &crate::kinematics::scene::DesignMetrics,
-) -> f64 {
+fn design_value(name: &str, s: &WishboneScene, d: &crate::kinematics::scene::DesignMetrics) -> f64 {
     match name {
         "camber_gain_deg_per_m" => d.camber_gain_deg_per_m,
         "bump_steer_deg_per_m" => d.bump_steer_deg_per_m,
@@ -380,7 +376,12 @@ mod tests {
             let got = read(s, &asks).unwrap();
             for (a, v) in asks.iter().zip(&got) {
                 assert_eq!(v.len(), a.at.values().len().max(1));
-                assert!(v.iter().all(|x| x.is_finite()), "{} {:?}: {v:?}", metric.name, a.at);
+                assert!(
+                    v.iter().all(|x| x.is_finite()),
+                    "{} {:?}: {v:?}",
+                    metric.name,
+                    a.at
+                );
             }
         }
     }

@@ -58,7 +58,67 @@ pub struct Evaluation {
     pub cost: f64,
 }
 
+/// A problem as the command line gives it.
+#[derive(Debug, Clone, Copy)]
+pub struct Request<'a> {
+    /// The scene's name in messages.
+    pub file: &'a str,
+    /// The scene text.
+    pub text: &'a str,
+    /// `--set` overrides.
+    pub sets: &'a [String],
+    /// `--target` texts.
+    pub targets: &'a [String],
+    /// `--weight` texts.
+    pub weights: &'a [String],
+    /// `--free` texts.
+    pub free: &'a [String],
+    /// `--link` texts.
+    pub links: &'a [String],
+}
+
 impl Problem {
+    /// Parses and checks a request against its scene; every error names
+    /// the argument and what is wrong with it.
+    pub fn new(req: &Request) -> Result<Problem, String> {
+        let mut targets = req
+            .targets
+            .iter()
+            .map(|t| super::target::parse_target(t))
+            .collect::<Result<Vec<_>, _>>()?;
+        for w in req.weights {
+            super::target::apply_weight(&mut targets, w)?;
+        }
+        let mut free = req
+            .free
+            .iter()
+            .map(|f| super::free::parse_free(f))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut links = req
+            .links
+            .iter()
+            .map(|l| crate::sweep::link::parse_link(l))
+            .collect::<Result<Vec<_>, _>>()?;
+        if targets.is_empty() {
+            return Err("give at least one --target METRIC[@AT]=VALUE[±TOL]".into());
+        }
+        if free.is_empty() {
+            return Err("give at least one --free KEY=MIN:MAX".into());
+        }
+        let table = crate::scene::load::parse_table(req.file, req.text, req.sets)
+            .map_err(|e| e.to_string())?;
+        super::free::resolve(req.file, &table, &mut free)?;
+        let keys: Vec<String> = free.iter().map(|f| f.key.clone()).collect();
+        crate::sweep::link::resolve(req.file, &table, &keys, "--free", &mut links)?;
+        Ok(Problem {
+            file: req.file.to_string(),
+            table,
+            free,
+            links,
+            targets,
+        })
+    }
+
     /// The free keys' start values.
     pub fn start(&self) -> Vec<f64> {
         self.free.iter().map(|f| f.start).collect()

@@ -65,6 +65,9 @@ pub struct Outcome {
     /// Per target, the free keys (indexes) whose bound keeps it from its
     /// value (empty for a target that is met).
     pub limited_by: Vec<Vec<usize>>,
+    /// Per target: unmet, and no free key moves it (a step of 1 % of each
+    /// key's range, inward, leaves its residual within 1e-9 of TOL).
+    pub unmoved: Vec<bool>,
 }
 
 /// Where a key within this share of its range of a bound counts as on it.
@@ -91,7 +94,11 @@ fn to_u(p: &Problem, x: &[f64]) -> Vec<f64> {
     p.free
         .iter()
         .zip(x)
-        .map(|(f, &x)| (2.0 * (x - f.min) / (f.max - f.min) - 1.0).clamp(-1.0, 1.0).asin())
+        .map(|(f, &x)| {
+            (2.0 * (x - f.min) / (f.max - f.min) - 1.0)
+                .clamp(-1.0, 1.0)
+                .asin()
+        })
         .collect()
 }
 
@@ -157,7 +164,7 @@ pub fn optimize(
     let x0 = problem.start();
     let start = problem
         .evaluate(&x0)
-        .map_err(|e| format!("the scene as given has no objective value: {e}"))?;
+        .map_err(|e| no_start(problem, &x0, e))?;
     let evaluations = AtomicUsize::new(1);
     let n = x0.len() as u64;
     let mut u = to_u(problem, &x0);
@@ -221,6 +228,7 @@ pub fn optimize(
         })
         .collect();
     let limited_by = limits(problem, &best, &at_bound);
+    let unmoved = unmoved(problem, &best);
     debug_assert!(best.cost < PENALTY);
     Ok(Outcome {
         start,
@@ -230,7 +238,58 @@ pub fn optimize(
         converged,
         at_bound,
         limited_by,
+        unmoved,
     })
+}
+
+/// Per target, whether it is unmet and no free key moves it.
+fn unmoved(problem: &Problem, best: &Evaluation) -> Vec<bool> {
+    let mut out: Vec<bool> = best.readings.iter().map(|r| !r.met).collect();
+    if !out.iter().any(|&u| u) {
+        return out;
+    }
+    for (i, f) in problem.free.iter().enumerate() {
+        let step = 0.01 * (f.max - f.min);
+        let mut x = best.x.clone();
+        let mid = 0.5 * (f.min + f.max);
+        x[i] += if x[i] > mid { -step } else { step };
+        let Ok(moved) = problem.evaluate(&x) else {
+            continue;
+        };
+        for ((u, now), (then, t)) in out
+            .iter_mut()
+            .zip(&best.readings)
+            .zip(moved.readings.iter().zip(&problem.targets))
+        {
+            if (then.residual - now.residual).abs() > 1e-9 * t.tolerance {
+                *u = false;
+            }
+        }
+    }
+    out
+}
+
+/// Why the scene as given has no objective: the targets that cannot be
+/// read on it, each by name, or the scene's own problem.
+fn no_start(problem: &Problem, x0: &[f64], e: String) -> String {
+    let mut failing = Vec::new();
+    for t in &problem.targets {
+        let alone = Problem {
+            targets: vec![t.clone()],
+            ..problem.clone()
+        };
+        if let Err(why) = alone.evaluate(x0) {
+            failing.push(format!(
+                "--target {}: cannot be read on the scene as given, where the optimiser starts: {why}",
+                t.text
+            ));
+        }
+    }
+    if failing.is_empty() {
+        format!("the scene as given has no objective value: {e}")
+    } else {
+        failing.join("; ")
+    }
 }
 
 /// Per target, the keys at a bound that keep it from its value.

@@ -27,7 +27,9 @@ pub struct Target {
 impl Target {
     /// The left-hand side as written: `METRIC` or `METRIC@AT`.
     pub fn name(&self) -> &str {
-        self.text.split_once('=').map_or(&self.text, |(l, _)| l.trim())
+        self.text
+            .split_once('=')
+            .map_or(&self.text, |(l, _)| l.trim())
     }
 }
 
@@ -66,13 +68,21 @@ fn parse_at(metric: &MetricInfo, text: &str) -> Result<At, String> {
         Sweep::Steer => 300.0,
     };
     let within = |v: f64| v.abs() <= limit;
-    let bad_number =
-        |n: &str| format!("`{n}` in `@{t}` is not a number within ±{limit} {}", sweep.unit());
+    let bad_number = |n: &str| {
+        format!(
+            "`{n}` in `@{t}` is not a number within ±{limit} {}",
+            sweep.unit()
+        )
+    };
     let at = match number.split_once(':') {
         Some((a, b)) => {
             let (a, b) = (
-                finite(a).filter(|v| within(*v)).ok_or_else(|| bad_number(a))?,
-                finite(b).filter(|v| within(*v)).ok_or_else(|| bad_number(b))?,
+                finite(a)
+                    .filter(|v| within(*v))
+                    .ok_or_else(|| bad_number(a))?,
+                finite(b)
+                    .filter(|v| within(*v))
+                    .ok_or_else(|| bad_number(b))?,
             );
             if a >= b {
                 return Err(format!(
@@ -225,17 +235,26 @@ mod tests {
     #[test]
     fn refuses_bad_targets_naming_the_argument_and_the_problem() {
         for (text, needle) in [
-            ("camber_gian_deg_per_m=1", "did you mean `camber_gain_deg_per_m`"),
+            (
+                "camber_gian_deg_per_m=1",
+                "did you mean `camber_gain_deg_per_m`",
+            ),
             ("camber_gain_deg_per_m", "METRIC[@AT]=VALUE"),
             ("camber_gain_deg_per_m=x", "VALUE `x`"),
             ("camber_gain_deg_per_m=1±0", "TOL `0`"),
             ("camber_gain_deg_per_m=1±-1", "TOL `-1`"),
-            ("camber_gain_deg_per_m@25mm=1", "cannot be read at bump travel"),
+            (
+                "camber_gain_deg_per_m@25mm=1",
+                "cannot be read at bump travel",
+            ),
             ("toe_deg@25=0", "with its unit"),
             ("toe_deg@25:-25mm=0", "smaller to the larger"),
             ("toe_deg@900mm=0", "within ±500"),
             ("half_track_change_m=0", "no design value"),
-            ("ackermann_percent@-30:30mm=50", "undefined with the wheels straight"),
+            (
+                "ackermann_percent@-30:30mm=50",
+                "undefined with the wheels straight",
+            ),
             ("caster_deg@2deg=4", "cannot be read at body roll"),
         ] {
             let e = parse_target(text).unwrap_err();
@@ -254,8 +273,20 @@ mod tests {
         assert_eq!([t[0].weight, t[1].weight, t[2].weight], [4.0, 1.0, 1.0]);
         apply_weight(&mut t, "toe_deg=2").unwrap();
         assert_eq!([t[0].weight, t[1].weight, t[2].weight], [2.0, 2.0, 1.0]);
-        assert!(apply_weight(&mut t, "caster_deg=2").unwrap_err().contains("no --target"));
-        assert!(apply_weight(&mut t, "toe_deg=0").unwrap_err().contains("> 0"));
-        assert!(apply_weight(&mut t, "tow_deg=1").unwrap_err().contains("unknown metric"));
+        assert!(
+            apply_weight(&mut t, "caster_deg=2")
+                .unwrap_err()
+                .contains("no --target")
+        );
+        assert!(
+            apply_weight(&mut t, "toe_deg=0")
+                .unwrap_err()
+                .contains("> 0")
+        );
+        assert!(
+            apply_weight(&mut t, "tow_deg=1")
+                .unwrap_err()
+                .contains("unknown metric")
+        );
     }
 }

@@ -58,18 +58,31 @@ fn set(item: &mut Item, keys: &[&str], value: Value) -> Result<(), String> {
         let table = array
             .get_mut(i)
             .ok_or_else(|| format!("index {i} is out of range (the array has {len} entries)"))?;
-        let (key, rest) = rest.split_first().ok_or("cannot replace a whole table here")?;
+        let (key, rest) = rest
+            .split_first()
+            .ok_or("cannot replace a whole table here")?;
         let entry = table.entry(key).or_insert(Item::None);
         return place(entry, rest, value);
     }
     let table = item
         .as_table_like_mut()
         .ok_or_else(|| format!("`{first}` is below a value that holds no keys"))?;
+    if rest.is_empty() {
+        match table.get_mut(first) {
+            Some(Item::Value(old)) => replace(old, value),
+            _ => {
+                table.insert(first, Item::Value(value));
+            }
+        }
+        return Ok(());
+    }
     if table.get(first).is_none() {
-        table.insert(first, Item::None);
+        let mut t = toml_edit::Table::new();
+        t.set_implicit(true);
+        table.insert(first, Item::Table(t));
     }
     let entry = table.get_mut(first).expect("just inserted");
-    place(entry, rest, value)
+    set(entry, rest, value)
 }
 
 /// Puts `value` at `rest` below `entry` (an empty `rest`: in `entry`).
@@ -99,9 +112,9 @@ fn set_value(slot: &mut Value, rest: &[&str], value: Value) -> Result<(), String
             let i: usize = first
                 .parse()
                 .map_err(|_| format!("`{first}` is not an index into an array"))?;
-            let s = a
-                .get_mut(i)
-                .ok_or_else(|| format!("index {i} is out of range (the array has {len} entries)"))?;
+            let s = a.get_mut(i).ok_or_else(|| {
+                format!("index {i} is out of range (the array has {len} entries)")
+            })?;
             set_value(s, more, value)
         }
         Value::InlineTable(t) => {
@@ -155,7 +168,10 @@ mod tests {
         );
         assert!(out.contains("mass_kg = 412.5 # sprung"), "{out}");
         let back: toml::Table = out.parse().unwrap();
-        assert_eq!(back["hardpoints"]["uca_front_m"][2].as_float(), Some(0.49123457));
+        assert_eq!(
+            back["hardpoints"]["uca_front_m"][2].as_float(),
+            Some(0.49123457)
+        );
         assert_eq!(back["quarter_car"]["new_key"].as_float(), Some(1.0));
         assert_eq!(back["road"]["class"].as_str(), Some("C"));
         let e = rewrite(text, &["hardpoints.uca_front_m.7=1".into()], &[]).unwrap_err();

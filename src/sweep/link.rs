@@ -57,6 +57,7 @@ pub fn parse_link(text: &str) -> Result<Link, String> {
         Some(i) => {
             let o = rest[i..].trim();
             let v = o
+                .replace(' ', "")
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
@@ -131,7 +132,8 @@ pub fn resolve(
         }
         if link.offset.is_none() {
             match (number_at(table, &link.key), number_at(table, &link.source)) {
-                (Some(k), Some(s)) => link.offset = Some(k - s),
+                // rounded to 1e-12 of the key's unit: 0.5 − 0.485 is 0.015, not 0.015000000000000013
+                (Some(k), Some(s)) => link.offset = Some(((k - s) * 1e12).round() / 1e12),
                 _ => {
                     return Err(bad(format!(
                         "without an OFFSET the link keeps the scene's own {} − {}, but one of them is not in the scene: write KEY=SOURCE+OFFSET",
@@ -166,7 +168,10 @@ mod tests {
     #[test]
     fn parses_links_with_and_without_offsets() {
         let l = parse_link("a.b.2=a.c.2").unwrap();
-        assert_eq!((l.key.as_str(), l.source.as_str(), l.offset), ("a.b.2", "a.c.2", None));
+        assert_eq!(
+            (l.key.as_str(), l.source.as_str(), l.offset),
+            ("a.b.2", "a.c.2", None)
+        );
         assert_eq!(parse_link("a=b+0.01").unwrap().offset, Some(0.01));
         assert_eq!(parse_link("a = b - 2e-3").unwrap().offset, Some(-2e-3));
         for (text, needle) in [
@@ -189,8 +194,14 @@ mod tests {
             parse_link("hardpoints.uca_rear_m.2=hardpoints.uca_front_m.2").unwrap(),
             parse_link("hardpoints.uca_outer_m.2=hardpoints.uca_rear_m.2+0.01").unwrap(),
         ];
-        resolve("t", &table, &["hardpoints.uca_front_m.2".into()], "--free", &mut links)
-            .unwrap();
+        resolve(
+            "t",
+            &table,
+            &["hardpoints.uca_front_m.2".into()],
+            "--free",
+            &mut links,
+        )
+        .unwrap();
         // the thesis' upper pivots are level: offset 0
         assert_eq!(links[0].offset, Some(0.0));
         overrides::apply(&mut table, "hardpoints.uca_front_m.2=0.6").unwrap();
