@@ -98,7 +98,7 @@ fn recovers_a_known_geometry_from_a_perturbed_start() {
     let back: toml::Table = std::fs::read_to_string(&out).unwrap().parse().unwrap();
     for (name, i) in [("uca_front_m", 2), ("tierod_inner_m", 2)] {
         let (a, b) = (point(&back, name, i), point(&original, name, i));
-        assert!((a - b).abs() < 1e-5, "{name}.{i}: {a} vs {b}");
+        assert!((a - b).abs() < 1e-7, "{name}.{i}: {a} vs {b}");
     }
     // the moved points' changes as reported
     let free = r["free"].as_array().unwrap();
@@ -144,11 +144,11 @@ fn a_target_the_bounds_cannot_meet_gives_the_best_compromise_and_names_the_bound
         "--target",
         "bump_steer_deg_per_m=-50",
         "--target",
-        "camber_gain_deg_per_m=-18",
+        "spring_motion_ratio=0.64",
         "--free",
         "hardpoints.tierod_inner_m.2=0.185:0.195",
         "--free",
-        "hardpoints.uca_front_m.2=0.46:0.52",
+        "hardpoints.spring_lower_m.1=0.55:0.65",
         "--json",
     ]);
     let t = &r["targets"][0];
@@ -170,10 +170,10 @@ fn a_target_the_bounds_cannot_meet_gives_the_best_compromise_and_names_the_bound
     assert!(r["targets"][1]["note"].is_null());
     assert!(r["targets"][1]["limited_by"].as_array().unwrap().is_empty());
     // independently: the kinematics command at the optimum and at the other bound
-    let uca = format!("hardpoints.uca_front_m.2={}", f(&r["free"][1]["value"]));
+    let seat = format!("hardpoints.spring_lower_m.1={}", f(&r["free"][1]["value"]));
     let at = |z: f64| {
         let set = format!("{key}={z}");
-        f(&design(&scene, &[&set, &uca])["bump_steer_deg_per_m"])
+        f(&design(&scene, &[&set, &seat])["bump_steer_deg_per_m"])
     };
     let (upper, lower) = (at(0.195), at(0.185));
     close(f(&t["achieved"]), upper, "achieved at the upper bound");
