@@ -244,6 +244,7 @@ fn sweeps() {
             pareto: vec![],
             comfort_points,
             links: vec![],
+            provenance: None,
         })
         .unwrap()
     };

@@ -18,6 +18,7 @@ mod multibody;
 mod numerical_guards;
 mod optimize;
 mod presentation_files;
+mod provenance;
 mod readme;
 mod reference_frames;
 mod response;

@@ -93,7 +93,8 @@ pub fn run(args: &OptimizeArgs) -> anyhow::Result<ExitCode> {
         write_scene(args, &problem, &outcome, &text, out)?;
     }
     if args.json {
-        print_json(&to_json(&problem, &outcome, args.out.as_ref()))?;
+        let provenance = args.scene.provenance("optimize")?;
+        print_json(&provenance.stamp(to_json(&problem, &outcome, args.out.as_ref())))?;
     } else {
         print_table(
             &mut std::io::stdout().lock(),

@@ -40,6 +40,8 @@ pub struct SweepRequest {
     pub comfort_points: usize,
     /// `--link` keys that follow a varied (or any) key.
     pub links: Vec<super::link::Link>,
+    /// What the output files record of the sweep's inputs.
+    pub provenance: Option<crate::provenance::Provenance>,
 }
 
 /// A planned sweep.
@@ -120,6 +122,7 @@ impl Plan {
             parameters: design.axes().iter().map(|a| a.key.clone()).collect(),
             metrics,
             pareto: req.pareto.clone(),
+            provenance: req.provenance.clone(),
         };
         super::pareto::objectives(&header.pareto, &header)?;
         let identity = format!(
