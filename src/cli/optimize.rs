@@ -130,7 +130,7 @@ fn write_scene(
     problem: &Problem,
     outcome: &Outcome,
     text: &str,
-    out: &PathBuf,
+    out: &std::path::Path,
 ) -> anyhow::Result<()> {
     let (sets, _) = problem
         .assignments(&outcome.best.x)

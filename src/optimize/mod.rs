@@ -12,7 +12,7 @@
 //! | [`free`] | `--free KEY=MIN:MAX` checked against the scene |
 //! | [`objective`] | the problem: variant scene, readings, weighted cost, penalty |
 //! | [`solve`] | bounded Nelder–Mead with restarts (argmin), active bounds |
-//! | [`write`] | the optimised scene: the original text with the changed values |
+//! | [`write`](mod@write) | the optimised scene: the original text with the changed values |
 //!
 //! `--link` is [`crate::sweep::link`], shared with `wishbone sweep`.
 
