@@ -20,6 +20,7 @@ mod multibody;
 mod multibody_exudyn;
 mod multibody_linear;
 mod numerical_guards;
+mod optimize;
 mod presentation_files;
 mod provenance;
 mod readme;

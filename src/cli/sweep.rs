@@ -39,7 +39,8 @@ pub struct SweepArgs {
     seed: u64,
     /// Metric groups, comma-separated: modes, ride, comfort, buckling, kinematics (default: all).
     /// `kinematics`: the design-point motion ratios, wheel, ride rate and frequency, camber gain,
-    /// bump steer and roll-centre height; with an [anti_roll_bar] also the roll stiffness, the
+    /// bump steer, roll-centre height, static camber, toe, caster, KPI, scrub radius, trail,
+    /// anti-dive and roll camber; with an [anti_roll_bar] also the roll stiffness, the
     /// bar's motion ratios, the drop-link force at 1° and the roll gradient.
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
     metrics: Option<Vec<String>>,
@@ -61,6 +62,9 @@ pub struct SweepArgs {
     /// Worker threads (default: every core).
     #[arg(long, value_name = "T")]
     threads: Option<usize>,
+    /// A key that follows another: `KEY=SOURCE` keeps the scene's KEY − SOURCE, `KEY=SOURCE+OFFSET` sets it (repeatable), e.g. a pivot axis moved as a whole.
+    #[arg(long = "link", value_name = "KEY=SOURCE[+OFFSET]")]
+    link: Vec<String>,
     /// Mark the non-dominated variants of these metrics (minimised; `max:NAME` maximised).
     #[arg(long, value_delimiter = ',', value_name = "M,M")]
     pareto: Vec<String>,
@@ -118,6 +122,12 @@ fn request(args: &SweepArgs) -> anyhow::Result<SweepRequest> {
         metrics: args.metrics.clone(),
         class,
         pareto: args.pareto.clone(),
+        links: args
+            .link
+            .iter()
+            .map(|l| crate::sweep::link::parse_link(l))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(anyhow::Error::msg)?,
         comfort_points: super::analysis_args::count(
             "--comfort-points",
             args.comfort_points,

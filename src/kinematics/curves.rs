@@ -6,7 +6,7 @@
 use super::corner::Corner;
 use super::metrics::{Metrics, metrics};
 use super::solver::{Input, Linkage};
-use super::sweep::{ReachError, sweep_partial};
+use super::sweep::{ReachError, sweep, sweep_partial};
 
 /// What the curves need besides the hardpoints.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,6 +19,15 @@ pub struct Context {
     pub cg_height_m: f64,
     /// Share of the braking force on the front axle (anti-dive).
     pub front_brake_fraction: f64,
+}
+
+impl Context {
+    /// Anti-dive, %, of a pose whose side-view force line rises toward the
+    /// rear by `sv_tan_angle` (outboard brakes): 100 · tan θ · L/h · β
+    /// (docs/kinematics.md §3).
+    pub fn anti_dive_percent(&self, sv_tan_angle: f64) -> f64 {
+        100.0 * self.wheelbase_m / self.cg_height_m * self.front_brake_fraction * sv_tan_angle
+    }
 }
 
 /// One bump point.
@@ -76,8 +85,6 @@ pub fn bump_partial(
     };
     let (states, errors) = sweep_partial(&linkage, travel_m, input);
     let design = metrics(&linkage, &super::solver::State::design(), &Input::default());
-    let anti_dive =
-        100.0 * context.wheelbase_m / context.cg_height_m * context.front_brake_fraction;
     let points = travel_m
         .iter()
         .zip(&states)
@@ -92,7 +99,7 @@ pub fn bump_partial(
                 metrics: m,
                 half_track_change_m: m.contact_patch.y - design.contact_patch.y,
                 wheel_recession_m: -(m.wheel_center.x - design.wheel_center.x),
-                anti_dive_percent: anti_dive * m.sv_tan_angle,
+                anti_dive_percent: context.anti_dive_percent(m.sv_tan_angle),
                 spring_motion_ratio: spring,
                 damper_motion_ratio: damper,
                 wheel_rate_n_per_m: context.spring_rate_n_per_m * spring * spring,
@@ -186,6 +193,26 @@ pub fn roll_partial(
         })
         .collect();
     (points, errors)
+}
+
+/// Half the body-roll step of [`roll_camber`], rad.
+pub const ROLL_CAMBER_STEP_RAD: f64 = 1e-3;
+
+/// Roll camber at design: the left wheel's camber change (road frame) per
+/// unit body roll, dγ/dφ, rad/rad, by a central difference of the exact roll
+/// solution at ±[`ROLL_CAMBER_STEP_RAD`] (truncation error O(h²), about 1e-7
+/// of the value). A parallelogram linkage keeps the wheel parallel to the
+/// body: −1 (the body's roll, left side up, tips the left wheel's top inboard).
+pub fn roll_camber(corner: &Corner) -> Result<f64, ReachError> {
+    let linkage = Linkage::new(corner);
+    let input = |phi| Input {
+        roll_rad: phi,
+        ..Input::default()
+    };
+    let h = ROLL_CAMBER_STEP_RAD;
+    let states = sweep(&linkage, &[-h, h], input)?;
+    let camber = |i: usize, phi: f64| metrics(&linkage, &states[i], &input(phi)).camber_rad;
+    Ok((camber(1, h) - camber(0, -h)) / (2.0 * h))
 }
 
 /// Where the lines `p + s·d` and `q + t·e` meet (`None`: parallel).
