@@ -214,14 +214,14 @@ fn allow_silences_one_named_warning_not_all() {
     );
 }
 
-/// `vehicle.class` sets the ride band (race 2–5 Hz): the thesis car's 1.45 Hz
+/// `vehicle.class` sets the ride band (race 2–5 Hz): the thesis car's 1.449 Hz
 /// ride passes as a passenger car and warns as a race car, naming the key
 /// the scene set: the wheel rate where it gives `wheel_rate_n_per_m`.
 #[test]
 fn the_vehicle_class_sets_the_ride_band_and_the_warning_names_the_key_set() {
     let (out, _dir) = run(&["modes", "--set", "vehicle.class=\"race\""]);
     let e = String::from_utf8_lossy(&out.stderr);
-    assert!(e.contains("warning: <embedded scenes/thesis.toml>: quarter_car.spring_rate_n_per_m, quarter_car.body_mass_kg: the ride frequency is 1.452 Hz, outside the usual 2–5 Hz of vehicle.class = \"race\" (if this is meant: --allow ride_frequency)"), "{e}");
+    assert!(e.contains("warning: <embedded scenes/thesis.toml>: quarter_car.spring_rate_n_per_m, quarter_car.body_mass_kg: the ride frequency is 1.449 Hz, outside the usual 2–5 Hz of vehicle.class = \"race\" (if this is meant: --allow ride_frequency)"), "{e}");
     let (out, _dir) = run(&["modes", "--set", "vehicle.class=\"passenger\""]);
     assert!(
         out.stderr.is_empty(),

@@ -386,7 +386,8 @@ fn a_sweep_beyond_reach_keeps_the_others_and_exits_3() {
         ),
     ];
     for (scene, extra, sweep, flag, problem) in cases {
-        let mut args = vec!["kinematics", scene, "--points", "11"];
+        // the default 33 points, as these cases were written for
+        let mut args = vec!["kinematics", scene];
         args.extend_from_slice(extra);
         let complete = {
             // the same sweeps, the failing one's range cut to what the default gives
@@ -446,7 +447,7 @@ fn a_sweep_beyond_reach_keeps_the_others_and_exits_3() {
         }
         let params = doc[block][param].as_array().unwrap();
         let values = doc[block][value].as_array().unwrap();
-        assert_eq!(params.len(), 11);
+        assert_eq!(params.len(), 33);
         let mut nulls = 0;
         for (p, v) in params.iter().zip(values) {
             let p = p.as_f64().unwrap();

@@ -282,7 +282,7 @@ mod tests {
 
     #[test]
     fn the_travel_spans_the_stops_or_the_flag_and_every_curve_has_its_colour() {
-        // the starter's stops: 70 mm of bump, 80 mm of rebound
+        // the starter's stops: 50 mm of bump, 60 mm of rebound
         let s = scene("scenes/starter/passenger_car.toml");
         let st = s.stops.unwrap();
         let fig = kinematics(&s, None).unwrap();

@@ -70,7 +70,7 @@ mod tests {
         named_warnings(&scene).into_iter().map(|(n, _)| n).collect()
     }
 
-    /// The thesis car: ride 1.452 Hz, hop 12.8 Hz (sanity.rs). Each class's
+    /// The thesis car: ride 1.449 Hz, hop 12.8 Hz (sanity.rs). Each class's
     /// band decides, and only the frequency warnings move with the class.
     #[test]
     fn each_class_judges_the_frequencies_by_its_own_band() {
