@@ -912,6 +912,24 @@ const CASES: &[Case] = &[
         "unknown figure `nope`",
     ),
     thesis(
+        "figures",
+        &["--style", "poster"],
+        "--style",
+        "must be `paper` or `slide`, got `poster`",
+    ),
+    thesis(
+        "figures",
+        &["--font-scale", "0.1"],
+        "--font-scale",
+        "must be in [0.5, 3], got 0.1",
+    ),
+    thesis(
+        "figures",
+        &["--font-scale", "NaN"],
+        "--font-scale",
+        "must be in [0.5, 3], got NaN",
+    ),
+    thesis(
         "animate",
         &["--mode", "fe:0", "--out", "a.gif"],
         "--mode",

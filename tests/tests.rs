@@ -21,6 +21,7 @@ mod readme;
 mod reference_frames;
 mod response;
 mod scenes;
+mod slide_figures;
 mod sweep;
 mod thesis;
 mod util;

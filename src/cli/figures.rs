@@ -5,6 +5,7 @@ use super::SceneArgs;
 use super::loads::wishbone_scene;
 use crate::analysis::suite::scene_analyses;
 use crate::figures::output::{Format, render};
+use crate::figures::style::{Look, Style};
 use crate::figures::{Inputs, names};
 use crate::scene::build::solve_scene;
 use clap::Args;
@@ -28,6 +29,13 @@ pub struct FiguresArgs {
     /// Only this figure (repeatable); `--only list` prints the names.
     #[arg(long, value_name = "NAME")]
     only: Vec<String>,
+    /// `paper` (text 10–20 pt on a 13.33 in slide) or `slide` (every text
+    /// ≥ 18 pt on a 13.33 × 7.5 in slide, thicker lines, fewer ticks).
+    #[arg(long, value_name = "STYLE", default_value = "paper")]
+    style: String,
+    /// Every text this many times larger, in [0.5, 3].
+    #[arg(long, value_name = "F", default_value_t = 1.0)]
+    font_scale: f64,
 }
 
 /// Parses `WxH` with each side in [`lo`, `hi`] px; errors name `file` and `flag`.
@@ -69,6 +77,25 @@ pub fn run(args: &FiguresArgs) -> anyhow::Result<ExitCode> {
     let file = &scene.file;
     let format = parse_format(file, &args.format)?;
     let size = parse_size(file, "--size", &args.size, 200, 8000)?;
+    let style = Style::parse(&args.style).ok_or_else(|| {
+        anyhow::anyhow!(
+            "{file}: --style: must be `paper` or `slide`, got `{}`",
+            args.style
+        )
+    })?;
+    if !(args.font_scale.is_finite() && (0.5..=3.0).contains(&args.font_scale)) {
+        anyhow::bail!(
+            "{file}: --font-scale: must be in [0.5, 3], got {}",
+            args.font_scale
+        );
+    }
+    if style == Style::Slide && args.font_scale < 1.0 {
+        eprintln!(
+            "warning: --font-scale {} puts slide text under 18 pt",
+            args.font_scale
+        );
+    }
+    let look = Look::of(style).font_scaled(args.font_scale);
     let s = wishbone_scene(&scene, "figures")?;
     let models = solve_scene(&scene)?;
     let analyses = scene_analyses(&s, &models)
@@ -105,7 +132,7 @@ pub fn run(args: &FiguresArgs) -> anyhow::Result<ExitCode> {
         anyhow::anyhow!("{file}: --out: {}: cannot create: {e}", args.out.display())
     })?;
     for name in wanted {
-        for path in render(name, &inputs, &args.out, format, size)? {
+        for path in render(name, &inputs, &args.out, format, size, &look)? {
             println!("{}", path.display());
         }
     }

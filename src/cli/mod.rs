@@ -110,7 +110,7 @@ enum Command {
     Kinematics(kinematics::KinematicsArgs),
     /// Publication figures (SVG/PNG) without the viewer: Figs 4.1–4.4, Bode, mode shapes, load sweep, speed map, damping, comfort.
     #[command(
-        after_help = "Example:\n  wishbone figures --out figures\n  wishbone figures --format both --only bode --only mode_sheet\n  wishbone figures --only list"
+        after_help = "Example:\n  wishbone figures --out figures\n  wishbone figures --format both --only bode --only mode_sheet\n  wishbone figures --style slide --format png --out slides\n  wishbone figures --only list"
     )]
     Figures(figures::FiguresArgs),
     /// A looping GIF or MP4 of a mode or a time response, rendered on the CPU.

@@ -4,7 +4,7 @@
 //! Each panel's axis calibration (two pixel–value pairs per axis) is
 //! returned so the SVG can carry it for machine checks.
 
-use super::style::{self, FONT, Rgb};
+use super::style::{self, FONT, Look, Rgb, Style};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
@@ -142,31 +142,73 @@ fn rgb(c: Rgb) -> RGBColor {
     RGBColor(c.0, c.1, c.2)
 }
 
+/// Splits `text` into lines no wider than `width` px in `font` (at
+/// spaces; a single word wider than that stays whole).
+pub fn wrap_px<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    font: &TextStyle,
+    width: f64,
+) -> Vec<String> {
+    let wide = |t: &str| {
+        area.estimate_text_size(t, font)
+            .map(|(w, _)| w as f64 > width)
+            .unwrap_or(false)
+    };
+    let mut lines: Vec<String> = vec![];
+    let mut line = String::new();
+    for word in text.split(' ') {
+        let tried = if line.is_empty() {
+            word.to_string()
+        } else {
+            format!("{line} {word}")
+        };
+        if !line.is_empty() && wide(&tried) {
+            lines.push(std::mem::replace(&mut line, word.to_string()));
+        } else {
+            line = tried;
+        }
+    }
+    lines.push(line);
+    lines
+}
+
 /// Draws `fig` on `root` (any backend), text scaled by `scale` (1 at
 /// 1600×900); returns each panel's calibration.
 pub fn draw_figure<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     fig: &Figure,
     scale: f64,
+    look: &Look,
 ) -> anyhow::Result<Vec<Calibration>> {
     style::register_font();
     root.fill(&WHITE).map_err(err)?;
     let (w, h) = root.dim_in_pixel();
     let px = |v: f64| (v * scale).round() as i32;
-    let title_h = px(style::TITLE_PX * 1.8) as u32;
+    let title_font = (FONT, look.text(look.title_px, scale))
+        .into_font()
+        .color(&rgb(style::INK));
+    // On a slide a title too wide for the picture goes on two lines.
+    let title_lines = match look.style {
+        Style::Paper => vec![fig.title.clone()],
+        Style::Slide => wrap_px(root, &fig.title, &title_font, w as f64 - 2.0 * px(30.0) as f64),
+    };
+    let line_h = look.title_px * 1.2;
+    let title_h =
+        px(look.title_px * 1.8 + line_h * (title_lines.len() as f64 - 1.0)) as u32;
     let (title, body) = root.split_vertically(title_h);
-    title
-        .draw_text(
-            &fig.title,
-            &(FONT, px(style::TITLE_PX))
-                .into_font()
-                .color(&rgb(style::INK)),
-            (px(30.0), px(style::TITLE_PX * 0.4)),
-        )
-        .map_err(err)?;
+    for (k, t) in title_lines.iter().enumerate() {
+        title
+            .draw_text(
+                t,
+                &title_font,
+                (px(30.0), px(look.title_px * 0.4 + line_h * k as f64)),
+            )
+            .map_err(err)?;
+    }
     let legend_w = (w as f64 * 0.25).round() as u32;
     let (plots, legend) = body.split_horizontally(w - legend_w);
-    draw_legend(&legend, fig, scale)?;
+    draw_legend(&legend, fig, scale, look)?;
     let n = fig.panels.len().max(1);
     let rows = plots.split_evenly((n, 1));
     let _ = h;
@@ -192,10 +234,17 @@ pub fn draw_figure<DB: DrawingBackend>(
         let p = &p;
         let (y0, y1) = range(ys, p.y_log);
         out.push(match (p.x_log, p.y_log) {
-            (false, false) => panel(area, p, x0..x1, y0..y1, scale)?,
-            (true, false) => panel(area, p, (x0..x1).log_scale(), y0..y1, scale)?,
-            (false, true) => panel(area, p, x0..x1, (y0..y1).log_scale(), scale)?,
-            (true, true) => panel(area, p, (x0..x1).log_scale(), (y0..y1).log_scale(), scale)?,
+            (false, false) => panel(area, p, x0..x1, y0..y1, scale, look)?,
+            (true, false) => panel(area, p, (x0..x1).log_scale(), y0..y1, scale, look)?,
+            (false, true) => panel(area, p, x0..x1, (y0..y1).log_scale(), scale, look)?,
+            (true, true) => panel(
+                area,
+                p,
+                (x0..x1).log_scale(),
+                (y0..y1).log_scale(),
+                scale,
+                look,
+            )?,
         });
         let c = out.last_mut().expect("pushed");
         c.x.v0 = x0;
@@ -221,6 +270,7 @@ fn panel<DB, X, Y>(
     x: X,
     y: Y,
     scale: f64,
+    look: &Look,
 ) -> anyhow::Result<Calibration>
 where
     DB: DrawingBackend,
@@ -235,40 +285,43 @@ where
         .margin_right(px(30.0))
         .margin_top(px(12.0))
         .margin_bottom(px(8.0))
-        .x_label_area_size(px(62.0))
-        .y_label_area_size(px(110.0))
+        .x_label_area_size(px(look.x_area_px))
+        .y_label_area_size(px(look.y_area_px))
         .build_cartesian_2d(x, y)
         .map_err(err)?;
     let fmt = |v: &f64| tick(*v);
-    chart
-        .configure_mesh()
-        .x_desc(p.x_label.clone())
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(p.x_label.clone())
         .y_desc(p.y_label.clone())
         .x_label_formatter(&fmt)
         .y_label_formatter(&fmt)
-        .x_labels(10)
-        .y_labels(6)
+        .x_labels(look.x_ticks)
+        .y_labels(look.y_ticks)
         .label_style(
-            (FONT, px(style::TICK_PX))
+            (FONT, look.text(look.tick_px, scale))
                 .into_font()
                 .color(&rgb(style::INK)),
         )
         .axis_desc_style(
-            (FONT, px(style::LABEL_PX))
+            (FONT, look.text(look.label_px, scale))
                 .into_font()
                 .color(&rgb(style::INK)),
         )
         .bold_line_style(RGBColor(215, 215, 215))
-        .light_line_style(RGBColor(240, 240, 240))
-        .axis_style(rgb(style::INK))
-        .draw()
-        .map_err(err)?;
+        .light_line_style(RGBColor(240, 240, 240));
+    match look.style {
+        Style::Paper => mesh.axis_style(rgb(style::INK)),
+        Style::Slide => mesh
+            .axis_style(ShapeStyle::from(&rgb(style::INK)).stroke_width(px(look.axis_px).max(1) as u32))
+            .light_line_style(TRANSPARENT),
+    };
+    mesh.draw().map_err(err)?;
     let (ylo, yhi) = {
         let r = chart.y_range();
         (r.start, r.end)
     };
     for m in &p.marks {
-        let st = ShapeStyle::from(&rgb(m.rgb)).stroke_width(px(1.5).max(1) as u32);
+        let st = ShapeStyle::from(&rgb(m.rgb)).stroke_width(px(look.mark_px).max(1) as u32);
         chart
             .draw_series(DashedLineSeries::new(
                 [(m.x, ylo), (m.x, yhi)],
@@ -280,7 +333,7 @@ where
     }
     let mut series = Vec::new();
     for s in &p.series {
-        let st = ShapeStyle::from(&rgb(s.rgb)).stroke_width(px(3.0).max(1) as u32);
+        let st = ShapeStyle::from(&rgb(s.rgb)).stroke_width(px(look.line_px).max(1) as u32);
         let pts = s
             .points
             .iter()
@@ -288,7 +341,12 @@ where
             .filter(|q| q.0.is_finite() && q.1.is_finite());
         if s.dashed {
             chart
-                .draw_series(DashedLineSeries::new(pts, px(12.0), px(7.0), st))
+                .draw_series(DashedLineSeries::new(
+                    pts,
+                    px(look.dash_px.0),
+                    px(look.dash_px.1),
+                    st,
+                ))
                 .map_err(err)?;
         } else {
             chart.draw_series(LineSeries::new(pts, st)).map_err(err)?;
@@ -321,6 +379,7 @@ fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     fig: &Figure,
     scale: f64,
+    look: &Look,
 ) -> anyhow::Result<()> {
     let px = |v: f64| (v * scale).round() as i32;
     let mut seen: Vec<(String, Rgb, bool)> = Vec::new();
@@ -329,13 +388,21 @@ fn draw_legend<DB: DrawingBackend>(
             seen.push((s.name.clone(), s.rgb, s.dashed));
         }
     }
-    let font = (FONT, px(style::TICK_PX))
+    let font = (FONT, look.text(look.legend_px, scale))
         .into_font()
         .color(&rgb(style::INK));
+    let (w, _) = area.dim_in_pixel();
+    let slide = look.style == Style::Slide;
     let mut y = px(20.0);
     for (name, c, dashed) in &seen {
-        let st = ShapeStyle::from(&rgb(*c)).stroke_width(px(3.0).max(1) as u32);
+        let st = ShapeStyle::from(&rgb(*c)).stroke_width(px(look.line_px).max(1) as u32);
         let line = [(px(10.0), y + px(10.0)), (px(58.0), y + px(10.0))];
+        let line = if slide {
+            let mid = y + px(look.legend_px * 0.5);
+            [(px(10.0), mid), (px(58.0), mid)]
+        } else {
+            line
+        };
         if *dashed {
             area.draw(&PathElement::new(vec![line[0], (px(26.0), line[0].1)], st))
                 .map_err(err)?;
@@ -345,15 +412,29 @@ fn draw_legend<DB: DrawingBackend>(
             area.draw(&PathElement::new(line.to_vec(), st))
                 .map_err(err)?;
         }
-        area.draw_text(name, &font, (px(68.0), y)).map_err(err)?;
-        y += px(32.0);
+        let lines = if slide {
+            wrap_px(area, name, &font, w as f64 - px(78.0) as f64)
+        } else {
+            vec![name.clone()]
+        };
+        for l in &lines {
+            area.draw_text(l, &font, (px(68.0), y)).map_err(err)?;
+            y += px(look.legend_px * 1.6);
+        }
     }
     y += px(14.0);
-    let small = (FONT, px(style::TICK_PX * 0.8)).into_font();
+    let small = (FONT, look.text(look.note_px, scale)).into_font();
     for (note, c) in &fig.notes {
-        area.draw_text(note, &small.color(&rgb(*c)), (px(10.0), y))
-            .map_err(err)?;
-        y += px(24.0);
+        let lines = if slide {
+            wrap_px(area, note, &small.clone().into(), w as f64 - px(20.0) as f64)
+        } else {
+            vec![note.clone()]
+        };
+        for l in &lines {
+            area.draw_text(l, &small.color(&rgb(*c)), (px(10.0), y))
+                .map_err(err)?;
+            y += px(look.note_px * 1.5);
+        }
     }
     Ok(())
 }

@@ -4,7 +4,7 @@
 //! every model's displayed modes.
 
 use super::chart::err;
-use super::style::{self, FONT, Rgb};
+use super::style::{self, FONT, Look, Rgb, Style};
 use crate::drawing::{
     FrontRig, ModeCaption, Part, Stroke, View, draw_model, mode_scale, picture_bounds, project,
 };
@@ -124,9 +124,22 @@ pub fn draw_mode<DB: DrawingBackend>(
     caption: &ModeCaption,
     magnification: f64,
     scale: f64,
+    look: &Look,
 ) -> anyhow::Result<()> {
     let (w, h) = area.dim_in_pixel();
-    let text_h = (64.0 * scale).round();
+    let slide = look.style == Style::Slide;
+    // Paper: a 20 px title and two 15 px lines of detail in 64 px.
+    let (title_dy, detail_dy) = match look.style {
+        Style::Paper => (26.0, 19.0),
+        Style::Slide => (look.caption_px * 1.25, look.detail_px * 1.2),
+    };
+    let text_h = match look.style {
+        Style::Paper => (64.0 * scale).round(),
+        Style::Slide => {
+            ((title_dy + detail_dy * look.detail_lines as f64 + 0.3 * look.detail_px) * scale)
+                .round()
+        }
+    };
     let reach = magnification * crate::drawing::MODE_AMPLITUDE_M;
     let fit = Fit::new(
         picture_bounds(rig, View::Front, reach),
@@ -135,7 +148,7 @@ pub fn draw_mode<DB: DrawingBackend>(
         6.0 * scale,
     );
     let zero = DVector::zeros(m.model.dof_count());
-    let line = (3.0 * scale).max(1.0);
+    let line = (look.line_px * scale).max(1.0);
     draw_parts(
         area,
         &fit,
@@ -154,17 +167,31 @@ pub fn draw_mode<DB: DrawingBackend>(
     )?;
     let ink = RGBColor(style::INK.0, style::INK.1, style::INK.2);
     let y = (h as f64 - text_h) as i32;
-    let big = (FONT, (20.0 * scale).round() as i32)
+    let big = (FONT, look.text(look.caption_px, scale))
         .into_font()
         .color(&ink);
-    let small = (FONT, (15.0 * scale).round() as i32)
+    let small = (FONT, look.text(look.detail_px, scale))
         .into_font()
         .color(&ink);
-    area.draw_text(&caption.title(), &big, ((8.0 * scale) as i32, y))
+    let room = w as f64 - 16.0 * scale;
+    let title = if slide {
+        super::chart::wrap_px(area, &caption.title(), &big, room)
+            .into_iter()
+            .next()
+            .unwrap_or_default()
+    } else {
+        caption.title()
+    };
+    area.draw_text(&title, &big, ((8.0 * scale) as i32, y))
         .map_err(err)?;
-    let chars = ((w as f64 - 16.0 * scale) / (15.0 * scale * 0.56)).max(10.0) as usize;
-    for (k, l) in wrap(&caption.detail(), chars).iter().take(2).enumerate() {
-        let dy = ((26.0 + 19.0 * k as f64) * scale) as i32;
+    let lines = if slide {
+        super::chart::wrap_px(area, &caption.detail(), &small, room)
+    } else {
+        let chars = (room / (15.0 * scale * 0.56)).max(10.0) as usize;
+        wrap(&caption.detail(), chars)
+    };
+    for (k, l) in lines.iter().take(look.detail_lines).enumerate() {
+        let dy = ((title_dy + detail_dy * k as f64) * scale) as i32;
         area.draw_text(l, &small, ((8.0 * scale) as i32, y + dy))
             .map_err(err)?;
     }
@@ -179,20 +206,27 @@ pub fn draw_mode_grid<DB: DrawingBackend>(
     rig: &FrontRig,
     magnification: f64,
     scale: f64,
+    look: &Look,
 ) -> anyhow::Result<()> {
     style::register_font();
     root.fill(&WHITE).map_err(err)?;
-    let title_h = (style::TITLE_PX * 1.8 * scale) as u32;
+    let title_h = (look.title_px * 1.8 * scale) as u32;
     let (top, body) = root.split_vertically(title_h);
     let ink = RGBColor(style::INK.0, style::INK.1, style::INK.2);
     top.draw_text(
         title,
-        &(FONT, (style::TITLE_PX * scale) as i32)
+        &(
+            FONT,
+            match look.style {
+                Style::Paper => (look.title_px * scale) as i32,
+                Style::Slide => look.text(look.title_px, scale),
+            },
+        )
             .into_font()
             .color(&ink),
         (
             (30.0 * scale) as i32,
-            (style::TITLE_PX * 0.4 * scale) as i32,
+            (look.title_px * 0.4 * scale) as i32,
         ),
     )
     .map_err(err)?;
@@ -202,7 +236,7 @@ pub fn draw_mode_grid<DB: DrawingBackend>(
         for (c, cap) in caps.iter().enumerate() {
             let cell = &cells[r * cols + c];
             let cell = cell.margin(4, 4, 4, 4);
-            draw_mode(&cell, m, rig, cap, magnification, scale)?;
+            draw_mode(&cell, m, rig, cap, magnification, scale, look)?;
             let (w, h) = cell.dim_in_pixel();
             cell.draw(&Rectangle::new(
                 [(0, 0), (w as i32 - 1, h as i32 - 1)],

@@ -6,6 +6,7 @@
 
 use super::chart::{Calibration, draw_figure};
 use super::modes::draw_mode_grid;
+use super::style::Look;
 use super::{Content, Inputs};
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
@@ -44,9 +45,10 @@ fn draw<DB: DrawingBackend>(
     c: &Content,
     inputs: &Inputs,
     scale: f64,
+    look: &Look,
 ) -> anyhow::Result<Vec<Calibration>> {
     let out = match c {
-        Content::Chart(f) => draw_figure(&root, f, scale)?,
+        Content::Chart(f) => draw_figure(&root, f, scale, look)?,
         Content::Modes(title, rows) => {
             let rig = super::rig(inputs);
             draw_mode_grid(
@@ -56,6 +58,7 @@ fn draw<DB: DrawingBackend>(
                 &rig,
                 inputs.scene.view.magnification,
                 scale,
+                look,
             )?;
             vec![]
         }
@@ -64,12 +67,22 @@ fn draw<DB: DrawingBackend>(
     Ok(out)
 }
 
-/// The SVG text of `c`.
+/// The SVG text of `c` in the paper look.
 pub fn svg(c: &Content, inputs: &Inputs, size: (u32, u32)) -> anyhow::Result<String> {
+    svg_in(c, inputs, size, &Look::paper())
+}
+
+/// The SVG text of `c` in `look`.
+pub fn svg_in(
+    c: &Content,
+    inputs: &Inputs,
+    size: (u32, u32),
+    look: &Look,
+) -> anyhow::Result<String> {
     let mut text = String::new();
     let cal = {
         let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
-        draw(root, c, inputs, scale_of(size))?
+        draw(root, c, inputs, scale_of(size), look)?
     };
     if !cal.is_empty() {
         let meta = format!(
@@ -85,12 +98,22 @@ pub fn svg(c: &Content, inputs: &Inputs, size: (u32, u32)) -> anyhow::Result<Str
     Ok(text)
 }
 
-/// The PNG bytes of `c`.
+/// The PNG bytes of `c` in the paper look.
 pub fn png(c: &Content, inputs: &Inputs, size: (u32, u32)) -> anyhow::Result<Vec<u8>> {
+    png_in(c, inputs, size, &Look::paper())
+}
+
+/// The PNG bytes of `c` in `look`.
+pub fn png_in(
+    c: &Content,
+    inputs: &Inputs,
+    size: (u32, u32),
+    look: &Look,
+) -> anyhow::Result<Vec<u8>> {
     let mut rgb = vec![255u8; size.0 as usize * size.1 as usize * 3];
     {
         let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
-        draw(root, c, inputs, scale_of(size))?;
+        draw(root, c, inputs, scale_of(size), look)?;
     }
     encode_png(&rgb, size)
 }
@@ -136,14 +159,15 @@ pub fn render(
     dir: &Path,
     format: Format,
     size: (u32, u32),
+    look: &Look,
 ) -> anyhow::Result<Vec<PathBuf>> {
     let c = super::content(name, inputs)?;
     let mut out = Vec::new();
     for ext in format.extensions() {
         let path = dir.join(format!("{name}.{ext}"));
         let bytes = match *ext {
-            "svg" => svg(&c, inputs, size)?.into_bytes(),
-            _ => png(&c, inputs, size)?,
+            "svg" => svg_in(&c, inputs, size, look)?.into_bytes(),
+            _ => png_in(&c, inputs, size, look)?,
         };
         write_atomic(&path, &bytes)?;
         out.push(path);
