@@ -3,7 +3,8 @@
 //! responses of the thesis' Figs 4.1–4.4, the Bode plot, mode-shape
 //! drawings and a contact sheet, the load sweep, the speed map, the Rayleigh
 //! curve and the ride-comfort spectrum ([`catalogue`]), and the kinematic
-//! curves over bump travel ([`mod@kinematics`]). SVGs carry each
+//! curves over bump travel ([`mod@kinematics`]); PNGs are the SVGs
+//! rasterised ([`rasterise`]). SVGs carry each
 //! panel's axis calibration in a `<metadata id="wishbone-axes">` element
 //! (JSON), so a curve's pixels map back to numbers.
 
@@ -12,6 +13,7 @@ pub mod chart;
 pub mod kinematics;
 pub mod modes;
 pub mod output;
+pub mod rasterise;
 pub mod style;
 pub mod time;
 

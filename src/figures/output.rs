@@ -1,8 +1,9 @@
 //! Figure files: SVG through plotters' SVG backend (text as `<text>`, no
 //! font needed to read it; the axis calibration appended as metadata) and
-//! PNG through the bitmap backend with the embedded font, encoded with the
-//! `png` crate. Files are written to a temporary name and renamed, so a
-//! failed figure leaves nothing half-written.
+//! PNG rasterised from that SVG, anti-aliased, by resvg with the embedded
+//! font ([`super::rasterise`]), encoded with the `png` crate. Files are
+//! written to a temporary name and renamed, so a failed figure leaves
+//! nothing half-written.
 
 use super::chart::{Calibration, draw_figure};
 use super::modes::draw_mode_grid;
@@ -103,19 +104,14 @@ pub fn png(c: &Content, inputs: &Inputs, size: (u32, u32)) -> anyhow::Result<Vec
     png_in(c, inputs, size, &Look::paper())
 }
 
-/// The PNG bytes of `c` in `look`.
+/// The PNG bytes of `c` in `look`: its SVG, rasterised.
 pub fn png_in(
     c: &Content,
     inputs: &Inputs,
     size: (u32, u32),
     look: &Look,
 ) -> anyhow::Result<Vec<u8>> {
-    let mut rgb = vec![255u8; size.0 as usize * size.1 as usize * 3];
-    {
-        let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
-        draw(root, c, inputs, scale_of(size), look)?;
-    }
-    encode_png(&rgb, size)
+    super::rasterise::png(&svg_in(c, inputs, size, look)?)
 }
 
 /// PNG-encodes an RGB buffer.
@@ -162,12 +158,14 @@ pub fn render(
     look: &Look,
 ) -> anyhow::Result<Vec<PathBuf>> {
     let c = super::content(name, inputs)?;
+    // One drawing: the PNG is the SVG rasterised.
+    let svg = svg_in(&c, inputs, size, look)?;
     let mut out = Vec::new();
     for ext in format.extensions() {
         let path = dir.join(format!("{name}.{ext}"));
         let bytes = match *ext {
-            "svg" => svg_in(&c, inputs, size, look)?.into_bytes(),
-            _ => png_in(&c, inputs, size, look)?,
+            "svg" => svg.clone().into_bytes(),
+            _ => super::rasterise::png(&svg)?,
         };
         write_atomic(&path, &bytes)?;
         out.push(path);
