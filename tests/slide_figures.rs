@@ -56,9 +56,18 @@ fn every_slide_text_is_at_least_18_pt() {
         let path = e.unwrap().path();
         let svg = std::fs::read_to_string(&path).unwrap();
         let texts = text_points(&svg);
-        assert!(texts.len() >= 3, "{}: {} texts", path.display(), texts.len());
+        assert!(
+            texts.len() >= 3,
+            "{}: {} texts",
+            path.display(),
+            texts.len()
+        );
         for (pt, text) in texts {
-            assert!(pt >= 18.0 - 1e-9, "{}: `{text}` is {pt:.1} pt", path.display());
+            assert!(
+                pt >= 18.0 - 1e-9,
+                "{}: `{text}` is {pt:.1} pt",
+                path.display()
+            );
         }
         count += 1;
     }
@@ -67,14 +76,26 @@ fn every_slide_text_is_at_least_18_pt() {
     ok(
         dir.path(),
         &[
-            "figures", "--style", "slide", "--size", "1000x700", "--only", "bode", "--only",
-            "mode_sheet", "--out", "t",
+            "figures",
+            "--style",
+            "slide",
+            "--size",
+            "1000x700",
+            "--only",
+            "bode",
+            "--only",
+            "mode_sheet",
+            "--out",
+            "t",
         ],
     );
     for name in ["bode", "mode_sheet"] {
         let svg = std::fs::read_to_string(dir.path().join(format!("t/{name}.svg"))).unwrap();
         let (pt, text) = smallest(&svg);
-        assert!(pt >= 18.0 - 1e-9, "{name} at 1000x700: `{text}` is {pt:.2} pt");
+        assert!(
+            pt >= 18.0 - 1e-9,
+            "{name} at 1000x700: `{text}` is {pt:.2} pt"
+        );
     }
 }
 
@@ -87,12 +108,20 @@ fn paper_is_the_default_and_font_scale_scales_the_text() {
     ok(dir.path(), &["figures", "--only", "bode", "--out", "d"]);
     ok(
         dir.path(),
-        &["figures", "--only", "bode", "--style", "paper", "--out", "p"],
+        &[
+            "figures", "--only", "bode", "--style", "paper", "--out", "p",
+        ],
     );
     ok(
         dir.path(),
         &[
-            "figures", "--only", "bode", "--font-scale", "1.5", "--out", "f",
+            "figures",
+            "--only",
+            "bode",
+            "--font-scale",
+            "1.5",
+            "--out",
+            "f",
         ],
     );
     let read = |d: &str| std::fs::read_to_string(dir.path().join(d).join("bode.svg")).unwrap();

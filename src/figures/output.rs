@@ -157,7 +157,7 @@ pub fn render(
     size: (u32, u32),
     look: &Look,
 ) -> anyhow::Result<Vec<PathBuf>> {
-    let c = super::content(name, inputs)?;
+    let c = super::content_in(name, inputs, look)?;
     // One drawing: the PNG is the SVG rasterised.
     let svg = svg_in(&c, inputs, size, look)?;
     let mut out = Vec::new();

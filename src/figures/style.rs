@@ -212,7 +212,7 @@ impl Look {
             y_area_px: (3.4 * 30.0 + 32.0) * E,
             x_ticks: 6,
             y_ticks: 5,
-            detail_lines: 3,
+            detail_lines: 1,
         }
     }
 
