@@ -5,10 +5,11 @@
 //! map (eq 3.34), the Rayleigh ξ(ω) curve (eq 3.37) and the ride-comfort
 //! spectrum with the ISO 2631-1 W_k weighting.
 
-use super::chart::{Figure, Mark, Panel, Series};
+use super::chart::{Figure, Mark, Panel, Series, num};
 use super::style::{self, model_rgb};
 use crate::analysis::iso2631::wk_gain;
 use crate::analysis::suite::SceneAnalyses;
+use crate::dynamics::RoadProfile;
 use crate::dynamics::{Channel, ChannelSample};
 use std::f64::consts::TAU;
 
@@ -26,12 +27,49 @@ fn series(name: String, rgb: style::Rgb, points: Vec<(f64, f64)>, dashed: bool) 
     }
 }
 
+/// The road a run drives over, in words with its size in mm.
+pub fn road_words(road: &RoadProfile) -> String {
+    let mm = |m: f64| num(1e3 * m, 4);
+    match road {
+        RoadProfile::Sine {
+            wavelength_m,
+            amplitude_m,
+        } => format!(
+            "sine road (Y = {} mm, L_r = {} m)",
+            mm(*amplitude_m),
+            num(*wavelength_m, 4)
+        ),
+        RoadProfile::Bump {
+            length_m, height_m, ..
+        } => format!("{} mm bump, {} m long", mm(*height_m), num(*length_m, 4)),
+        RoadProfile::Step { height_m, .. } => format!("{} mm step", mm(*height_m)),
+        RoadProfile::Random(r) => format!("ISO 8608 class {:?} road", r.class),
+    }
+}
+
+/// "the `model` model on `road` at `speed` km/h".
+fn run_words(model: &str, road: &RoadProfile, speed_kmh: f64) -> String {
+    format!(
+        "{model} model, {} at {} km/h",
+        road_words(road),
+        num(speed_kmh, 6)
+    )
+}
+
 /// Thesis Figs 4.1/4.2: road, wheel and body displacement of one model.
-pub fn displacements(model: &str, speed_kmh: f64, run: &[ChannelSample]) -> Figure {
+pub fn displacements(
+    model: &str,
+    road: &RoadProfile,
+    speed_kmh: f64,
+    run: &[ChannelSample],
+) -> Figure {
     let pts = |f: fn(&ChannelSample) -> f64| run.iter().map(|c| (c.time_s, 1e3 * f(c))).collect();
     let c = model_rgb(model);
     Figure {
-        title: format!("Displacements vs time — {model}, V = {speed_kmh} km/h"),
+        title: format!(
+            "Displacements vs time — {}",
+            run_words(model, road, speed_kmh)
+        ),
         panels: vec![Panel {
             x_label: "time t (s)".into(),
             y_label: "displacement (mm)".into(),
@@ -57,7 +95,12 @@ pub fn displacements(model: &str, speed_kmh: f64, run: &[ChannelSample]) -> Figu
 }
 
 /// Thesis Figs 4.3/4.4: body displacement, velocity and acceleration.
-pub fn body_motion(model: &str, speed_kmh: f64, run: &[ChannelSample]) -> Figure {
+pub fn body_motion(
+    model: &str,
+    road: &RoadProfile,
+    speed_kmh: f64,
+    run: &[ChannelSample],
+) -> Figure {
     let c = model_rgb(model);
     let panel = |label: &str, f: fn(&ChannelSample) -> f64| Panel {
         x_label: "time t (s)".into(),
@@ -72,7 +115,8 @@ pub fn body_motion(model: &str, speed_kmh: f64, run: &[ChannelSample]) -> Figure
     };
     Figure {
         title: format!(
-            "Body displacement, velocity and acceleration — {model}, V = {speed_kmh} km/h"
+            "Body displacement, velocity and acceleration — {}",
+            run_words(model, road, speed_kmh)
         ),
         panels: vec![
             panel("displacement (mm)", |s| 1e3 * s.body_displacement_m),
@@ -158,8 +202,20 @@ pub fn bode(a: &SceneAnalyses) -> Figure {
     }
 }
 
-/// ω of the first modes versus load factor λ per load case.
-pub fn load_sweep(a: &SceneAnalyses) -> Figure {
+/// Natural frequencies drawn per load case: body, wheel and the first link modes.
+pub const SWEEP_MODES_DRAWN: usize = 4;
+
+/// ω of the lowest [`SWEEP_MODES_DRAWN`] modes against the load factor λ
+/// (log axes, so the cases buckling at λ ≈ 3 and at λ ≈ 400 are both
+/// visible), one colour and line style per case; the mode the load
+/// softens falls towards zero at the case's buckling load λ_cr (marked in
+/// its colour; λ = 1, the case's own loads, in grey).
+///
+/// Cases whose sweeps end within 5 % of each other (braking on the level
+/// and downhill braking at two speeds: nearly one curve) take turns at
+/// solid, dashed and marked lines so each stays visible. `compact` (slides)
+/// leaves out the per-case λ_cr notes: the marks carry them.
+pub fn load_sweep(a: &SceneAnalyses, compact: bool) -> Figure {
     let palette = [
         (60, 130, 230),
         (240, 140, 30),
@@ -174,40 +230,86 @@ pub fn load_sweep(a: &SceneAnalyses) -> Figure {
         (0, 90, 160),
         (200, 120, 120),
     ];
-    let mut panels: Vec<Panel> = (0..2)
-        .map(|k| Panel {
-            x_label: "load as a share of the buckling load, 100 λ/λ_cr (%)".into(),
-            y_label: format!("ω{} (rad/s)", k + 1),
-            ..Panel::default()
-        })
-        .collect();
-    let mut notes = vec![];
+    let mut p = Panel {
+        x_label: "load factor λ (× the case's link loads)".into(),
+        y_label: format!(
+            "ω₁ body, ω₂ wheel, ω₃…ω{} links (rad/s)",
+            subscript(SWEEP_MODES_DRAWN)
+        ),
+        x_log: true,
+        y_log: true,
+        marks: vec![Mark {
+            x: 1.0,
+            rgb: style::MARK,
+        }],
+        ..Panel::default()
+    };
+    let mut notes = vec![("grey line: λ = 1".to_string(), style::MARK)];
+    let end = |sw: &crate::analysis::load_sweep::CaseSweep| {
+        sw.buckling
+            .as_ref()
+            .map(|b| b.load_factor)
+            .or(sw.load_factors.last().copied())
+            .unwrap_or(1.0)
+    };
     for (i, sw) in a.sweeps.iter().enumerate() {
+        // Earlier cases ending within 5 % of this one: its turn of style.
+        let turn = a.sweeps[..i]
+            .iter()
+            .filter(|o| (end(o) / end(sw) - 1.0).abs() < 0.05)
+            .count();
         let c = palette[i % palette.len()];
         let name = match sw.case.speed_kmh {
-            Some(v) => format!("{} {v} km/h", sw.case.name),
+            Some(v) => format!("{} {} km/h", sw.case.name, num(v, 6)),
             None => sw.case.name.clone(),
         };
-        let Some(b) = &sw.buckling else {
-            notes.push((format!("{name}: no buckling (not shown)"), c));
-            continue;
-        };
-        for (k, p) in panels.iter_mut().enumerate() {
+        let modes = sw
+            .natural_frequencies_rad_s
+            .iter()
+            .map(Vec::len)
+            .min()
+            .unwrap_or(0)
+            .min(SWEEP_MODES_DRAWN);
+        for k in 0..modes {
             let pts = sw
                 .load_factors
                 .iter()
                 .zip(&sw.natural_frequencies_rad_s)
-                .filter_map(|(l, w)| w.get(k).map(|w| (100.0 * l / b.load_factor, *w)))
+                .filter(|(l, _)| **l > 0.0)
+                .map(|(l, w)| (*l, w[k]))
                 .collect();
-            p.series.push(series(name.clone(), c, pts, false));
+            let at = p.series.len();
+            p.series.push(series(name.clone(), c, pts, turn % 3 == 1));
+            if turn % 3 == 2 {
+                p.marked.push(at);
+            }
         }
-        notes.push((format!("{name}: λ_cr = {:.3}", b.load_factor), c));
+        match &sw.buckling {
+            Some(b) => {
+                p.marks.push(Mark {
+                    x: b.load_factor,
+                    rgb: c,
+                });
+                if !compact {
+                    notes.push((format!("{name}: λ_cr = {}", num(b.load_factor, 4)), c));
+                }
+            }
+            None => notes.push((format!("{name}: no buckling"), c)),
+        }
     }
     Figure {
-        title: "Load sweep: natural frequencies as the link loads grow towards buckling".into(),
-        panels,
+        title: "Load sweep: link loads soften a mode to zero at buckling (λ_cr)".into(),
+        panels: vec![p],
         notes,
     }
+}
+
+/// `n` in subscript digits.
+fn subscript(n: usize) -> String {
+    format!("{n}")
+        .chars()
+        .map(|d| ['₀', '₁', '₂', '₃', '₄', '₅', '₆', '₇', '₈', '₉'][d as usize - '0' as usize])
+        .collect()
 }
 
 /// Steady-state amplitudes versus speed on the sine road, exciting speeds marked.
@@ -262,8 +364,13 @@ pub fn speed_map(a: &SceneAnalyses) -> Option<Figure> {
     })
 }
 
-/// The Rayleigh damping ratio ξ(f) with each model's modes marked.
-pub fn rayleigh(a: &SceneAnalyses) -> Figure {
+/// Points per decade of the Rayleigh curve.
+const RAYLEIGH_POINTS_PER_DECADE: f64 = 60.0;
+
+/// The Rayleigh damping ratio ξ(f) (eq 3.37, the model's own
+/// [`crate::model::Rayleigh::ratio_at`]) from 0.1 Hz to past the highest of
+/// the `shown` lowest modes of each model, every one of those modes marked.
+pub fn rayleigh(a: &SceneAnalyses, shown: usize) -> Figure {
     let mut p = Panel {
         x_label: "frequency f (Hz)".into(),
         y_label: "damping ratio ξ (–)".into(),
@@ -272,36 +379,44 @@ pub fn rayleigh(a: &SceneAnalyses) -> Figure {
         ..Panel::default()
     };
     let mut notes = vec![];
+    // One grid for every model, so equal curves lie on each other (and are
+    // drawn so both show).
+    let top_hz = a
+        .models
+        .iter()
+        .flat_map(|m| m.rayleigh.modes.iter().take(shown.max(1)))
+        .map(|d| d.natural_frequency_rad_s / TAU)
+        .fold(30.0, f64::max);
+    let (lo, hi) = (0.1f64.log10(), (1.25 * top_hz).log10());
+    let n = ((hi - lo) * RAYLEIGH_POINTS_PER_DECADE).ceil() as usize + 1;
     for m in &a.models {
         let c = model_rgb(&m.name);
         let r = &m.rayleigh;
-        let pts = r
-            .frequencies_rad_s
-            .iter()
-            .map(|w| w / TAU)
-            .zip(r.damping_ratios.iter().copied())
+        let modes: Vec<_> = r.modes.iter().take(shown.max(1)).collect();
+        let pts = (0..n)
+            .map(|i| {
+                let f = 10f64.powf(lo + (hi - lo) * i as f64 / (n - 1) as f64);
+                (f, r.damping.ratio_at(TAU * f))
+            })
             .collect();
         p.series
             .push(series(format!("{} ξ(ω)", m.name), c, pts, false));
-        for d in r
-            .modes
-            .iter()
-            .filter(|d| d.natural_frequency_rad_s / TAU <= 30.0)
-        {
+        for d in &modes {
             p.marks.push(Mark {
                 x: d.natural_frequency_rad_s / TAU,
                 rgb: c,
             });
-            notes.push((
-                format!(
-                    "{} mode {}: ξ = {:.3}",
-                    m.name,
-                    d.mode_index + 1,
-                    d.damping_ratio
-                ),
-                c,
-            ));
         }
+        let xi: Vec<String> = modes.iter().map(|d| num(d.damping_ratio, 3)).collect();
+        notes.push((
+            format!(
+                "{}: ξ = {} (modes 1–{})",
+                m.name,
+                xi.join(", "),
+                modes.len()
+            ),
+            c,
+        ));
     }
     Figure {
         title: "Rayleigh damping ξ(ω) = a₁/(2ω) + a₂ω/2 (eq 3.37)".into(),
@@ -355,7 +470,8 @@ pub fn comfort(a: &SceneAnalyses) -> Figure {
     Figure {
         title: format!(
             "Ride comfort: W_k-weighted body acceleration on an ISO 8608 class {:?} road at {} km/h",
-            a.comfort_class, a.comfort_speed_kmh
+            a.comfort_class,
+            num(a.comfort_speed_kmh, 6)
         ),
         panels: vec![psd, wk],
         notes,

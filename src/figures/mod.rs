@@ -84,8 +84,19 @@ fn published<'a>(s: &'a WishboneScene, m: &SolvedModel) -> Option<&'a Vec<f64>> 
     s.reference.natural_frequencies_rad_s.get(&m.model.name)
 }
 
-/// The content of figure `name` (one of [`names`]).
+/// The content of figure `name` (one of [`names`]) for the paper look.
 pub fn content<'a>(name: &str, inputs: &Inputs<'a>) -> anyhow::Result<Content<'a>> {
+    content_in(name, inputs, &style::Look::paper())
+}
+
+/// The content of figure `name` for `look` (a slide leaves out notes the
+/// picture shows otherwise).
+pub fn content_in<'a>(
+    name: &str,
+    inputs: &Inputs<'a>,
+    look: &style::Look,
+) -> anyhow::Result<Content<'a>> {
+    let compact = look.style == style::Style::Slide;
     let s = inputs.scene;
     let a = inputs.analyses;
     let view = &s.view;
@@ -97,6 +108,7 @@ pub fn content<'a>(name: &str, inputs: &Inputs<'a>) -> anyhow::Result<Content<'a
                 let run = time::response(s, inputs.models, m, v)?;
                 return Ok(Content::Chart(catalogue::displacements(
                     &m.model.name,
+                    &s.road,
                     v,
                     &run,
                 )));
@@ -105,6 +117,7 @@ pub fn content<'a>(name: &str, inputs: &Inputs<'a>) -> anyhow::Result<Content<'a
                 let run = time::response(s, inputs.models, m, v)?;
                 return Ok(Content::Chart(catalogue::body_motion(
                     &m.model.name,
+                    &s.road,
                     v,
                     &run,
                 )));
@@ -113,16 +126,16 @@ pub fn content<'a>(name: &str, inputs: &Inputs<'a>) -> anyhow::Result<Content<'a
     }
     let drawn = format!(
         "front view, drawn ×{} at +max over the undeformed ghost",
-        view.magnification
+        chart::num(view.magnification, 6)
     );
     Ok(match name {
         "bode" => Content::Chart(catalogue::bode(a)),
-        "load_sweep" => Content::Chart(catalogue::load_sweep(a)),
+        "load_sweep" => Content::Chart(catalogue::load_sweep(a, compact)),
         "speed_map" => Content::Chart(
             catalogue::speed_map(a)
                 .ok_or_else(|| anyhow::anyhow!("the speed map needs a sine road"))?,
         ),
-        "rayleigh" => Content::Chart(catalogue::rayleigh(a)),
+        "rayleigh" => Content::Chart(catalogue::rayleigh(a, view.modes_per_model)),
         "comfort" => Content::Chart(catalogue::comfort(a)),
         "kinematics" => Content::Chart(kinematics::kinematics(s)?),
         "mode_sheet" => Content::Modes(
