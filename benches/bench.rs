@@ -306,7 +306,7 @@ fn best_ms(reps: usize, mut f: impl FnMut()) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// The static figures (plotters) and animation frames (tiny-skia)
+/// The static figures (plotters; PNG rasterised by resvg) and animation frames (tiny-skia)
 /// of the thesis scene, without the viewer.
 fn presentation() {
     use wishbone::animate::{Settings, Subject, render};
@@ -368,6 +368,8 @@ fn presentation() {
                 size: (800, 450),
                 cycles: 1.0,
                 view,
+                magnify: 1.0,
+                slow_motion: 1.0,
             };
             let mut short = s.as_ref().clone();
             short.simulation.duration_s = 29.0 / 30.0;

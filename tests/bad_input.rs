@@ -961,6 +961,24 @@ const CASES: &[Case] = &[
     ),
     thesis(
         "animate",
+        &["--mode", "fe:1", "--out", "a.gif", "--magnify", "0.5"],
+        "--magnify",
+        "must be in [1, 100], got 0.5",
+    ),
+    thesis(
+        "animate",
+        &["--mode", "fe:1", "--out", "a.gif", "--slow-motion", "0"],
+        "--slow-motion",
+        "must be in [0.1, 100], got 0",
+    ),
+    thesis(
+        "animate",
+        &["--mode", "fe:1", "--out", "a.gif", "--fps", "60"],
+        "--fps",
+        "a GIF cannot play 60 fps",
+    ),
+    thesis(
+        "animate",
         &["--mode", "fe:1", "--out", "a.mp4", "--size", "801x450"],
         "--out",
         "needs an even --size",

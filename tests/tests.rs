@@ -2,11 +2,13 @@
 //! numerical kernels live next to the code (`cargo test --lib`).
 
 mod analysis;
+mod animation_timing;
 mod bad_input;
 mod closed_form;
 mod cluster;
 mod determinism;
 mod exact_animation;
+mod figure_content;
 mod fuzz;
 mod hardpoint_io;
 mod invariants;

@@ -5,7 +5,9 @@
 //! to the body drives the 3-D linkage each frame) from the front or an iso
 //! camera ([`raster`]), and
 //! written as a looping GIF ([`encode::Gif`]) or, through `ffmpeg`, an MP4
-//! ([`encode::Mp4`]).
+//! ([`encode::Mp4`]). `magnify` draws the motion larger (a wheel's 15 mm
+//! is 5 px at true scale) and `slow_motion` stretches time (a bump impact
+//! falls in 1–2 frames at real time); both are written in the caption.
 
 pub mod encode;
 pub mod raster;
@@ -54,6 +56,27 @@ pub struct Settings {
     pub cycles: f64,
     /// Camera.
     pub view: View,
+    /// Displacements drawn this many times larger (1: true scale).
+    pub magnify: f64,
+    /// Time shown this many times slower (1: real time).
+    pub slow_motion: f64,
+}
+
+/// How a frame is drawn, for its caption: the camera, the magnification
+/// and the time scale ("iso view, motion ×5, slow motion ×1/4").
+pub fn drawing_words(set: &Settings) -> String {
+    let mut out = match set.view {
+        View::Front => "front view".to_string(),
+        View::Iso => "iso view".to_string(),
+    };
+    let num = crate::figures::chart::num;
+    if set.magnify != 1.0 {
+        out += &format!(", motion ×{}", num(set.magnify, 4));
+    }
+    if set.slow_motion != 1.0 {
+        out += &format!(", slow motion ×1/{}", num(set.slow_motion, 4));
+    }
+    out
 }
 
 /// The frames of an animation, handed one by one (RGB, row-major) to `sink`;
@@ -162,17 +185,24 @@ fn mode_frames(
         .pop()
         .expect("mode exists");
     let phi = m.modes.shape(number - 1);
-    let k = mode_scale(m, &phi, s.view.magnification);
+    let drawn_x = s.view.magnification * set.magnify;
+    let k = mode_scale(m, &phi, drawn_x);
     let ghost = design_state(rig);
     let t = text_px(set);
+    let view = match set.view {
+        View::Front => "front-view",
+        View::Iso => "iso-view",
+    };
+    let period_s = s.view.mode_period_s * set.slow_motion;
     let caption = vec![
         (c.title(), t),
         (c.detail(), 0.7 * t),
         (
             format!(
-                "front-view drawing ×{} (peak {:.0} mm drawn), undeformed ghost in grey",
-                s.view.magnification,
-                1e3 * k * drawn_state(m, &phi, 1.0, 1.0).peak_m()
+                "{view} drawing ×{} (peak {:.0} mm drawn), undeformed ghost in grey, one period in {} s",
+                crate::figures::chart::num(drawn_x, 4),
+                1e3 * k * drawn_state(m, &phi, 1.0, 1.0).peak_m(),
+                crate::figures::chart::num(period_s, 4)
             ),
             0.6 * t,
         ),
@@ -180,10 +210,10 @@ fn mode_frames(
     let fit = fit_for(
         &rig.front,
         set,
-        s.view.magnification * crate::drawing::MODE_AMPLITUDE_M,
+        drawn_x * crate::drawing::MODE_AMPLITUDE_M,
         3.6 * t,
     );
-    let n = ((set.fps * s.view.mode_period_s * set.cycles).round() as usize).max(2);
+    let n = ((set.fps * period_s * set.cycles).round() as usize).max(2);
     let mut anim = ExactAnimation::new(rig, m, format!("mode {number} of `{}`", m.model.name));
     for i in 0..n {
         let x = i as f64 / n as f64;
@@ -228,8 +258,9 @@ fn response_frames(
 ) -> anyhow::Result<usize> {
     let spec = crate::scene::durations::run_spec(s, models, speed_kmh);
     let road = road_input(&s.road, speed_kmh);
+    // Simulated time per frame: slow motion shows less of it.
     let mut keep = AtFrames {
-        period_s: 1.0 / set.fps,
+        period_s: 1.0 / (set.fps * set.slow_motion),
         next_s: 0.0,
         states: Vec::new(),
     };
@@ -237,18 +268,33 @@ fn response_frames(
         .map_err(|e| anyhow::anyhow!("model `{}` at {speed_kmh} km/h: {e}", m.model.name))?;
     let ghost = design_state(rig);
     let t = text_px(set);
-    let fit = fit_for(&rig.front, set, 0.06, 3.0 * t);
+    let out = m.model.outputs.as_ref().expect("outputs");
+    // The picture holds the largest magnified excursion of the run.
+    let excursion_m = keep
+        .states
+        .iter()
+        .map(|(_, q, h)| q[out.wheel_dof].abs().max(h.abs()))
+        .fold(0.0, f64::max);
+    let fit = fit_for(
+        &rig.front,
+        set,
+        (set.magnify * excursion_m + 0.02).max(0.06),
+        3.0 * t,
+    );
     let n = keep.states.len();
     let mut anim = ExactAnimation::new(
         rig,
         m,
         format!("model `{}` at {speed_kmh} km/h", m.model.name),
     );
-    let out = m.model.outputs.as_ref().expect("outputs");
+    let how = drawing_words(set);
     for (time, q, h) in &keep.states {
-        let st = anim.state(q, 1.0, s.view.magnification, || format!("t = {time:.2} s"));
+        let st = anim.state(q, set.magnify, s.view.magnification, || {
+            format!("t = {time:.2} s")
+        });
         warn(&mut anim);
         let wheel_dz_m = q[out.wheel_dof];
+        let body_dz_m = st.body_dz_m / set.magnify;
         let caption = vec![
             (
                 format!("{} at {speed_kmh} km/h — t = {time:.2} s", m.model.name),
@@ -256,11 +302,16 @@ fn response_frames(
             ),
             (
                 format!(
-                    "body {:+.1} mm, wheel {:+.1} mm, road {:+.1} mm (true scale, exact linkage; link bending ×{}){}",
-                    1e3 * st.body_dz_m,
+                    "body {:+.1} mm, wheel {:+.1} mm, road {:+.1} mm ({how}{}, exact linkage; link bending ×{}){}",
+                    1e3 * body_dz_m,
                     1e3 * wheel_dz_m,
                     1e3 * h,
-                    s.view.magnification,
+                    if set.magnify == 1.0 {
+                        ", true scale"
+                    } else {
+                        ""
+                    },
+                    crate::figures::chart::num(s.view.magnification, 4),
                     match &st.clamp {
                         Some(c) => format!(
                             " — travel beyond reach, linkage drawn at {:+.1} mm",
@@ -272,7 +323,43 @@ fn response_frames(
                 0.65 * t,
             ),
         ];
-        sink(&frame(rig, set, &fit, &ghost, &st, *h, &caption)?)?;
+        sink(&frame(
+            rig,
+            set,
+            &fit,
+            &ghost,
+            &st,
+            set.magnify * *h,
+            &caption,
+        )?)?;
     }
     Ok(n)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn set(view: View, magnify: f64, slow_motion: f64) -> Settings {
+        Settings {
+            fps: 30.0,
+            size: (320, 180),
+            cycles: 1.0,
+            view,
+            magnify,
+            slow_motion,
+        }
+    }
+
+    /// The caption names the camera, and the magnification and time scale
+    /// when they are not 1.
+    #[test]
+    fn the_caption_says_how_the_frame_is_drawn() {
+        assert_eq!(drawing_words(&set(View::Front, 1.0, 1.0)), "front view");
+        assert_eq!(drawing_words(&set(View::Iso, 1.0, 1.0)), "iso view");
+        assert_eq!(
+            drawing_words(&set(View::Iso, 5.0, 4.0)),
+            "iso view, motion ×5, slow motion ×1/4"
+        );
+    }
 }

@@ -27,9 +27,15 @@ pub struct AnimateArgs {
     /// Output file, `.gif` or `.mp4`.
     #[arg(long, value_name = "FILE")]
     out: PathBuf,
-    /// Frames per second, in [1, 120].
+    /// Frames per second, in [1, 120] (a GIF at most 50).
     #[arg(long, default_value_t = 30.0)]
     fps: f64,
+    /// Displacements drawn this many times larger, in [1, 100].
+    #[arg(long, value_name = "F", default_value_t = 1.0)]
+    magnify: f64,
+    /// Time shown this many times slower, in [0.1, 100].
+    #[arg(long, value_name = "F", default_value_t = 1.0)]
+    slow_motion: f64,
     /// Frame size in pixels, WxH.
     #[arg(long, value_name = "WxH", default_value = "800x450")]
     size: String,
@@ -115,6 +121,25 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<ExitCode> {
     if !(1.0..=120.0).contains(&args.fps) {
         anyhow::bail!("{file}: --fps: must be in [1, 120], got {}", args.fps);
     }
+    if ext == "gif" && args.fps > crate::animate::encode::GIF_MAX_FPS {
+        anyhow::bail!(
+            "{file}: --fps: a GIF cannot play {} fps (its frame delays are whole centiseconds, and \
+             browsers slow delays under 2 cs to 10 cs): use --fps 50 or less, or write an .mp4",
+            args.fps
+        );
+    }
+    if !(args.magnify.is_finite() && (1.0..=100.0).contains(&args.magnify)) {
+        anyhow::bail!(
+            "{file}: --magnify: must be in [1, 100], got {}",
+            args.magnify
+        );
+    }
+    if !(args.slow_motion.is_finite() && (0.1..=100.0).contains(&args.slow_motion)) {
+        anyhow::bail!(
+            "{file}: --slow-motion: must be in [0.1, 100], got {}",
+            args.slow_motion
+        );
+    }
     if !(args.cycles.is_finite() && (0.25..=100.0).contains(&args.cycles)) {
         anyhow::bail!(
             "{file}: --cycles: must be in [0.25, 100], got {}",
@@ -136,7 +161,13 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<ExitCode> {
         size,
         cycles: args.cycles,
         view,
+        magnify: args.magnify,
+        slow_motion: args.slow_motion,
     };
+    // Into a missing folder, as `figures` does.
+    let dir = crate::atomic_file::folder_of(&args.out);
+    std::fs::create_dir_all(dir)
+        .map_err(|e| anyhow::anyhow!("{file}: --out: {}: cannot create: {e}", dir.display()))?;
     let (frames, path) = if ext == "gif" {
         let mut gif = Gif::create(&args.out, size, args.fps)
             .map_err(|e| anyhow::anyhow!("{file}: --out: {e}"))?;
