@@ -147,7 +147,7 @@ fn no_figure_text_reads_as_noise() {
 /// The thesis' corner is a parallelogram (equal parallel arms): camber and
 /// toe stay 0 over the whole travel (closed form); `kinematics --json`
 /// gives round-off of at most 10⁻⁹°. The figure draws both flat at 0 and
-/// says "= 0 (constant)", on a ±1° axis, where the half-track change (a
+/// says "— constant 0", on a ±1° axis, where the half-track change (a
 /// real curve, mm) keeps its shape.
 #[test]
 fn a_parallelogram_draws_its_camber_flat_at_zero() {
@@ -168,7 +168,7 @@ fn a_parallelogram_draws_its_camber_flat_at_zero() {
             p["series"][0][0].as_str().unwrap(),
             p["series"][0][1].as_str().unwrap(),
         );
-        assert!(name.ends_with("= 0 (constant)"), "{what}: legend `{name}`");
+        assert!(name.ends_with("— constant 0"), "{what}: legend `{name}`");
         assert_eq!(
             (
                 p["y"]["v0"].as_f64().unwrap(),
@@ -186,7 +186,7 @@ fn a_parallelogram_draws_its_camber_flat_at_zero() {
     }
     let half = &cal[2];
     assert!(!half["series"][0][0].as_str().unwrap().contains("constant"));
-    assert!(texts(&svg).iter().any(|t| t.contains("= 0 (constant)")));
+    assert!(texts(&svg).iter().any(|t| t.contains("— constant 0")));
 }
 
 /// Time-response titles name the model and the road: the thesis' sine
