@@ -79,8 +79,8 @@ fn a_gif_above_50_fps_is_refused_naming_why() {
 }
 
 /// 1 s of the rigid model at 80 km/h at 10 fps is 11 frames (both ends);
-/// slowed ×2, the same second is 21 frames; magnified ×20, the drawing
-/// moves further between the first frame and the sixth than at true scale.
+/// slowed ×2, the same second is 21 frames; magnified ×5, the tyre moves
+/// further in the picture than at true scale.
 #[test]
 fn slow_motion_shows_more_frames_and_magnify_moves_the_drawing() {
     let dir = tempfile::tempdir().unwrap();
@@ -104,14 +104,36 @@ fn slow_motion_shows_more_frames_and_magnify_moves_the_drawing() {
     };
     let (d1, f1) = run("a.gif", &[]);
     let (d2, _) = run("b.gif", &["--slow-motion", "2"]);
-    let (_, f3) = run("c.gif", &["--magnify", "20"]);
+    let (_, f3) = run("c.gif", &["--magnify", "5"]);
     assert_eq!((d1.len(), d2.len()), (11, 21));
     assert!(d1.iter().all(|&d| d == 10));
     assert_eq!(f3.len(), 11);
-    let differ = |a: &[u8], b: &[u8]| a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
-    let (true_scale, magnified) = (differ(&f1[0], &f1[5]), differ(&f3[0], &f3[5]));
+    // How far the tyre's lowest pixel row (the tyre's colour, 55 55 60)
+    // travels over the second: magnified ×5 (and the picture zoomed out
+    // to hold it) it moves at least twice as far as at true scale.
+    let travel = |frames: &[Vec<u8>]| {
+        let rows: Vec<usize> = frames
+            .iter()
+            .map(|f| {
+                f.chunks(4)
+                    .enumerate()
+                    .filter(|(_, p)| {
+                        (p[0] as i32 - 55).abs()
+                            + (p[1] as i32 - 55).abs()
+                            + (p[2] as i32 - 60).abs()
+                            < 40
+                    })
+                    .map(|(i, _)| i / 240)
+                    .max()
+                    .unwrap_or(0)
+            })
+            .collect();
+        rows.iter().max().unwrap() - rows.iter().min().unwrap()
+    };
+    let (true_scale, magnified) = (travel(&f1), travel(&f3));
+    assert!(true_scale >= 1, "the tyre does not move");
     assert!(
-        magnified > 2 * true_scale,
-        "{magnified} vs {true_scale} pixels changed"
+        magnified >= 2 * true_scale,
+        "the tyre moves {magnified} px magnified, {true_scale} px at true scale"
     );
 }

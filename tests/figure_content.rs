@@ -128,7 +128,7 @@ fn no_figure_text_reads_as_noise() {
             "--out",
             "all",
             "--set",
-            "speeds_kmh=[80.00000000000001, 120.0]",
+            "vehicle.speeds_kmh=[80.00000000000001, 120.0]",
         ],
     );
     let mut count = 0;

@@ -140,9 +140,8 @@ fn frame(
         false,
         line,
     );
-    let mut rgb = raster::to_rgb(&pix);
-    raster::draw_caption(&mut rgb, set.size, caption)?;
-    Ok(rgb)
+    raster::draw_caption(&mut pix, caption)?;
+    Ok(raster::to_rgb(&pix))
 }
 
 fn fit_for(rig: &FrontRig, set: &Settings, reach_m: f64, caption_px: f64) -> Fit {

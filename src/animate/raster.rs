@@ -1,12 +1,13 @@
 //! One animation frame on the CPU: the parts of [`crate::drawing`]
 //! rasterised anti-aliased with tiny-skia (the undeformed ghost first, then
 //! the drawn state, painter's order by depth for the iso view), and the
-//! caption drawn over it with plotters' bitmap text and the embedded font.
+//! caption drawn over it as SVG text rasterised by resvg in the embedded
+//! font ([`crate::figures::rasterise`]: anti-aliased, decimal points on the
+//! baseline).
 
 use crate::drawing::{Part, Stroke, View, project};
 use crate::figures::modes::Fit;
 use crate::figures::style::{self, FONT, Rgb};
-use plotters::prelude::*;
 use tiny_skia::{FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, Transform};
 
 fn paint(c: Rgb, alpha: f64) -> Paint<'static> {
@@ -113,25 +114,32 @@ pub fn to_rgb(pix: &Pixmap) -> Vec<u8> {
         .collect()
 }
 
-/// Draws caption lines (text, px height) at the top left of an RGB frame.
-pub fn draw_caption(
-    rgb: &mut [u8],
-    size: (u32, u32),
-    lines: &[(String, f64)],
-) -> anyhow::Result<()> {
-    style::register_font();
-    let root = BitMapBackend::with_buffer(rgb, size).into_drawing_area();
-    let ink = RGBColor(style::INK.0, style::INK.1, style::INK.2);
+/// `text` escaped for XML character data.
+fn xml(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// Draws caption lines (text, px height as plotters sizes it: 1.24 em) at
+/// the top left of `pix`.
+pub fn draw_caption(pix: &mut Pixmap, lines: &[(String, f64)]) -> anyhow::Result<()> {
+    let (w, h) = (pix.width(), pix.height());
+    let ink = style::hex(style::INK);
+    let mut svg = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\">"
+    );
     let mut y = 0.3 * lines.first().map_or(0.0, |l| l.1);
-    for (text, h) in lines {
-        root.draw_text(
-            text,
-            &(FONT, *h as i32).into_font().color(&ink),
-            ((0.6 * h) as i32, y as i32),
-        )
-        .map_err(crate::figures::chart::err)?;
-        y += 1.35 * h;
+    for (text, size) in lines {
+        let em = size / style::PLOTTERS_EM;
+        svg += &format!(
+            "<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"{FONT}\" font-size=\"{em:.2}\" fill=\"{ink}\">{}</text>",
+            0.6 * size,
+            y + 0.95 * em,
+            xml(text)
+        );
+        y += 1.35 * size;
     }
-    root.present().map_err(crate::figures::chart::err)?;
-    Ok(())
+    svg += "</svg>";
+    crate::figures::rasterise::render_over(&svg, pix)
 }

@@ -41,6 +41,18 @@ pub fn scale_of(size: (u32, u32)) -> f64 {
         .max(0.25)
 }
 
+/// The scale a `look` draws a picture `size` at: [`scale_of`] on paper; on
+/// a slide the larger of the two ratios, since a picture not 16:9 is fitted
+/// to the slide by its longer side and its text must stay ≥ 18 pt there.
+pub fn scale_in(size: (u32, u32), look: &Look) -> f64 {
+    match look.style {
+        super::style::Style::Paper => scale_of(size),
+        super::style::Style::Slide => (size.0 as f64 / 1600.0)
+            .max(size.1 as f64 / 900.0)
+            .max(0.25),
+    }
+}
+
 fn draw<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
     c: &Content,
@@ -83,7 +95,7 @@ pub fn svg_in(
     let mut text = String::new();
     let cal = {
         let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
-        draw(root, c, inputs, scale_of(size), look)?
+        draw(root, c, inputs, scale_in(size, look), look)?
     };
     if !cal.is_empty() {
         let meta = format!(

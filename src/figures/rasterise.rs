@@ -33,15 +33,29 @@ pub fn font_families() -> Vec<String> {
         .collect()
 }
 
-/// `svg` rendered at its own size over white, as RGB bytes, row-major.
-pub fn rgb(svg: &str) -> anyhow::Result<((u32, u32), Vec<u8>)> {
+fn tree(svg: &str) -> anyhow::Result<usvg::Tree> {
     let opt = usvg::Options {
         font_family: FAMILY.into(),
         fontdb: fonts(),
         ..usvg::Options::default()
     };
-    let tree = usvg::Tree::from_str(svg, &opt)
-        .map_err(|e| anyhow::anyhow!("the figure's SVG does not parse: {e}"))?;
+    usvg::Tree::from_str(svg, &opt)
+        .map_err(|e| anyhow::anyhow!("the figure's SVG does not parse: {e}"))
+}
+
+/// Renders `svg` over what `pix` holds, its top left at the pixmap's.
+pub fn render_over(svg: &str, pix: &mut tiny_skia::Pixmap) -> anyhow::Result<()> {
+    resvg::render(
+        &tree(svg)?,
+        tiny_skia::Transform::identity(),
+        &mut pix.as_mut(),
+    );
+    Ok(())
+}
+
+/// `svg` rendered at its own size over white, as RGB bytes, row-major.
+pub fn rgb(svg: &str) -> anyhow::Result<((u32, u32), Vec<u8>)> {
+    let tree = tree(svg)?;
     let size = tree.size().to_int_size();
     let (w, h) = (size.width(), size.height());
     let mut pix = tiny_skia::Pixmap::new(w, h)
