@@ -93,31 +93,6 @@ impl Gif {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// 30 fps alternates 3 and 4 cs, 33⅓ ms a frame on average; 25 fps is
-    /// 4 cs every frame; 50 fps 2 cs.
-    #[test]
-    fn gif_delays_average_the_frame_time() {
-        let d = gif_delays_cs(30, 30.0);
-        assert!(d.iter().all(|&c| c == 3 || c == 4), "{d:?}");
-        assert_eq!(d.iter().map(|&c| c as u32).sum::<u32>(), 100);
-        assert!(gif_delays_cs(10, 25.0).iter().all(|&c| c == 4));
-        assert!(gif_delays_cs(10, 50.0).iter().all(|&c| c == 2));
-        for fps in [7.0, 12.0, 24.0, 29.97, 30.0, 48.0] {
-            for n in [1usize, 5, 17, 100] {
-                let sum: f64 = gif_delays_cs(n, fps).iter().map(|&c| c as f64).sum();
-                assert!(
-                    (sum - 100.0 * n as f64 / fps).abs() <= 0.5,
-                    "{fps} fps, {n}: {sum}"
-                );
-            }
-        }
-    }
-}
-
 /// An MP4 being written by `ffmpeg`.
 pub struct Mp4 {
     child: Child,
@@ -204,5 +179,30 @@ impl Mp4 {
             .map_err(|e| anyhow::anyhow!("--out: {}: {e}", self.target.display()))?;
         crate::figures::output::readable(&self.target)?;
         Ok(self.target)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 30 fps alternates 3 and 4 cs, 33⅓ ms a frame on average; 25 fps is
+    /// 4 cs every frame; 50 fps 2 cs.
+    #[test]
+    fn gif_delays_average_the_frame_time() {
+        let d = gif_delays_cs(30, 30.0);
+        assert!(d.iter().all(|&c| c == 3 || c == 4), "{d:?}");
+        assert_eq!(d.iter().map(|&c| c as u32).sum::<u32>(), 100);
+        assert!(gif_delays_cs(10, 25.0).iter().all(|&c| c == 4));
+        assert!(gif_delays_cs(10, 50.0).iter().all(|&c| c == 2));
+        for fps in [7.0, 12.0, 24.0, 29.97, 30.0, 48.0] {
+            for n in [1usize, 5, 17, 100] {
+                let sum: f64 = gif_delays_cs(n, fps).iter().map(|&c| c as f64).sum();
+                assert!(
+                    (sum - 100.0 * n as f64 / fps).abs() <= 0.5,
+                    "{fps} fps, {n}: {sum}"
+                );
+            }
+        }
     }
 }
