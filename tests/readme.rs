@@ -1,6 +1,6 @@
 //! The README stays true: every `cargo run --release -- …` command it shows
-//! runs as shown (in a scratch directory, with `scenes/` paths pointing at
-//! the repository's), except those that need a live viewer.
+//! runs as shown (in a scratch directory, with `scenes/` and `tests/` paths
+//! pointing at the repository's), except those that need a live viewer.
 
 use crate::util::{repo_root, run_in};
 
@@ -13,12 +13,17 @@ fn readme_commands() -> Vec<Vec<String>> {
         // a live stream needs a server started by hand first
         .filter(|rest| !rest.contains("--connect"))
         // without the viewer layer there is no `run` command
-        .filter(|rest| cfg!(feature = "viz") || !rest.starts_with("run"))
+        .filter(|rest| {
+            cfg!(feature = "viz") || !(rest.starts_with("run") || rest.starts_with("snapshot"))
+        })
         // nor recordings of a sweep
         .filter(|rest| cfg!(feature = "viz") || !rest.contains("--save"))
         .map(|rest| {
             rest.split_whitespace()
-                .map(|w| w.replacen("scenes/", &format!("{}/", root.display()), 1))
+                .map(|w| match w.strip_prefix("tests/") {
+                    Some(rest) => repo_root().join("tests").join(rest).display().to_string(),
+                    None => w.replacen("scenes/", &format!("{}/", root.display()), 1),
+                })
                 .collect()
         })
         .collect()
@@ -33,6 +38,12 @@ fn every_wishbone_command_in_the_readme_runs() {
         commands.len()
     );
     let dir = tempfile::tempdir().unwrap();
+    // `snapshot` runs the viewer under `xvfb-run -a`, whose choice of a
+    // display races with the screenshot tests'
+    #[cfg(feature = "viz")]
+    let _display = crate::viewer::XVFB
+        .lock()
+        .unwrap_or_else(|e| e.into_inner());
     for args in commands {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let out = run_in(dir.path(), &args);

@@ -3,7 +3,9 @@
 
 mod analysis;
 mod animation_timing;
+mod anti_roll_bar;
 mod bad_input;
+mod chrono_import;
 mod closed_form;
 mod cluster;
 mod determinism;
@@ -17,6 +19,8 @@ mod kinematics;
 mod large_mesh;
 mod loads;
 mod multibody;
+mod multibody_exudyn;
+mod multibody_linear;
 mod numerical_guards;
 mod presentation_files;
 mod provenance;

@@ -36,6 +36,10 @@ pub struct FiguresArgs {
     /// Every text this many times larger, in [0.5, 3].
     #[arg(long, value_name = "F", default_value_t = 1.0)]
     font_scale: f64,
+    /// The kinematics figure's bump travel, mm (bump +); default: the
+    /// scene's stops (rebound to bump), else -80:80.
+    #[arg(long, value_name = "MIN:MAX", allow_hyphen_values = true)]
+    bump_mm: Option<String>,
 }
 
 /// Parses `WxH` with each side in [`lo`, `hi`] px; errors name `file` and `flag`.
@@ -96,6 +100,12 @@ pub fn run(args: &FiguresArgs) -> anyhow::Result<ExitCode> {
         );
     }
     let look = Look::of(style).font_scaled(args.font_scale);
+    let bump_travel_m = args
+        .bump_mm
+        .as_deref()
+        .map(|t| super::kinematics::range("--bump-mm", t, 500.0).map(|(a, b)| (a / 1e3, b / 1e3)))
+        .transpose()
+        .map_err(|e| anyhow::anyhow!("{file}: {e}"))?;
     let s = wishbone_scene(&scene, "figures")?;
     let models = solve_scene(&scene)?;
     let analyses = scene_analyses(&s, &models)
@@ -104,6 +114,7 @@ pub fn run(args: &FiguresArgs) -> anyhow::Result<ExitCode> {
         scene: &s,
         models: &models,
         analyses: &analyses,
+        bump_travel_m,
     };
     let all = names(&inputs);
     if args.only.iter().any(|n| n == "list") {
