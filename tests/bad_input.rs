@@ -900,6 +900,24 @@ const CASES: &[Case] = &[
         "unknown figure `nope`",
     ),
     thesis(
+        "figures",
+        &["--style", "poster"],
+        "--style",
+        "must be `paper` or `slide`, got `poster`",
+    ),
+    thesis(
+        "figures",
+        &["--font-scale", "0.1"],
+        "--font-scale",
+        "must be in [0.5, 3], got 0.1",
+    ),
+    thesis(
+        "figures",
+        &["--font-scale", "NaN"],
+        "--font-scale",
+        "must be in [0.5, 3], got NaN",
+    ),
+    thesis(
         "animate",
         &["--mode", "fe:0", "--out", "a.gif"],
         "--mode",
@@ -928,6 +946,24 @@ const CASES: &[Case] = &[
         &["--mode", "fe:1", "--out", "a.gif", "--view", "top"],
         "--view",
         "must be `front` or `iso`, got `top`",
+    ),
+    thesis(
+        "animate",
+        &["--mode", "fe:1", "--out", "a.gif", "--magnify", "0.5"],
+        "--magnify",
+        "must be in [1, 100], got 0.5",
+    ),
+    thesis(
+        "animate",
+        &["--mode", "fe:1", "--out", "a.gif", "--slow-motion", "0"],
+        "--slow-motion",
+        "must be in [0.1, 100], got 0",
+    ),
+    thesis(
+        "animate",
+        &["--mode", "fe:1", "--out", "a.gif", "--fps", "60"],
+        "--fps",
+        "a GIF cannot play 60 fps",
     ),
     thesis(
         "animate",

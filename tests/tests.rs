@@ -2,6 +2,7 @@
 //! numerical kernels live next to the code (`cargo test --lib`).
 
 mod analysis;
+mod animation_timing;
 mod anti_roll_bar;
 mod bad_input;
 mod chrono_import;
@@ -9,6 +10,7 @@ mod closed_form;
 mod cluster;
 mod determinism;
 mod exact_animation;
+mod figure_content;
 mod fuzz;
 mod hardpoint_io;
 mod invariants;
@@ -27,6 +29,7 @@ mod readme;
 mod reference_frames;
 mod response;
 mod scenes;
+mod slide_figures;
 mod sweep;
 mod thesis;
 mod util;

@@ -1,11 +1,13 @@
 //! Figure files: SVG through plotters' SVG backend (text as `<text>`, no
 //! font needed to read it; the axis calibration appended as metadata) and
-//! PNG through the bitmap backend with the embedded font, encoded with the
-//! `png` crate. Files are written to a temporary name and renamed, so a
-//! failed figure leaves nothing half-written.
+//! PNG rasterised from that SVG, anti-aliased, by resvg with the embedded
+//! font ([`super::rasterise`]), encoded with the `png` crate. Files are
+//! written to a temporary name and renamed, so a failed figure leaves
+//! nothing half-written.
 
 use super::chart::{Calibration, draw_figure};
 use super::modes::draw_mode_grid;
+use super::style::Look;
 use super::{Content, Inputs};
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
@@ -39,14 +41,27 @@ pub fn scale_of(size: (u32, u32)) -> f64 {
         .max(0.25)
 }
 
+/// The scale a `look` draws a picture `size` at: [`scale_of`] on paper; on
+/// a slide the larger of the two ratios, since a picture not 16:9 is fitted
+/// to the slide by its longer side and its text must stay ≥ 18 pt there.
+pub fn scale_in(size: (u32, u32), look: &Look) -> f64 {
+    match look.style {
+        super::style::Style::Paper => scale_of(size),
+        super::style::Style::Slide => (size.0 as f64 / 1600.0)
+            .max(size.1 as f64 / 900.0)
+            .max(0.25),
+    }
+}
+
 fn draw<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
     c: &Content,
     inputs: &Inputs,
     scale: f64,
+    look: &Look,
 ) -> anyhow::Result<Vec<Calibration>> {
     let out = match c {
-        Content::Chart(f) => draw_figure(&root, f, scale)?,
+        Content::Chart(f) => draw_figure(&root, f, scale, look)?,
         Content::Modes(title, rows) => {
             let rig = super::rig(inputs);
             draw_mode_grid(
@@ -56,6 +71,7 @@ fn draw<DB: DrawingBackend>(
                 &rig,
                 inputs.scene.view.magnification,
                 scale,
+                look,
             )?;
             vec![]
         }
@@ -64,12 +80,22 @@ fn draw<DB: DrawingBackend>(
     Ok(out)
 }
 
-/// The SVG text of `c`.
+/// The SVG text of `c` in the paper look.
 pub fn svg(c: &Content, inputs: &Inputs, size: (u32, u32)) -> anyhow::Result<String> {
+    svg_in(c, inputs, size, &Look::paper())
+}
+
+/// The SVG text of `c` in `look`.
+pub fn svg_in(
+    c: &Content,
+    inputs: &Inputs,
+    size: (u32, u32),
+    look: &Look,
+) -> anyhow::Result<String> {
     let mut text = String::new();
     let cal = {
         let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
-        draw(root, c, inputs, scale_of(size))?
+        draw(root, c, inputs, scale_in(size, look), look)?
     };
     if !cal.is_empty() {
         let meta = format!(
@@ -85,14 +111,19 @@ pub fn svg(c: &Content, inputs: &Inputs, size: (u32, u32)) -> anyhow::Result<Str
     Ok(text)
 }
 
-/// The PNG bytes of `c`.
+/// The PNG bytes of `c` in the paper look.
 pub fn png(c: &Content, inputs: &Inputs, size: (u32, u32)) -> anyhow::Result<Vec<u8>> {
-    let mut rgb = vec![255u8; size.0 as usize * size.1 as usize * 3];
-    {
-        let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
-        draw(root, c, inputs, scale_of(size))?;
-    }
-    encode_png(&rgb, size)
+    png_in(c, inputs, size, &Look::paper())
+}
+
+/// The PNG bytes of `c` in `look`: its SVG, rasterised.
+pub fn png_in(
+    c: &Content,
+    inputs: &Inputs,
+    size: (u32, u32),
+    look: &Look,
+) -> anyhow::Result<Vec<u8>> {
+    super::rasterise::png(&svg_in(c, inputs, size, look)?)
 }
 
 /// PNG-encodes an RGB buffer.
@@ -136,14 +167,17 @@ pub fn render(
     dir: &Path,
     format: Format,
     size: (u32, u32),
+    look: &Look,
 ) -> anyhow::Result<Vec<PathBuf>> {
-    let c = super::content(name, inputs)?;
+    let c = super::content_in(name, inputs, look)?;
+    // One drawing: the PNG is the SVG rasterised.
+    let svg = svg_in(&c, inputs, size, look)?;
     let mut out = Vec::new();
     for ext in format.extensions() {
         let path = dir.join(format!("{name}.{ext}"));
         let bytes = match *ext {
-            "svg" => svg(&c, inputs, size)?.into_bytes(),
-            _ => png(&c, inputs, size)?,
+            "svg" => svg.clone().into_bytes(),
+            _ => super::rasterise::png(&svg)?,
         };
         write_atomic(&path, &bytes)?;
         out.push(path);
