@@ -1,6 +1,7 @@
 //! The integration tests, one binary, grouped by intent. Unit tests of the
 //! numerical kernels live next to the code (`cargo test --lib`).
 
+mod actuation;
 mod analysis;
 mod bad_input;
 mod closed_form;

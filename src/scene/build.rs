@@ -62,6 +62,34 @@ pub fn wishbone_spec(s: &WishboneScene) -> WishboneSpec {
     }
 }
 
+/// Turns the FE model's suspension probe (the spring seat's vertical travel
+/// relative to the body) into the spring's compression, as the rigid model's
+/// is: in the rigid-link limit the seat moves by s·(wheel − body) and the
+/// spring compresses by MR·(wheel − body), so the probe is scaled by MR/s
+/// ([`spring_probe_scale`]). The damper and stops act on this line scaled by
+/// their own motion ratio ([`super::build_suspension::attach`]).
+pub fn spring_compression_probe(model: &mut Model, s: &WishboneScene) {
+    let scale = spring_probe_scale(s);
+    if scale != 1.0 {
+        if let Some(o) = model.outputs.as_mut() {
+            o.suspension_deflection.weights *= scale;
+        }
+    }
+}
+
+/// The scale MR/s of the FE models' suspension probe: 1 where it is within
+/// 1e-9 of 1 (the thesis, where MR = s = 0.5 up to rounding, keeps its
+/// printed digits).
+pub fn spring_probe_scale(s: &WishboneScene) -> f64 {
+    let q = &s.quarter_car;
+    let scale = q.spring_motion_ratio / q.spring_seat_fraction;
+    if (scale - 1.0).abs() <= 1e-9 {
+        1.0
+    } else {
+        scale
+    }
+}
+
 /// The link forces `fe_loaded` carries.
 pub fn loaded_link_forces(s: &WishboneScene) -> LinkForces {
     match s.link_loads {
@@ -122,6 +150,7 @@ pub fn solve_each(scene: &Scene) -> Result<Vec<Result<SolvedModel, ModelFailure>
                 let solved = (|| {
                     let mut built = wishbone::wishbone_model(name, &spec, forces, Rayleigh::NONE)
                         .map_err(|e| error("hardpoints", &e))?;
+                    spring_compression_probe(&mut built.model, s);
                     super::build_suspension::attach(&mut built.model, s)
                         .map_err(|e| error("damping", &e))?;
                     // kept for the buckling advice, computed only if it is needed

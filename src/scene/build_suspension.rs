@@ -3,10 +3,13 @@
 //! stops and a unilateral tyre ([`crate::dynamics::nonlinear::elements`]).
 //!
 //! The damper and the stops act on the suspension line ℓ: for the rigid
-//! model ℓ = MR·(wheel − body) with the motion ratio of
-//! [`damper_motion_ratio`]; for the FE models the line of the coil spring
-//! (the spring-seat node's vertical displacement minus the body's), which
-//! has the same motion ratio through the geometry. With `damping.ratio`
+//! model ℓ = MR_d·(wheel − body) with the motion ratio MR_d of
+//! [`damper_motion_ratio`]; for the FE models the spring seat node's vertical
+//! displacement minus the body's, scaled by MR_d/s (s the seat's fraction
+//! along its arm, by which the seat moves with the wheel in the rigid-link
+//! limit), so that in that limit both models' dampers and stops see the
+//! same travel (issue 19: unscaled, an inclined damper came out on the FE
+//! models about (s/MR_d)² times as strong). With `damping.ratio`
 //! alone a linear damper is sized so that the rigid model's body mode has
 //! that damping ratio (its complex eigenvalue λ gives ξ = −Re λ/|λ|).
 
@@ -157,7 +160,13 @@ pub fn attach(model: &mut Model, s: &WishboneScene) -> Result<(), SuspensionErro
             l[wheel_dof] = mr;
             l
         }
-        ModelKind::Frame => outputs.suspension_deflection.weights.clone(),
+        // the probe is the seat's travel scaled by `build::spring_probe_scale`;
+        // the damper's line is that travel scaled by MR_d/s
+        ModelKind::Frame => {
+            let seat_to_probe = super::build::spring_probe_scale(s);
+            &outputs.suspension_deflection.weights
+                * (mr / s.quarter_car.spring_seat_fraction / seat_to_probe)
+        }
     };
     let damper = match &s.damper {
         None => None,
