@@ -4,6 +4,8 @@
 //! and motion ratios, and per isolated solve from the design position (what
 //! one animation frame costs when it starts from the design pose). Goal:
 //! ≤ 5 µs per travel point (a Python `fsolve` solver takes about 2 400 µs).
+//! The pushrod corner (`scenes/pushrod.toml`) solves its rocker too, and
+//! its time is printed against the direct-acting passenger car's.
 //! [`animation`]: what each frame of the exact-kinematic 3-D animation costs.
 
 use std::hint::black_box;
@@ -25,7 +27,12 @@ fn per_point_us(reps: usize, points: usize, mut f: impl FnMut()) -> f64 {
 /// Prints the kinematics timings for the shipped wishbone scenes.
 pub fn run() {
     println!("kinematics (exact 3-D linkage, Newton to 1e-12 m):");
-    for file in ["scenes/thesis.toml", "scenes/passenger_car.toml"] {
+    let mut solved = Vec::new();
+    for file in [
+        "scenes/thesis.toml",
+        "scenes/passenger_car.toml",
+        "scenes/pushrod.toml",
+    ] {
         let scene = load(std::path::Path::new(file), &[]).unwrap();
         let SceneKind::DoubleWishbone(s) = &scene.kind else {
             unreachable!()
@@ -51,10 +58,23 @@ pub fn run() {
                     .unwrap(),
             );
         });
+        let load = s.quarter_car.body_mass_kg * s.vehicle.gravity_m_s2;
+        let chain = per_point_us(reps, n, || {
+            black_box(
+                wishbone::kinematics::actuation::along(&link, black_box(&travel), bump, load)
+                    .unwrap(),
+            );
+        });
         println!(
-            "  {file:<28} bump sweep, {n} points of 1 mm: {solve:.2} µs per point solved, {outputs:.2} µs with outputs and motion ratios; one 50 mm solve from design {far:.2} µs"
+            "  {file:<28} bump sweep, {n} points of 1 mm: {solve:.2} µs per point solved, {outputs:.2} µs with outputs and motion ratios, {chain:.2} µs with the actuation chain ({}); one 50 mm solve from design {far:.2} µs",
+            s.corner.actuation_name()
         );
+        solved.push(solve);
     }
+    println!(
+        "  pushrod and rocker against direct actuation (passenger car): {:.2}× per solved pose",
+        solved[2] / solved[1]
+    );
 }
 
 /// The per-frame cost the exact-kinematic 3-D animation adds: for each

@@ -21,7 +21,9 @@ pub struct QuarterCar {
     /// Tire vertical rate k_t, N/m.
     pub tire_rate_n_per_m: f64,
     /// Where the spring seat sits along its arm in the front view, from the
-    /// body pivot (0) to the outer joint (1); the thesis has 0.5 (FE model, drawing).
+    /// body pivot (0) to the outer joint (1); the thesis has 0.5 (FE model,
+    /// drawing). With a pushrod (pullrod) the rod's outer end's; exactly 1
+    /// for a rod on the upright: the FE spring then acts at the ball joint.
     pub spring_seat_fraction: f64,
     /// The seat is on the upper arm (else the lower), FE model and drawing.
     pub spring_on_upper_arm: bool,

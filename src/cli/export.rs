@@ -88,7 +88,14 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<ExitCode> {
                     fmt_trim(c.tire_radius_m, 10),
                     fmt_trim(c.tire_width_m, 10)
                 ),
-                format!("wishbone: spring_arm = \"{}\"", c.spring_arm.as_str()),
+                match &c.rocker {
+                    None => format!("wishbone: spring_arm = \"{}\"", c.spring_arm.as_str()),
+                    Some(r) => format!(
+                        "wishbone: actuation = \"{}\", pushrod_on = \"{}\" (spring_lower and damper_lower on the rocker)",
+                        r.kind.as_str(),
+                        r.mount.as_str()
+                    ),
+                },
             ],
         ),
         Format::Csv => hardpoints::csv::write(

@@ -214,6 +214,19 @@ pub fn solve_wanted(
     if !wanted.is_empty() && !named {
         return Ok(None);
     }
+    if let (true, crate::scene::SceneKind::DoubleWishbone(s)) = (named, &scene.kind) {
+        if let Some(r) = &s.corner.rocker {
+            return Err(crate::scene::SceneError {
+                file: scene.file.clone(),
+                key: "hardpoints.actuation".into(),
+                problem: format!(
+                    "--model multibody carries direct actuation only (the spring and damper on an arm), not a {} and rocker: use --model rigid, fe or fe_loaded (docs/kinematics.md §8)",
+                    r.kind.as_str()
+                ),
+            }
+            .into());
+        }
+    }
     match crate::scene::build::solve_multibody(scene).transpose()? {
         None if named => Err(crate::scene::SceneError {
             file: scene.file.clone(),

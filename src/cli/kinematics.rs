@@ -91,6 +91,8 @@ pub struct Kinematics {
     pub roll: Vec<RollPoint>,
     /// Steer sweep.
     pub steer: Vec<SteerPoint>,
+    /// The actuation (motion ratios, pushrod and rocker) along the sweeps.
+    pub actuation: super::kinematics_actuation::ActuationSweeps,
 }
 
 fn unreachable(
@@ -119,10 +121,29 @@ pub fn run(args: &KinematicsArgs) -> anyhow::Result<ExitCode> {
     let s = super::loads::wishbone_scene(&scene, "kinematics")?;
     let ctx = context(&s);
     let c = &s.corner;
+    let (travel, roll_rad, rack_m) = (
+        grid(bump.0, bump.1, points, 1e-3),
+        grid(roll.0, roll.1, points, 1f64.to_radians()),
+        grid(rack.0, rack.1, points, 1e-3),
+    );
+    let actuation = super::kinematics_actuation::sweeps(&s, &travel, &roll_rad, &rack_m).map_err(
+        |(sweep, e)| match sweep {
+            "bump" => unreachable(&scene.file, "--bump-mm", "bump travel", "mm", 1e3, e),
+            "roll" => unreachable(
+                &scene.file,
+                "--roll-deg",
+                "body roll",
+                "°",
+                1f64.to_degrees(),
+                e,
+            ),
+            _ => unreachable(&scene.file, "--rack-mm", "rack travel", "mm", 1e3, e),
+        },
+    )?;
     let k = Kinematics {
-        bump: curves::bump(c, &ctx, &grid(bump.0, bump.1, points, 1e-3))
+        bump: curves::bump(c, &ctx, &travel)
             .map_err(|e| unreachable(&scene.file, "--bump-mm", "bump travel", "mm", 1e3, e))?,
-        roll: curves::roll(c, &grid(roll.0, roll.1, points, 1f64.to_radians())).map_err(|e| {
+        roll: curves::roll(c, &roll_rad).map_err(|e| {
             unreachable(
                 &scene.file,
                 "--roll-deg",
@@ -132,8 +153,9 @@ pub fn run(args: &KinematicsArgs) -> anyhow::Result<ExitCode> {
                 e,
             )
         })?,
-        steer: curves::steer(c, &ctx, &grid(rack.0, rack.1, points, 1e-3))
+        steer: curves::steer(c, &ctx, &rack_m)
             .map_err(|e| unreachable(&scene.file, "--rack-mm", "rack travel", "mm", 1e3, e))?,
+        actuation,
         context: ctx,
         scene: s,
     };
@@ -234,11 +256,12 @@ fn to_json(k: &Kinematics) -> Value {
             "steer_right_deg": scol(&|p| json!(deg(p.steer_right_rad))),
             "ackermann_percent": scol(&|p| opt(Some(p.ackermann_percent))),
         },
+        "actuation": super::kinematics_actuation::to_json(&k.actuation),
     })
 }
 
 /// The CSV columns after `sweep`; a sweep leaves the others empty.
-const CSV_COLUMNS: [&str; 25] = [
+const CSV_COLUMNS: [&str; 31] = [
     "travel_m",
     "roll_deg",
     "rack_m",
@@ -264,6 +287,12 @@ const CSV_COLUMNS: [&str; 25] = [
     "steer_left_deg",
     "steer_right_deg",
     "ackermann_percent",
+    "pushrod_ratio",
+    "rocker_ratio",
+    "rocker_angle_deg",
+    "spring_force_n",
+    "pushrod_force_n",
+    "rocker_pivot_force_n",
 ];
 
 fn cell(v: Option<f64>) -> String {
@@ -285,59 +314,72 @@ fn write_csv(w: &mut dyn Write, k: &Kinematics) -> std::io::Result<()> {
             .collect();
         writeln!(w, "{sweep},{}", cells.join(","))
     };
-    for p in &k.bump {
+    let extra = super::kinematics_actuation::csv_values;
+    for (p, a) in k.bump.iter().zip(&k.actuation.bump) {
         let m = &p.metrics;
         let ic = m.fv_instant_centre;
         row(
             w,
             "bump",
             &[
-                ("travel_m", Some(p.travel_m)),
-                ("camber_deg", Some(deg(m.camber_rad))),
-                ("toe_deg", Some(deg(m.toe_rad))),
-                ("caster_deg", Some(deg(m.caster_rad))),
-                ("kingpin_deg", Some(deg(m.kingpin_rad))),
-                ("scrub_radius_m", Some(m.scrub_radius_m)),
-                ("mechanical_trail_m", Some(m.mechanical_trail_m)),
-                ("half_track_change_m", Some(p.half_track_change_m)),
-                ("wheel_recession_m", Some(p.wheel_recession_m)),
-                ("roll_centre_height_m", m.roll_centre_height_m()),
-                ("fv_instant_centre_y_m", ic.map(|c| c[0])),
-                ("fv_instant_centre_z_m", ic.map(|c| c[1])),
-                ("anti_dive_percent", Some(p.anti_dive_percent)),
-                ("spring_motion_ratio", Some(p.spring_motion_ratio)),
-                ("damper_motion_ratio", Some(p.damper_motion_ratio)),
-                ("wheel_rate_n_per_m", Some(p.wheel_rate_n_per_m)),
-            ],
+                &[
+                    ("travel_m", Some(p.travel_m)),
+                    ("camber_deg", Some(deg(m.camber_rad))),
+                    ("toe_deg", Some(deg(m.toe_rad))),
+                    ("caster_deg", Some(deg(m.caster_rad))),
+                    ("kingpin_deg", Some(deg(m.kingpin_rad))),
+                    ("scrub_radius_m", Some(m.scrub_radius_m)),
+                    ("mechanical_trail_m", Some(m.mechanical_trail_m)),
+                    ("half_track_change_m", Some(p.half_track_change_m)),
+                    ("wheel_recession_m", Some(p.wheel_recession_m)),
+                    ("roll_centre_height_m", m.roll_centre_height_m()),
+                    ("fv_instant_centre_y_m", ic.map(|c| c[0])),
+                    ("fv_instant_centre_z_m", ic.map(|c| c[1])),
+                    ("anti_dive_percent", Some(p.anti_dive_percent)),
+                    ("spring_motion_ratio", Some(p.spring_motion_ratio)),
+                    ("damper_motion_ratio", Some(p.damper_motion_ratio)),
+                    ("wheel_rate_n_per_m", Some(p.wheel_rate_n_per_m)),
+                ][..],
+                &extra(a)[..],
+            ]
+            .concat(),
         )?;
     }
-    for p in &k.roll {
+    for (p, a) in k.roll.iter().zip(&k.actuation.roll) {
         row(
             w,
             "roll",
             &[
-                ("roll_deg", Some(deg(p.roll_rad))),
-                ("camber_deg", Some(deg(p.left.camber_rad))),
-                ("toe_deg", Some(deg(p.left.toe_rad))),
-                ("camber_right_deg", Some(deg(p.right.camber_rad))),
-                ("toe_right_deg", Some(deg(p.right.toe_rad))),
-                ("roll_centre_y_m", p.roll_centre.map(|c| c[0])),
-                ("roll_centre_height_m", p.roll_centre.map(|c| c[1])),
-            ],
+                &[
+                    ("roll_deg", Some(deg(p.roll_rad))),
+                    ("camber_deg", Some(deg(p.left.camber_rad))),
+                    ("toe_deg", Some(deg(p.left.toe_rad))),
+                    ("camber_right_deg", Some(deg(p.right.camber_rad))),
+                    ("toe_right_deg", Some(deg(p.right.toe_rad))),
+                    ("roll_centre_y_m", p.roll_centre.map(|c| c[0])),
+                    ("roll_centre_height_m", p.roll_centre.map(|c| c[1])),
+                ][..],
+                &extra(a)[..],
+            ]
+            .concat(),
         )?;
     }
-    for p in &k.steer {
+    for (p, a) in k.steer.iter().zip(&k.actuation.steer) {
         row(
             w,
             "steer",
             &[
-                ("rack_m", Some(p.rack_m)),
-                ("toe_left_deg", Some(deg(p.toe_left_rad))),
-                ("toe_right_deg", Some(deg(p.toe_right_rad))),
-                ("steer_left_deg", Some(deg(p.steer_left_rad))),
-                ("steer_right_deg", Some(deg(p.steer_right_rad))),
-                ("ackermann_percent", Some(p.ackermann_percent)),
-            ],
+                &[
+                    ("rack_m", Some(p.rack_m)),
+                    ("toe_left_deg", Some(deg(p.toe_left_rad))),
+                    ("toe_right_deg", Some(deg(p.toe_right_rad))),
+                    ("steer_left_deg", Some(deg(p.steer_left_rad))),
+                    ("steer_right_deg", Some(deg(p.steer_right_rad))),
+                    ("ackermann_percent", Some(p.ackermann_percent)),
+                ][..],
+                &extra(a)[..],
+            ]
+            .concat(),
         )?;
     }
     Ok(())
@@ -435,6 +477,8 @@ fn print_table(w: &mut dyn Write, title: &str, k: &Kinematics) -> std::io::Resul
             p.wheel_rate_n_per_m / 1e3
         )?;
     }
+    let travel: Vec<f64> = k.bump.iter().map(|p| p.travel_m).collect();
+    super::kinematics_actuation::print(w, &k.actuation, &travel)?;
     writeln!(w, "\nRoll")?;
     writeln!(
         w,

@@ -14,6 +14,7 @@ mod init;
 mod json;
 mod json_multibody;
 mod kinematics;
+mod kinematics_actuation;
 mod load_sweep;
 mod loads;
 mod merge;

@@ -224,7 +224,12 @@ pub fn exact_lines(rig: &ExactRig, st: &ExactState) -> ExactLines {
         SpringArm::Lower => &st.lower_bend,
         SpringArm::Upper => &st.upper_bend,
     };
-    let d = profile_at(bend, rig.front.seat_fraction);
+    // (a seat on a rocker does not bend with an arm)
+    let d = if c.rocker.is_some() {
+        [0.0, 0.0]
+    } else {
+        profile_at(bend, rig.front.seat_fraction)
+    };
     let seat = up(&p.spring_lower, bz);
     let seat = [seat[0], seat[1] + d[0], seat[2] + d[1]];
     let damper_differs = c.damper_lower != c.spring_lower || c.damper_upper != c.spring_upper;

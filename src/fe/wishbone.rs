@@ -61,6 +61,12 @@ pub struct LinkForces {
 /// The names of the two links, as member names.
 pub const LINKS: [&str; 2] = ["upper", "lower"];
 
+/// Whether the spring acts on the wheel's own vertical travel (seat
+/// fraction 1: a pushrod on the upright) rather than at a seat on an arm.
+pub fn spring_on_wheel(qc: &QuarterCar) -> bool {
+    qc.spring_seat_fraction >= 1.0
+}
+
 /// The frame of the double wishbone with its links loaded by `forces`.
 pub fn frame(spec: &WishboneSpec, forces: LinkForces) -> Frame {
     let h = &spec.hardpoints;
@@ -71,8 +77,15 @@ pub fn frame(spec: &WishboneSpec, forces: LinkForces) -> Frame {
     let uo = f.add_node(WishboneNode::UpperOuter.name(), h.upper_outer_m);
     let li = f.add_node(WishboneNode::LowerInner.name(), h.lower_inner_m);
     let lo = f.add_node(WishboneNode::LowerOuter.name(), h.lower_outer_m);
-    let s = qc.spring_seat_fraction;
-    // the spring seat splits the arm that carries it (the thesis: the lower)
+    // the spring seat splits the arm that carries it (the thesis: the lower);
+    // a spring that acts on the wheel itself (a pushrod on the upright) has
+    // its seat node at mid-arm, unused, and acts at the ball joint
+    let on_wheel = spring_on_wheel(qc);
+    let s = if on_wheel {
+        0.5
+    } else {
+        qc.spring_seat_fraction
+    };
     let (inner, outer, inner_m, outer_m) = if qc.spring_on_upper_arm {
         (ui, uo, h.upper_inner_m, h.upper_outer_m)
     } else {
@@ -123,7 +136,7 @@ pub fn frame(spec: &WishboneSpec, forces: LinkForces) -> Frame {
     ]);
     f.supports.push(at(ui, Dof::U));
     f.springs.push(Spring {
-        from: at(seat, Dof::V),
+        from: at(if on_wheel { lo } else { seat }, Dof::V),
         to: Some(at(ui, Dof::V)),
         stiffness_n_per_m: qc.spring_rate_n_per_m,
         road_driven: false,
@@ -209,7 +222,11 @@ pub fn wishbone_model(
     };
     let body = vertical(WishboneNode::UpperInner);
     let wheel = vertical(WishboneNode::UpperOuter);
-    let seat = vertical(WishboneNode::SpringSeat);
+    let seat = vertical(if spring_on_wheel(&spec.quarter_car) {
+        WishboneNode::LowerOuter
+    } else {
+        WishboneNode::SpringSeat
+    });
     let index_of = |at: NodeDof| {
         let label = &assembled.labels[assembled.equation(at).expect("free")];
         built

@@ -636,7 +636,9 @@ pub fn missing(imported: &Imported) -> Vec<Missing> {
 
 /// The scene's points as an export writes them: `(stem, ISO 8855 m)` in
 /// [`POINT_KEYS`] order, the damper ends only where they differ from the
-/// spring's (the scene's default).
+/// spring's (the scene's default), then a pushrod's and rocker's points
+/// (`pushrod_outer`, `pushrod_inner`, `rocker_pivot`, `rocker_axis`; not
+/// read back by `import`, which takes direct actuation).
 pub fn export_points(c: &Corner) -> Vec<(&'static str, [f64; 3])> {
     let v = |p: Point| [p.x, p.y, p.z];
     let mut out = vec![
@@ -657,6 +659,13 @@ pub fn export_points(c: &Corner) -> Vec<(&'static str, [f64; 3])> {
     }
     out.push(("wheel_center", v(c.wheel_center)));
     out.push(("spindle_inner", v(c.spindle_inner)));
+    if let Some(r) = &c.rocker {
+        // the pushrod (pullrod) and rocker, under the scene's own names
+        out.push(("pushrod_outer", v(r.rod_outer)));
+        out.push(("pushrod_inner", v(r.rod_inner)));
+        out.push(("rocker_pivot", v(r.pivot)));
+        out.push(("rocker_axis", v(r.axis_point)));
+    }
     out
 }
 

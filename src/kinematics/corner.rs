@@ -28,6 +28,82 @@ impl SpringArm {
     }
 }
 
+/// How the wheel's travel reaches the spring and damper (OptimumK's
+/// "suspension type"; docs/kinematics.md §8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RodKind {
+    /// A pushrod: compressed by the wheel's load, usually from the lower arm
+    /// (or the upright) up to a rocker high on the body.
+    Pushrod,
+    /// A pullrod: in tension, usually from the upper arm down to a rocker
+    /// low on the body.
+    Pullrod,
+}
+
+impl RodKind {
+    /// `"pushrod"` or `"pullrod"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            RodKind::Pushrod => "pushrod",
+            RodKind::Pullrod => "pullrod",
+        }
+    }
+
+    /// +1 for a pushrod, −1 for a pullrod: the sign that makes the rod's
+    /// ratio and force positive in its working sense (a pushrod pushes, a
+    /// pullrod pulls, in bump).
+    pub fn sense(self) -> f64 {
+        match self {
+            RodKind::Pushrod => 1.0,
+            RodKind::Pullrod => -1.0,
+        }
+    }
+}
+
+/// The part that carries the pushrod's (pullrod's) outer end.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RodMount {
+    /// The lower control arm (a pushrod's usual place).
+    LowerArm,
+    /// The upper control arm (a pullrod's usual place).
+    UpperArm,
+    /// The upright.
+    Upright,
+}
+
+impl RodMount {
+    /// `"lower_arm"`, `"upper_arm"` or `"upright"`, the scene's words.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            RodMount::LowerArm => "lower_arm",
+            RodMount::UpperArm => "upper_arm",
+            RodMount::Upright => "upright",
+        }
+    }
+}
+
+/// A pushrod (or pullrod) and the rocker (bellcrank) it turns: the rod is a
+/// link of fixed length between its outer end on an arm or the upright and
+/// its inner end on the rocker; the rocker turns on the body about the axis
+/// through `pivot` and `axis_point`, and carries the spring's and damper's
+/// lower ends (`Corner::spring_lower`, `Corner::damper_lower`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rocker {
+    /// Pushrod or pullrod.
+    pub kind: RodKind,
+    /// What carries the rod's outer end.
+    pub mount: RodMount,
+    /// The rod's outer end (OptimumK "pushrod outboard", Lotus "push rod
+    /// to wishbone/upright").
+    pub rod_outer: Point,
+    /// The rod's inner end, on the rocker ("pushrod inboard", "push rod to rocker").
+    pub rod_inner: Point,
+    /// A point on the rocker's pivot axis ("rocker pivot").
+    pub pivot: Point,
+    /// A second point on the pivot axis ("rocker axis").
+    pub axis_point: Point,
+}
+
 /// The hardpoints of one corner and its tyre.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Corner {
@@ -47,16 +123,20 @@ pub struct Corner {
     pub tierod_inner: Point,
     /// Tie rod outer end (on the upright's steering arm).
     pub tierod_outer: Point,
-    /// Spring seat on the arm named by `spring_arm`.
+    /// Spring seat on the arm named by `spring_arm`, or on the rocker.
     pub spring_lower: Point,
     /// Spring seat on the body.
     pub spring_upper: Point,
-    /// Damper end on the arm named by `spring_arm`.
+    /// Damper end on the arm named by `spring_arm`, or on the rocker.
     pub damper_lower: Point,
     /// Damper end on the body.
     pub damper_upper: Point,
-    /// Which arm carries `spring_lower` and `damper_lower`.
+    /// Which arm carries `spring_lower` and `damper_lower` (direct actuation).
     pub spring_arm: SpringArm,
+    /// The pushrod (pullrod) and rocker; `None`: direct actuation, the
+    /// spring and damper on the arm `spring_arm`. With a rocker,
+    /// `spring_lower` and `damper_lower` lie on the rocker.
+    pub rocker: Option<Rocker>,
     /// Wheel centre.
     pub wheel_center: Point,
     /// A second point on the wheel's spin axis, inboard of the wheel centre.
@@ -66,6 +146,15 @@ pub struct Corner {
     /// Tyre width, m.
     pub tire_width_m: f64,
 }
+
+/// The rocker's point names (pushrod or pullrod actuation), as scene keys
+/// without the `_m` suffix.
+pub const ROCKER_POINT_NAMES: [&str; 4] = [
+    "pushrod_outer",
+    "pushrod_inner",
+    "rocker_pivot",
+    "rocker_axis",
+];
 
 /// The point names, as scene keys without the `_m` suffix.
 pub const POINT_NAMES: [&str; 14] = [
@@ -95,6 +184,11 @@ impl Corner {
     /// circle of radius `tire_radius_m` (docs/kinematics.md §3).
     pub fn contact_patch(&self) -> Point {
         contact_patch(&self.wheel_center, &self.spin_axis(), self.tire_radius_m)
+    }
+
+    /// `"direct"`, `"pushrod"` or `"pullrod"`, the scene's words.
+    pub fn actuation_name(&self) -> &'static str {
+        self.rocker.map_or("direct", |r| r.kind.as_str())
     }
 
     /// The unit spin axis, pointing outboard (from `spindle_inner` to `wheel_center`).
@@ -198,6 +292,9 @@ pub fn check(c: &Corner) -> Result<(), GeometryError> {
             ),
         );
     }
+    if let Some(r) = &c.rocker {
+        check_rocker(c, r)?;
+    }
     for (a, b, name) in [
         (c.spring_lower, c.spring_upper, "spring_upper"),
         (c.damper_lower, c.damper_upper, "damper_upper"),
@@ -207,6 +304,46 @@ pub fn check(c: &Corner) -> Result<(), GeometryError> {
             return err(
                 name,
                 format!("the element must be at least 1 mm long, got {l} m"),
+            );
+        }
+    }
+    Ok(())
+}
+
+/// The rocker's checks: a pivot axis, a rod of non-zero length, the rod's
+/// inner end and the spring's and damper's lower ends off the pivot axis
+/// (else the rocker cannot turn them).
+fn check_rocker(c: &Corner, r: &Rocker) -> Result<(), GeometryError> {
+    let err = |point, problem: String| Err(GeometryError { point, problem });
+    let axis = r.axis_point - r.pivot;
+    if axis.norm() < 1e-3 {
+        return err(
+            "rocker_axis",
+            format!(
+                "must be at least 1 mm from rocker_pivot_m to define the rocker's pivot axis, got {} m",
+                axis.norm()
+            ),
+        );
+    }
+    let rod = (r.rod_inner - r.rod_outer).norm();
+    if rod < 1e-3 {
+        return err(
+            "pushrod_inner",
+            format!("the pushrod must be at least 1 mm long, got {rod} m"),
+        );
+    }
+    for (p, name) in [
+        (r.rod_inner, "pushrod_inner"),
+        (c.spring_lower, "spring_lower"),
+        (c.damper_lower, "damper_lower"),
+    ] {
+        let arm = distance_to_axis(&p, &r.pivot, &axis);
+        if arm < 1e-3 {
+            return err(
+                name,
+                format!(
+                    "lies on (or within 1 mm of) the rocker's pivot axis ({arm} m): the rocker cannot move it"
+                ),
             );
         }
     }

@@ -153,6 +153,7 @@ mod tests {
             damper_lower: p(0.0, 0.5, 0.2),
             damper_upper: p(0.0, 0.5, 0.7),
             spring_arm: SpringArm::Lower,
+            rocker: None,
             wheel_center: p(0.0, 0.8, 0.33),
             spindle_inner: p(0.0, 0.7, 0.33),
             tire_radius_m: 0.33,

@@ -15,11 +15,13 @@
 //!
 //! No viewer types here: the module uses nalgebra only.
 
+pub mod actuation;
 pub mod corner;
 pub mod curves;
 pub mod design;
 pub mod follow;
 pub mod metrics;
+pub mod rocker;
 pub mod scene;
 pub mod solver;
 pub mod sweep;
@@ -29,3 +31,5 @@ pub use design::{Design, Rates, design};
 
 #[cfg(test)]
 pub(crate) mod tests;
+#[cfg(test)]
+mod tests_rocker;

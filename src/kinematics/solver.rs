@@ -13,8 +13,12 @@
 //!
 //! Newton's method with the analytic Jacobian, converged to 1e-12 m. A
 //! singular Jacobian or no convergence is an error, never a best fit.
+//!
+//! With pushrod or pullrod actuation the rocker's angle follows once the
+//! five are solved: one scalar equation, the rod's length ([`super::rocker`]).
 
-use super::corner::{Corner, Point};
+use super::corner::{Corner, Point, RodMount};
+use super::rocker::RockerLink;
 use nalgebra::{Matrix3, SMatrix, SVector, Unit, UnitQuaternion, Vector3};
 
 /// Residual tolerance of a solved pose, m.
@@ -47,6 +51,8 @@ pub struct State {
     pub theta_upper: f64,
     /// Upright rotation from design.
     pub upright: UnitQuaternion<f64>,
+    /// Rocker rotation about its pivot axis, rad (0 with direct actuation).
+    pub theta_rocker: f64,
 }
 
 impl State {
@@ -56,6 +62,7 @@ impl State {
             theta_lower: 0.0,
             theta_upper: 0.0,
             upright: UnitQuaternion::identity(),
+            theta_rocker: 0.0,
         }
     }
 
@@ -66,6 +73,7 @@ impl State {
             theta_upper: self.theta_upper + dx[1],
             upright: UnitQuaternion::from_scaled_axis(Vector3::new(dx[2], dx[3], dx[4]))
                 * self.upright,
+            theta_rocker: self.theta_rocker,
         }
     }
 }
@@ -82,6 +90,15 @@ pub enum SolveError {
         /// The smallest residual reached, m.
         residual_m: f64,
     },
+    /// The pushrod is square to its inner end's path on the rocker: over
+    /// centre, the rocker cannot be driven on.
+    RockerOverCentre,
+    /// No rocker angle gives the pushrod its length: the rocker past its
+    /// travel (the rod too short or too long for the rocker's reach).
+    RockerUnreachable {
+        /// The smallest length error reached, m.
+        residual_m: f64,
+    },
 }
 
 impl std::fmt::Display for SolveError {
@@ -92,19 +109,27 @@ impl std::fmt::Display for SolveError {
                 f,
                 "Newton's method does not converge (best residual {residual_m:.3e} m)"
             ),
+            SolveError::RockerOverCentre => write!(
+                f,
+                "the pushrod is over centre on the rocker (square to its inner end's path)"
+            ),
+            SolveError::RockerUnreachable { residual_m } => write!(
+                f,
+                "the rocker is past its travel: no rocker angle gives the pushrod its length (best length error {residual_m:.3e} m)"
+            ),
         }
     }
 }
 
-/// One arm: a pivot axis and the points it carries.
+/// One arm (or the rocker): a pivot axis and the points it carries.
 #[derive(Debug, Clone, Copy)]
-struct Arm {
-    pivot: Point,
-    axis: Unit<Vector3<f64>>,
+pub(crate) struct Arm {
+    pub(crate) pivot: Point,
+    pub(crate) axis: Unit<Vector3<f64>>,
 }
 
 impl Arm {
-    fn rotate(&self, p: &Point, theta: f64) -> Point {
+    pub(crate) fn rotate(&self, p: &Point, theta: f64) -> Point {
         let v = p - self.pivot;
         let u = self.axis.into_inner();
         let (s, c) = theta.sin_cos();
@@ -112,7 +137,7 @@ impl Arm {
     }
 
     /// d p/dθ at the rotated point `p`.
-    fn velocity(&self, p: &Point) -> Vector3<f64> {
+    pub(crate) fn velocity(&self, p: &Point) -> Vector3<f64> {
         self.axis.cross(&(p - self.pivot))
     }
 }
@@ -154,6 +179,8 @@ pub struct Linkage {
     r_s: Vector3<f64>,
     /// Height of the road plane (the design contact patch), m.
     ground_z: f64,
+    /// The pushrod (pullrod) and rocker, when the corner has them.
+    rocker: Option<RockerLink>,
 }
 
 impl Linkage {
@@ -176,7 +203,57 @@ impl Linkage {
             r_w: c.wheel_center - b,
             r_s: c.spindle_inner - b,
             ground_z: c.contact_patch().z,
+            rocker: c.rocker.as_ref().map(RockerLink::new),
         }
+    }
+
+    /// The pushrod and rocker, when the corner has them.
+    pub fn rocker(&self) -> Option<&RockerLink> {
+        self.rocker.as_ref()
+    }
+
+    /// Where the rod's outer end is in `state` (the origin with direct
+    /// actuation, where there is none).
+    pub fn rod_outer(&self, state: &State) -> Point {
+        let Some(r) = &self.rocker else {
+            return Point::zeros();
+        };
+        let c = &self.corner;
+        match r.mount {
+            RodMount::LowerArm => self.lower.rotate(&r.rod_outer, state.theta_lower),
+            RodMount::UpperArm => self.upper.rotate(&r.rod_outer, state.theta_upper),
+            RodMount::Upright => {
+                self.lower.rotate(&c.lca_outer, state.theta_lower)
+                    + state.upright * (r.rod_outer - c.lca_outer)
+            }
+        }
+    }
+
+    /// The rod's outer end's velocity for the unknowns' rate `t`
+    /// (`(θ̇_L, θ̇_U, ω)`), in `state`.
+    pub fn rod_outer_velocity(&self, state: &State, t: &Vector5) -> Vector3<f64> {
+        let Some(r) = &self.rocker else {
+            return Vector3::zeros();
+        };
+        let p = self.rod_outer(state);
+        match r.mount {
+            RodMount::LowerArm => self.lower.velocity(&p) * t[0],
+            RodMount::UpperArm => self.upper.velocity(&p) * t[1],
+            RodMount::Upright => {
+                let b = self.lower.rotate(&self.corner.lca_outer, state.theta_lower);
+                let omega = Vector3::new(t[2], t[3], t[4]);
+                self.lower.velocity(&b) * t[0] + omega.cross(&(p - b))
+            }
+        }
+    }
+
+    /// The rocker's rate dθ_R/dz in `state` (`None`: direct actuation, or
+    /// the linkage or rod singular).
+    pub fn rocker_rate(&self, state: &State, input: &Input) -> Option<f64> {
+        let r = self.rocker.as_ref()?;
+        let t = self.tangent(state, input)?;
+        let v = self.rod_outer_velocity(state, &t);
+        r.rate(&self.rod_outer(state), state.theta_rocker, &v)
     }
 
     /// Height of the road plane at design, m.
@@ -204,7 +281,9 @@ impl Linkage {
         let c = &self.corner;
         let b = self.lower.rotate(&c.lca_outer, state.theta_lower);
         let r = state.upright;
-        let (arm, theta) = if self.spring_on_upper {
+        let (arm, theta) = if let Some(rk) = &self.rocker {
+            (&rk.arm, state.theta_rocker)
+        } else if self.spring_on_upper {
             (&self.upper, state.theta_upper)
         } else {
             (&self.lower, state.theta_lower)
@@ -284,7 +363,7 @@ impl Linkage {
             }
             best = best.min(size);
             if size <= TOLERANCE_M * 0.1 {
-                return Ok(x);
+                return self.with_rocker(x, guess);
             }
             let dx = j.lu().solve(&(-r)).ok_or(SolveError::Singular)?;
             if !dx.iter().all(|v| v.is_finite()) {
@@ -298,12 +377,30 @@ impl Linkage {
         }
         let size = self.residual(&x, input).amax();
         if size <= TOLERANCE_M {
-            Ok(x)
+            self.with_rocker(x, guess)
         } else {
             Err(SolveError::NoConvergence {
                 residual_m: best.min(size),
             })
         }
+    }
+
+    /// `x` with its rocker angle solved from the rod's length, from the
+    /// guess's angle (`x` as it is with direct actuation).
+    fn with_rocker(&self, mut x: State, guess: &State) -> Result<State, SolveError> {
+        if let Some(r) = &self.rocker {
+            x.theta_rocker = r.solve(&self.rod_outer(&x), guess.theta_rocker)?;
+        }
+        Ok(x)
+    }
+
+    /// The rod's length error in `state`, m (0 with direct actuation): the
+    /// rocker's constraint, solved by [`Linkage::solve`] with the five.
+    pub fn rocker_residual(&self, state: &State) -> f64 {
+        self.rocker.as_ref().map_or(0.0, |r| {
+            r.residual_and_slope(&self.rod_outer(state), state.theta_rocker)
+                .0
+        })
     }
 
     /// The rate of change of the unknowns with the driven wheel travel,
@@ -345,6 +442,20 @@ impl Linkage {
         let t = self.tangent(state, input)?;
         let p = self.pose(state, input);
         let c = &self.corner;
+        if let Some(r) = &self.rocker {
+            // the seats turn with the rocker: v = (a × (p − O))·dθ_R/dz
+            let rate = r.rate(
+                &self.rod_outer(state),
+                state.theta_rocker,
+                &self.rod_outer_velocity(state, &t),
+            )?;
+            let ratio =
+                |top: &Point, seat: &Point| (top - seat).normalize().dot(&r.velocity(seat)) * rate;
+            return Some((
+                ratio(&c.spring_upper, &p.spring_lower),
+                ratio(&c.damper_upper, &p.damper_lower),
+            ));
+        }
         let spring = -self
             .length_gradient(&c.spring_upper, &p.spring_lower)
             .dot(&t);

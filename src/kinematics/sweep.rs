@@ -90,6 +90,17 @@ fn walk(
 
 /// Says why the linkage cannot go on from `state`.
 pub(crate) fn diagnose(linkage: &Linkage, state: &State, input: &Input, e: SolveError) -> String {
+    if let (Some(r), SolveError::RockerOverCentre | SolveError::RockerUnreachable { .. }) =
+        (linkage.rocker(), e)
+    {
+        let leverage = r.leverage(&linkage.rod_outer(state), state.theta_rocker);
+        let rod = r.kind.as_str();
+        return format!(
+            "the {rod} and rocker: {e} (rocker at {:.1}° from design, the {rod} at {:.1}° to its inner end's path, 90° is over centre)",
+            state.theta_rocker.to_degrees(),
+            leverage.clamp(-1.0, 1.0).acos().to_degrees()
+        );
+    }
     let [lower, upper] = linkage.arm_inclinations(state, input);
     let worst = if lower.abs() > upper.abs() + 1e-9 {
         ("lower", lower)

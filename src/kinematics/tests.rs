@@ -32,6 +32,7 @@ pub(crate) fn parallelogram(f: f64) -> Corner {
         damper_lower: p(0.05, 0.3 + 0.4 * f, 0.2),
         damper_upper: p(0.05, 0.3 + 0.4 * f, 0.6),
         spring_arm: SpringArm::Lower,
+        rocker: None,
         wheel_center: p(0.0, 0.8, 0.3),
         spindle_inner: p(0.0, 0.7, 0.3),
         tire_radius_m: 0.3,
@@ -56,6 +57,7 @@ fn sla() -> Corner {
         damper_lower: p(0.03, 0.60, 0.13),
         damper_upper: p(0.05, 0.52, 0.66),
         spring_arm: SpringArm::Lower,
+        rocker: None,
         wheel_center: p(0.0, 0.80, 0.31),
         spindle_inner: p(0.0, 0.70, 0.31),
         tire_radius_m: 0.31,
@@ -80,6 +82,7 @@ fn car() -> Corner {
         damper_lower: p(0.0, 0.58, 0.15),
         damper_upper: p(-0.01, 0.55, 0.64),
         spring_arm: SpringArm::Lower,
+        rocker: None,
         wheel_center: p(0.0, 0.78, 0.31),
         spindle_inner: p(0.0, 0.70, 0.312),
         tire_radius_m: 0.31,
@@ -381,6 +384,7 @@ fn a_spring_on_the_upper_arm_has_the_motion_ratio_of_its_fraction_too() {
     for f in [0.4, 0.7] {
         let c = Corner {
             spring_arm: SpringArm::Upper,
+            rocker: None,
             spring_lower: p(0.0, 0.3 + 0.4 * f, 0.5),
             spring_upper: p(0.0, 0.3 + 0.4 * f, 0.9),
             damper_lower: p(0.0, 0.3 + 0.4 * f, 0.5),

@@ -20,6 +20,7 @@ pub mod reference_digest;
 pub mod sanity;
 pub mod suggest;
 pub mod validate;
+pub mod validate_actuation;
 pub mod validate_corner;
 pub mod validate_damping;
 pub mod validate_frame;

@@ -169,18 +169,21 @@ pub struct RawHardpoints {
     pub tierod_outer_m: [f64; 3],
     pub spring_lower_m: [f64; 3],
     pub spring_upper_m: [f64; 3],
-    #[serde(default = "lower")]
-    pub spring_arm: String,
+    pub spring_arm: Option<String>,
+    /// `"direct"` (default), `"pushrod"` or `"pullrod"`.
+    pub actuation: Option<String>,
+    /// `"lower_arm"`, `"upper_arm"` or `"upright"`.
+    pub pushrod_on: Option<String>,
+    pub pushrod_outer_m: Option<[f64; 3]>,
+    pub pushrod_inner_m: Option<[f64; 3]>,
+    pub rocker_pivot_m: Option<[f64; 3]>,
+    pub rocker_axis_m: Option<[f64; 3]>,
     pub damper_lower_m: Option<[f64; 3]>,
     pub damper_upper_m: Option<[f64; 3]>,
     pub wheel_center_m: [f64; 3],
     pub spindle_inner_m: [f64; 3],
     pub tire_radius_m: f64,
     pub tire_width_m: f64,
-}
-
-fn lower() -> String {
-    "lower".into()
 }
 
 #[derive(Debug, Deserialize)]

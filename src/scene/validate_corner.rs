@@ -7,7 +7,7 @@
 use super::error::{Checker, SceneError};
 use super::raw::{RawHardpoints, RawQuarterCar};
 use super::{DrawingGeometry, Hardpoints, QuarterCar};
-use crate::kinematics::corner::{self, Corner, Point, SpringArm, axis_point_at_x};
+use crate::kinematics::corner::{self, Corner, Point, RodMount, SpringArm, axis_point_at_x};
 use crate::kinematics::{Design, Rates, design};
 use crate::vehicle::joint_forces::JointGeometry;
 
@@ -22,7 +22,8 @@ pub struct CornerData {
     pub hardpoints: Hardpoints,
     /// Drawing geometry (front view, for the viewer).
     pub drawing: DrawingGeometry,
-    /// The spring seat along its arm in the front view, 0 (pivot) … 1 (ball joint).
+    /// The spring seat along its arm in the front view, 0 (pivot) … 1 (ball
+    /// joint): with a rocker the rod's outer end's (1: on the upright).
     pub seat_fraction: f64,
 }
 
@@ -43,19 +44,10 @@ fn point(c: &Checker, name: &str, p: [f64; 3]) -> Result<Point, SceneError> {
 
 /// Checks `[hardpoints]` and solves the corner at design.
 pub fn corner(c: &Checker, h: &RawHardpoints) -> Result<CornerData, SceneError> {
-    let p = |name: &str, v| point(c, name, v);
+    let p = |name: &str, v: [f64; 3]| point(c, name, v);
     let spring_lower = p("spring_lower_m", h.spring_lower_m)?;
     let spring_upper = p("spring_upper_m", h.spring_upper_m)?;
-    let spring_arm = match h.spring_arm.as_str() {
-        "lower" => SpringArm::Lower,
-        "upper" => SpringArm::Upper,
-        other => {
-            return Err(c.error(
-                "hardpoints.spring_arm",
-                format!("must be `lower` or `upper`, got `{other}`"),
-            ));
-        }
-    };
+    let (spring_arm, rocker) = super::validate_actuation::actuation(c, h, &p)?;
     let corner = Corner {
         lca_front: p("lca_front_m", h.lca_front_m)?,
         lca_rear: p("lca_rear_m", h.lca_rear_m)?,
@@ -78,6 +70,7 @@ pub fn corner(c: &Checker, h: &RawHardpoints) -> Result<CornerData, SceneError> 
             .transpose()?
             .unwrap_or(spring_upper),
         spring_arm,
+        rocker,
         wheel_center: p("wheel_center_m", h.wheel_center_m)?,
         spindle_inner: p("spindle_inner_m", h.spindle_inner_m)?,
         tire_radius_m: c.within("hardpoints.tire_radius_m", h.tire_radius_m, 0.05, 2.0)?,
@@ -94,6 +87,9 @@ pub fn corner(c: &Checker, h: &RawHardpoints) -> Result<CornerData, SceneError> 
             ),
         ));
     }
+    if let Some(r) = &corner.rocker {
+        super::validate_actuation::check_design(c, r)?;
+    }
     let design =
         design(&corner).map_err(|e| c.error("hardpoints.tierod_outer_m", e.to_string()))?;
     // the FE plane: each arm's pivot axis where it crosses its ball joint's transverse plane
@@ -106,7 +102,13 @@ pub fn corner(c: &Checker, h: &RawHardpoints) -> Result<CornerData, SceneError> 
         lower_inner_m: yz(lower_inner),
         lower_outer_m: yz(corner.lca_outer),
     };
-    let (inner, outer, key) = match spring_arm {
+    // the FE spring's seat: the spring's on its arm, or the rod's outer end
+    let (seat_arm, seat_point, seat_key) = match corner.rocker.map(|r| (r.mount, r.rod_outer)) {
+        None => (spring_arm, spring_lower, "spring_lower_m"),
+        Some((RodMount::UpperArm, p)) => (SpringArm::Upper, p, "pushrod_outer_m"),
+        Some((_, p)) => (SpringArm::Lower, p, "pushrod_outer_m"),
+    };
+    let (inner, outer, key) = match seat_arm {
         SpringArm::Lower => (
             hardpoints.lower_inner_m,
             hardpoints.lower_outer_m,
@@ -139,22 +141,33 @@ pub fn corner(c: &Checker, h: &RawHardpoints) -> Result<CornerData, SceneError> 
         }
     }
     let arm = [outer[0] - inner[0], outer[1] - inner[1]];
-    let seat = yz(spring_lower);
-    let seat_fraction = ((seat[0] - inner[0]) * arm[0] + (seat[1] - inner[1]) * arm[1])
-        / (arm[0] * arm[0] + arm[1] * arm[1]);
-    if !(0.05..=0.95).contains(&seat_fraction) {
+    let seat = yz(seat_point);
+    let on_upright = corner.rocker.is_some_and(|r| r.mount == RodMount::Upright);
+    let seat_fraction = if on_upright {
+        // a rod on the upright moves with the wheel: the FE spring acts at the ball joint
+        1.0
+    } else {
+        ((seat[0] - inner[0]) * arm[0] + (seat[1] - inner[1]) * arm[1])
+            / (arm[0] * arm[0] + arm[1] * arm[1])
+    };
+    if !on_upright && !(0.05..=0.95).contains(&seat_fraction) {
         return Err(c.error(
-            "hardpoints.spring_lower_m",
+            &format!("hardpoints.{seat_key}"),
             format!(
-                "in the front view the spring seat must lie between 5 % and 95 % of the way along the {} arm (the FE model puts a node there), got {:.1} % (from the {key} side)",
-                spring_arm.as_str(),
+                "in the front view the {} must lie between 5 % and 95 % of the way along the {} arm (the FE model puts a node there), got {:.1} % (from the {key} side)",
+                if corner.rocker.is_some() { "pushrod's outer end" } else { "spring seat" },
+                seat_arm.as_str(),
                 100.0 * seat_fraction
             ),
         ));
     }
     if design.spring_motion_ratio.is_nan() || design.spring_motion_ratio.abs() <= 1e-3 {
         return Err(c.error(
-            "hardpoints.spring_upper_m",
+            if corner.rocker.is_some() {
+                "hardpoints.spring_lower_m"
+            } else {
+                "hardpoints.spring_upper_m"
+            },
             format!(
                 "the spring's motion ratio at design is {:.2e}: the spring does not act on the wheel",
                 design.spring_motion_ratio
@@ -249,7 +262,10 @@ pub fn quarter_car(
         spring_rate_n_per_m: k,
         tire_rate_n_per_m: c.positive("quarter_car.tire_rate_n_per_m", q.tire_rate_n_per_m)?,
         spring_seat_fraction: data.seat_fraction,
-        spring_on_upper_arm: data.corner.spring_arm == SpringArm::Upper,
+        spring_on_upper_arm: match data.corner.rocker {
+            Some(r) => r.mount == RodMount::UpperArm,
+            None => data.corner.spring_arm == SpringArm::Upper,
+        },
         spring_motion_ratio: mr,
     };
     let rates = Rates::new(

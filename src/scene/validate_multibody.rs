@@ -100,6 +100,15 @@ pub fn multibody(
         }
         return Ok(None);
     };
+    if let Some(r) = &s.corner.rocker {
+        return Err(c.error(
+            "multibody",
+            format!(
+                "the multibody model carries direct actuation only (the spring and damper on an arm), but `hardpoints.actuation = \"{}\"`: leave `[multibody]` out of a scene with a rocker (docs/kinematics.md §8)",
+                r.kind.as_str()
+            ),
+        ));
+    }
     let q = &s.quarter_car;
     let body_mass_kg = match raw.body_mass_kg {
         Some(m) => c.positive("multibody.body_mass_kg", m)?,
