@@ -60,10 +60,12 @@ pub fn run() {
         });
         let load = s.quarter_car.body_mass_kg * s.vehicle.gravity_m_s2;
         let chain = per_point_us(reps, n, || {
-            black_box(
-                wishbone::kinematics::actuation::along(&link, black_box(&travel), bump, load)
-                    .unwrap(),
-            );
+            black_box(wishbone::kinematics::actuation::along(
+                &link,
+                black_box(&travel),
+                bump,
+                load,
+            ));
         });
         println!(
             "  {file:<28} bump sweep, {n} points of 1 mm: {solve:.2} µs per point solved, {outputs:.2} µs with outputs and motion ratios, {chain:.2} µs with the actuation chain ({}); one 50 mm solve from design {far:.2} µs",

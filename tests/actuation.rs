@@ -307,3 +307,26 @@ fn the_multibody_model_refuses_a_rocker() {
     assert_eq!(e.key, "multibody", "{e}");
     assert!(e.problem.contains("direct actuation only"), "{e}");
 }
+
+/// A rocker with a 12 mm arm to the rod goes over centre within 20 mm of
+/// wheel travel: `kinematics` keeps what it reached, names the rod and
+/// rocker as the reason and exits 3 (partial results).
+#[test]
+fn a_rocker_over_centre_stops_the_kinematics_sweep_naming_it() {
+    let path = scene_path("pushrod.toml");
+    let (out, _dir) = crate::util::run(&[
+        "kinematics",
+        path.to_str().unwrap(),
+        "--set",
+        "hardpoints.pushrod_inner_m=[0.0, 0.2698, 0.5069]",
+        "--bump-mm",
+        "-20:60",
+        "--json",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{err}");
+    assert!(
+        err.contains("--bump-mm") && err.contains("the pushrod and rocker: the"),
+        "{err}"
+    );
+}

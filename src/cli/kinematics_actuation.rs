@@ -6,7 +6,6 @@
 
 use crate::kinematics::actuation::{ActuationPoint, along, progression_percent};
 use crate::kinematics::solver::{Input, Linkage};
-use crate::kinematics::sweep::ReachError;
 use crate::scene::WishboneScene;
 use serde_json::{Value, json};
 use std::io::Write;
@@ -35,13 +34,14 @@ pub fn wheel_load_n(s: &WishboneScene) -> f64 {
     s.quarter_car.body_mass_kg * s.vehicle.gravity_m_s2
 }
 
-/// The actuation of `s` along the sweeps (travel m, roll rad, rack m).
+/// The actuation of `s` along the sweeps (travel m, roll rad, rack m);
+/// NaN beyond reach.
 pub fn sweeps(
     s: &WishboneScene,
     travel_m: &[f64],
     roll_rad: &[f64],
     rack_m: &[f64],
-) -> Result<ActuationSweeps, (&'static str, ReachError)> {
+) -> ActuationSweeps {
     let linkage = Linkage::new(&s.corner);
     let load = wheel_load_n(s);
     let bump = along(
@@ -52,8 +52,7 @@ pub fn sweeps(
             ..Input::default()
         },
         load,
-    )
-    .map_err(|e| ("bump", e))?;
+    );
     let roll = along(
         &linkage,
         roll_rad,
@@ -62,8 +61,7 @@ pub fn sweeps(
             ..Input::default()
         },
         load,
-    )
-    .map_err(|e| ("roll", e))?;
+    );
     let steer = along(
         &linkage,
         rack_m,
@@ -72,10 +70,9 @@ pub fn sweeps(
             ..Input::default()
         },
         load,
-    )
-    .map_err(|e| ("steer", e))?;
-    let design = along(&linkage, &[0.0], |_| Input::default(), load).map_err(|e| ("bump", e))?[0];
-    Ok(ActuationSweeps {
+    );
+    let design = along(&linkage, &[0.0], |_| Input::default(), load)[0];
+    ActuationSweeps {
         actuation: s.corner.actuation_name(),
         pushrod_on: s.corner.rocker.map(|r| r.mount.as_str()),
         wheel_load_n: load,
@@ -83,7 +80,7 @@ pub fn sweeps(
         bump,
         roll,
         steer,
-    })
+    }
 }
 
 fn num(v: f64) -> Value {

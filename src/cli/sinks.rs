@@ -27,6 +27,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Once};
 use std::time::{Duration, Instant};
 
+use super::Interrupted;
 use crate::dynamics::{Observer, Sample};
 
 /// The recording written when no sink is given and no viewer is on PATH.
@@ -51,18 +52,6 @@ pub struct SinkArgs {
     #[arg(long, value_name = "S", default_value_t = 3.0)]
     connect_timeout_s: f64,
 }
-
-/// The error of a run stopped by Ctrl-C before it recorded anything; exit 130.
-#[derive(Debug)]
-pub struct Interrupted;
-
-impl std::fmt::Display for Interrupted {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("interrupted")
-    }
-}
-
-impl std::error::Error for Interrupted {}
 
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 static HANDLER: Once = Once::new();
@@ -234,7 +223,7 @@ fn spawn_viewer(timeout: Duration) -> anyhow::Result<(String, GrpcSink)> {
 
 /// Whether a window can open: on Linux and the BSDs a `DISPLAY` or
 /// `WAYLAND_DISPLAY`; elsewhere assumed.
-fn has_display() -> bool {
+pub fn has_display() -> bool {
     if cfg!(any(
         target_os = "linux",
         target_os = "freebsd",
@@ -297,6 +286,17 @@ fn reach(url: &str, timeout: Duration) -> anyhow::Result<GrpcSink> {
 }
 
 impl SinkArgs {
+    /// Only `--save FILE`.
+    pub fn save_only(file: &Path) -> SinkArgs {
+        SinkArgs {
+            spawn: false,
+            save: Some(file.to_path_buf()),
+            stdout: false,
+            connect: None,
+            connect_timeout_s: 3.0,
+        }
+    }
+
     /// Checks and opens every sink asked for (or the default: spawn a viewer
     /// if one is on PATH, else save [`FALLBACK_RRD`]).
     pub fn open(&self) -> anyhow::Result<Sinks> {

@@ -18,7 +18,7 @@
 //! static force).
 
 use super::solver::{Input, Linkage, State};
-use super::sweep::{ReachError, sweep};
+use super::sweep::sweep_partial;
 
 /// The actuation of one pose.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -92,22 +92,27 @@ pub fn actuation(
 }
 
 /// The actuation along a sweep of the parameter mapped to an input by
-/// `input` (as [`super::sweep::sweep`]); a singular pose gives NaNs.
+/// `input` (as [`super::sweep::sweep_partial`]): a point beyond reach, or a
+/// singular pose, gives NaNs (the sweep's own outputs say why).
 pub fn along(
     linkage: &Linkage,
     values: &[f64],
     input: impl Fn(f64) -> Input,
     wheel_load_n: f64,
-) -> Result<Vec<ActuationPoint>, ReachError> {
-    let states = sweep(linkage, values, &input)?;
-    Ok(values
+) -> Vec<ActuationPoint> {
+    let (states, _) = sweep_partial(linkage, values, &input);
+    values
         .iter()
         .zip(&states)
-        .map(|(&v, st)| actuation(linkage, st, &input(v), wheel_load_n).unwrap_or(NAN_POINT))
-        .collect())
+        .map(|(&v, st)| {
+            st.and_then(|st| actuation(linkage, &st, &input(v), wheel_load_n))
+                .unwrap_or(NAN_POINT)
+        })
+        .collect()
 }
 
-const NAN_POINT: ActuationPoint = ActuationPoint {
+/// Every value NaN: a point beyond reach.
+pub const NAN_POINT: ActuationPoint = ActuationPoint {
     spring_motion_ratio: f64::NAN,
     damper_motion_ratio: f64::NAN,
     pushrod_ratio: f64::NAN,

@@ -60,24 +60,28 @@ impl RodKind {
     }
 }
 
-/// The part that carries the pushrod's (pullrod's) outer end.
+/// The part that carries the pushrod's (pullrod's) outer end: the lower
+/// arm (a pushrod's usual place), the upper arm (a pullrod's) or the upright.
+pub type RodMount = Part;
+
+/// A moving part of the corner that can carry a point (a drop link's end).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RodMount {
-    /// The lower control arm (a pushrod's usual place).
+pub enum Part {
+    /// The lower control arm (turns about its pivot axis).
     LowerArm,
-    /// The upper control arm (a pullrod's usual place).
+    /// The upper control arm.
     UpperArm,
-    /// The upright.
+    /// The upright (knuckle), a rigid body on the two ball joints.
     Upright,
 }
 
-impl RodMount {
-    /// `"lower_arm"`, `"upper_arm"` or `"upright"`, the scene's words.
+impl Part {
+    /// The scene word: `"lower_arm"`, `"upper_arm"`, `"upright"`.
     pub fn as_str(self) -> &'static str {
         match self {
-            RodMount::LowerArm => "lower_arm",
-            RodMount::UpperArm => "upper_arm",
-            RodMount::Upright => "upright",
+            Part::LowerArm => "lower_arm",
+            Part::UpperArm => "upper_arm",
+            Part::Upright => "upright",
         }
     }
 }

@@ -167,6 +167,8 @@ pub fn attach(model: &mut Model, s: &WishboneScene) -> Result<(), SuspensionErro
             &outputs.suspension_deflection.weights
                 * (mr / s.quarter_car.spring_seat_fraction / seat_to_probe)
         }
+        // the multibody's linear model carries its own damper line
+        ModelKind::Multibody => outputs.suspension_deflection.weights.clone(),
     };
     let damper = match &s.damper {
         None => None,
