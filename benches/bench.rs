@@ -323,6 +323,7 @@ fn presentation() {
         scene: s,
         models: &models,
         analyses: &a,
+        bump_travel_m: None,
     };
     println!("figures, 1600×900 (best of 5):");
     for name in ["bode", "mode_sheet", "comfort", "displacements_fe_80kmh"] {

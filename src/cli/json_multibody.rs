@@ -214,9 +214,10 @@ pub fn solve_wanted(
     if !wanted.is_empty() && !named {
         return Ok(None);
     }
-    if let (true, crate::scene::SceneKind::DoubleWishbone(s)) = (named, &scene.kind) {
-        if let Some(r) = &s.corner.rocker {
-            return Err(crate::scene::SceneError {
+    if let (true, crate::scene::SceneKind::DoubleWishbone(s)) = (named, &scene.kind)
+        && let Some(r) = &s.corner.rocker
+    {
+        return Err(crate::scene::SceneError {
                 file: scene.file.clone(),
                 key: "hardpoints.actuation".into(),
                 problem: format!(
@@ -225,7 +226,6 @@ pub fn solve_wanted(
                 ),
             }
             .into());
-        }
     }
     match crate::scene::build::solve_multibody(scene).transpose()? {
         None if named => Err(crate::scene::SceneError {

@@ -70,10 +70,10 @@ pub fn wishbone_spec(s: &WishboneScene) -> WishboneSpec {
 /// their own motion ratio ([`super::build_suspension::attach`]).
 pub fn spring_compression_probe(model: &mut Model, s: &WishboneScene) {
     let scale = spring_probe_scale(s);
-    if scale != 1.0 {
-        if let Some(o) = model.outputs.as_mut() {
-            o.suspension_deflection.weights *= scale;
-        }
+    if scale != 1.0
+        && let Some(o) = model.outputs.as_mut()
+    {
+        o.suspension_deflection.weights *= scale;
     }
 }
 

@@ -10,12 +10,15 @@ use super::raw::RawHardpoints;
 use crate::kinematics::corner::{Point, Rocker, RodKind, RodMount, SpringArm};
 use crate::kinematics::rocker::RockerLink;
 
+/// Reads a point key (`name`, its value) into a checked point.
+pub type PointReader<'a> = &'a dyn Fn(&str, [f64; 3]) -> Result<Point, SceneError>;
+
 /// The spring's arm (direct actuation) and the rod and rocker (`None`:
 /// direct actuation), from `[hardpoints]`; `point` reads a point key.
 pub fn actuation(
     c: &Checker,
     h: &RawHardpoints,
-    point: &dyn Fn(&str, [f64; 3]) -> Result<Point, SceneError>,
+    point: PointReader,
 ) -> Result<(SpringArm, Option<Rocker>), SceneError> {
     let rod_keys = [
         ("pushrod_on", h.pushrod_on.is_some()),
