@@ -1,6 +1,7 @@
 //! The integration tests, one binary, grouped by intent. Unit tests of the
 //! numerical kernels live next to the code (`cargo test --lib`).
 
+mod actuation;
 mod analysis;
 mod animation_timing;
 mod anti_roll_bar;

@@ -101,6 +101,8 @@ pub struct Kinematics {
     pub unreached: Vec<Unreached>,
     /// The sweeps' parameters: bump travel (m), roll (rad), rack travel (m).
     pub grids: [Vec<f64>; 3],
+    /// The actuation (motion ratios, pushrod and rocker) along the sweeps.
+    pub actuation: super::kinematics_actuation::ActuationSweeps,
 }
 
 /// A sweep that stopped short of its range.
@@ -221,6 +223,7 @@ pub fn run(args: &KinematicsArgs) -> anyhow::Result<ExitCode> {
             Some(vec![None; roll.len()])
         }
     };
+    let actuation = super::kinematics_actuation::sweeps(&s, &grids[0], &grids[1], &grids[2]);
     let k = Kinematics {
         bump,
         roll,
@@ -228,6 +231,7 @@ pub fn run(args: &KinematicsArgs) -> anyhow::Result<ExitCode> {
         steer,
         unreached,
         grids,
+        actuation,
         context: ctx,
         scene: s,
     };
@@ -347,6 +351,7 @@ fn to_json(k: &Kinematics) -> Value {
             "steer_right_deg": scol(&|p| json!(deg(p.steer_right_rad))),
             "ackermann_percent": scol(&|p| opt(Some(p.ackermann_percent))),
         },
+        "actuation": super::kinematics_actuation::to_json(&k.actuation),
     });
     if let (Some(a), Some(bar)) = (&k.scene.anti_roll_bar, &k.bar_roll) {
         doc["axle_roll"] = super::json_roll::axle_roll(a);
@@ -373,7 +378,7 @@ fn to_json(k: &Kinematics) -> Value {
 }
 
 /// The CSV columns after `sweep`; a sweep leaves the others empty.
-const CSV_COLUMNS: [&str; 25] = [
+const CSV_COLUMNS: [&str; 31] = [
     "travel_m",
     "roll_deg",
     "rack_m",
@@ -399,6 +404,12 @@ const CSV_COLUMNS: [&str; 25] = [
     "steer_left_deg",
     "steer_right_deg",
     "ackermann_percent",
+    "pushrod_ratio",
+    "rocker_ratio",
+    "rocker_angle_deg",
+    "spring_force_n",
+    "pushrod_force_n",
+    "rocker_pivot_force_n",
 ];
 
 fn cell(v: Option<f64>) -> String {
@@ -428,7 +439,8 @@ fn write_csv(w: &mut dyn Write, k: &Kinematics) -> std::io::Result<()> {
             .collect();
         writeln!(w, "{sweep},{}", cells.join(","))
     };
-    for (p, &z) in k.bump.iter().zip(&k.grids[0]) {
+    let extra = super::kinematics_actuation::csv_values;
+    for ((p, &z), a) in k.bump.iter().zip(&k.grids[0]).zip(&k.actuation.bump) {
         let Some(p) = p else {
             row(w, "bump", &[("travel_m", Some(z))])?;
             continue;
@@ -439,26 +451,36 @@ fn write_csv(w: &mut dyn Write, k: &Kinematics) -> std::io::Result<()> {
             w,
             "bump",
             &[
-                ("travel_m", Some(p.travel_m)),
-                ("camber_deg", Some(deg(m.camber_rad))),
-                ("toe_deg", Some(deg(m.toe_rad))),
-                ("caster_deg", Some(deg(m.caster_rad))),
-                ("kingpin_deg", Some(deg(m.kingpin_rad))),
-                ("scrub_radius_m", Some(m.scrub_radius_m)),
-                ("mechanical_trail_m", Some(m.mechanical_trail_m)),
-                ("half_track_change_m", Some(p.half_track_change_m)),
-                ("wheel_recession_m", Some(p.wheel_recession_m)),
-                ("roll_centre_height_m", m.roll_centre_height_m()),
-                ("fv_instant_centre_y_m", ic.map(|c| c[0])),
-                ("fv_instant_centre_z_m", ic.map(|c| c[1])),
-                ("anti_dive_percent", Some(p.anti_dive_percent)),
-                ("spring_motion_ratio", Some(p.spring_motion_ratio)),
-                ("damper_motion_ratio", Some(p.damper_motion_ratio)),
-                ("wheel_rate_n_per_m", Some(p.wheel_rate_n_per_m)),
-            ],
+                &[
+                    ("travel_m", Some(p.travel_m)),
+                    ("camber_deg", Some(deg(m.camber_rad))),
+                    ("toe_deg", Some(deg(m.toe_rad))),
+                    ("caster_deg", Some(deg(m.caster_rad))),
+                    ("kingpin_deg", Some(deg(m.kingpin_rad))),
+                    ("scrub_radius_m", Some(m.scrub_radius_m)),
+                    ("mechanical_trail_m", Some(m.mechanical_trail_m)),
+                    ("half_track_change_m", Some(p.half_track_change_m)),
+                    ("wheel_recession_m", Some(p.wheel_recession_m)),
+                    ("roll_centre_height_m", m.roll_centre_height_m()),
+                    ("fv_instant_centre_y_m", ic.map(|c| c[0])),
+                    ("fv_instant_centre_z_m", ic.map(|c| c[1])),
+                    ("anti_dive_percent", Some(p.anti_dive_percent)),
+                    ("spring_motion_ratio", Some(p.spring_motion_ratio)),
+                    ("damper_motion_ratio", Some(p.damper_motion_ratio)),
+                    ("wheel_rate_n_per_m", Some(p.wheel_rate_n_per_m)),
+                ][..],
+                &extra(a)[..],
+            ]
+            .concat(),
         )?;
     }
-    for (i, (p, &phi)) in k.roll.iter().zip(&k.grids[1]).enumerate() {
+    for (i, ((p, &phi), a)) in k
+        .roll
+        .iter()
+        .zip(&k.grids[1])
+        .zip(&k.actuation.roll)
+        .enumerate()
+    {
         let Some(p) = p else {
             row(w, "roll", &[("roll_deg", Some(deg(phi)))])?;
             continue;
@@ -468,19 +490,23 @@ fn write_csv(w: &mut dyn Write, k: &Kinematics) -> std::io::Result<()> {
             w,
             "roll",
             &[
-                ("roll_deg", Some(deg(p.roll_rad))),
-                ("camber_deg", Some(deg(p.left.camber_rad))),
-                ("toe_deg", Some(deg(p.left.toe_rad))),
-                ("camber_right_deg", Some(deg(p.right.camber_rad))),
-                ("toe_right_deg", Some(deg(p.right.toe_rad))),
-                ("roll_centre_y_m", p.roll_centre.map(|c| c[0])),
-                ("roll_centre_height_m", p.roll_centre.map(|c| c[1])),
-                ("bar_twist_deg", bar.map(|b| deg(b.twist_rad))),
-                ("drop_link_force_n", bar.map(|b| b.drop_link_force_n)),
-            ],
+                &[
+                    ("roll_deg", Some(deg(p.roll_rad))),
+                    ("camber_deg", Some(deg(p.left.camber_rad))),
+                    ("toe_deg", Some(deg(p.left.toe_rad))),
+                    ("camber_right_deg", Some(deg(p.right.camber_rad))),
+                    ("toe_right_deg", Some(deg(p.right.toe_rad))),
+                    ("roll_centre_y_m", p.roll_centre.map(|c| c[0])),
+                    ("roll_centre_height_m", p.roll_centre.map(|c| c[1])),
+                    ("bar_twist_deg", bar.map(|b| deg(b.twist_rad))),
+                    ("drop_link_force_n", bar.map(|b| b.drop_link_force_n)),
+                ][..],
+                &extra(a)[..],
+            ]
+            .concat(),
         )?;
     }
-    for (p, &r) in k.steer.iter().zip(&k.grids[2]) {
+    for ((p, &r), a) in k.steer.iter().zip(&k.grids[2]).zip(&k.actuation.steer) {
         let Some(p) = p else {
             row(w, "steer", &[("rack_m", Some(r))])?;
             continue;
@@ -489,13 +515,17 @@ fn write_csv(w: &mut dyn Write, k: &Kinematics) -> std::io::Result<()> {
             w,
             "steer",
             &[
-                ("rack_m", Some(p.rack_m)),
-                ("toe_left_deg", Some(deg(p.toe_left_rad))),
-                ("toe_right_deg", Some(deg(p.toe_right_rad))),
-                ("steer_left_deg", Some(deg(p.steer_left_rad))),
-                ("steer_right_deg", Some(deg(p.steer_right_rad))),
-                ("ackermann_percent", Some(p.ackermann_percent)),
-            ],
+                &[
+                    ("rack_m", Some(p.rack_m)),
+                    ("toe_left_deg", Some(deg(p.toe_left_rad))),
+                    ("toe_right_deg", Some(deg(p.toe_right_rad))),
+                    ("steer_left_deg", Some(deg(p.steer_left_rad))),
+                    ("steer_right_deg", Some(deg(p.steer_right_rad))),
+                    ("ackermann_percent", Some(p.ackermann_percent)),
+                ][..],
+                &extra(a)[..],
+            ]
+            .concat(),
         )?;
     }
     Ok(())
@@ -608,6 +638,7 @@ fn print_table(w: &mut dyn Write, title: &str, k: &Kinematics) -> std::io::Resul
         )?;
     }
     beyond(w, "bump")?;
+    super::kinematics_actuation::print(w, &k.actuation, &k.grids[0])?;
     writeln!(w, "\nRoll")?;
     write!(
         w,

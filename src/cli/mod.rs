@@ -17,6 +17,7 @@ mod json;
 mod json_multibody;
 mod json_roll;
 mod kinematics;
+mod kinematics_actuation;
 mod load_sweep;
 mod loads;
 mod merge;

@@ -17,6 +17,7 @@
 //!
 //! No viewer types here: the module uses nalgebra only.
 
+pub mod actuation;
 pub mod anti_roll_bar;
 pub mod axle_roll;
 pub mod corner;
@@ -24,6 +25,7 @@ pub mod curves;
 pub mod design;
 pub mod follow;
 pub mod metrics;
+pub mod rocker;
 pub mod scene;
 pub mod solver;
 pub mod sweep;
@@ -33,5 +35,7 @@ pub use design::{Design, Rates, design};
 
 #[cfg(test)]
 pub(crate) mod tests;
+#[cfg(test)]
+mod tests_rocker;
 #[cfg(test)]
 mod tests_roll;
