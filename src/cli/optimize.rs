@@ -16,7 +16,7 @@ use crate::sweep::link;
 use anyhow::Context;
 use clap::Args;
 use serde_json::{Value, json};
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -109,17 +109,7 @@ pub fn run(args: &OptimizeArgs) -> anyhow::Result<ExitCode> {
 
 /// A progress bar of evaluations on a terminal, hidden otherwise.
 fn progress_bar(len: u64) -> indicatif::ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return indicatif::ProgressBar::hidden();
-    }
-    let bar = indicatif::ProgressBar::new(len);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{bar:40} {pos} evaluations (at most {len}), {elapsed}",
-        )
-        .expect("valid template"),
-    );
-    bar
+    super::output::progress_bar(len, "{bar:40} {pos} evaluations (at most {len}), {elapsed}")
 }
 
 /// Writes the optimised scene to `out`: the scene text with `--set` and the

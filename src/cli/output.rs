@@ -57,3 +57,15 @@ impl AtomicFile {
         Ok(())
     }
 }
+
+/// A progress bar of `len` steps drawn with `template` on stderr when it is
+/// a terminal, hidden otherwise (a pipe or a CI log gets no bar).
+pub fn progress_bar(len: u64, template: &str) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(len);
+    bar.set_style(indicatif::ProgressStyle::with_template(template).expect("valid template"));
+    bar
+}

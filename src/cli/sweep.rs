@@ -18,7 +18,6 @@ use crate::sweep::spec::parse_axis;
 use crate::sweep::table::Row;
 use anyhow::Context;
 use clap::Args;
-use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -295,17 +294,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
 
 /// A progress bar with ETA on a terminal, hidden otherwise.
 fn progress_bar(len: u64) -> indicatif::ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return indicatif::ProgressBar::hidden();
-    }
-    let bar = indicatif::ProgressBar::new(len);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{bar:40} {pos}/{len} variants, {per_sec:0}, ETA {eta}",
-        )
-        .expect("valid template"),
-    );
-    bar
+    super::output::progress_bar(len, "{bar:40} {pos}/{len} variants, {per_sec:0}, ETA {eta}")
 }
 
 /// The time response of variant `id`'s `model` at the scene's first speed
