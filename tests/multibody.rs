@@ -12,15 +12,25 @@ use serde_json::Value;
 
 const G: f64 = 9.81;
 
-fn scene() -> String {
+pub(crate) fn scene() -> String {
     scene_path("passenger_car.toml")
         .to_str()
         .unwrap()
         .to_string()
 }
 
-fn thesis() -> String {
+pub(crate) fn thesis() -> String {
     scene_path("thesis.toml").to_str().unwrap().to_string()
+}
+
+/// The `--set` overrides that make both arms massless (and inertia-free).
+pub(crate) fn massless_arms() -> (String, String) {
+    let massless = |arm: &str| {
+        format!(
+            "multibody.{arm}={{mass_kg=0.0,com_m=[0.0,0.3,0.3],inertia_kg_m2=[0.0,0.0,0.0,0.0,0.0,0.0]}}"
+        )
+    };
+    (massless("lower_arm"), massless("upper_arm"))
 }
 
 fn v3(v: &Value) -> [f64; 3] {
@@ -130,12 +140,7 @@ fn loads_statics_balance_every_part() {
 /// gravity: the multibody's frequencies equal the rigid model's closed form.
 #[test]
 fn modes_match_the_rigid_closed_form_on_the_thesis_corner() {
-    let massless = |arm: &str| {
-        format!(
-            "multibody.{arm}={{mass_kg=0.0,com_m=[0.0,0.3,0.3],inertia_kg_m2=[0.0,0.0,0.0,0.0,0.0,0.0]}}"
-        )
-    };
-    let (lower, upper) = (massless("lower_arm"), massless("upper_arm"));
+    let (lower, upper) = massless_arms();
     let doc = run_json(&[
         "modes",
         &thesis(),

@@ -7,20 +7,10 @@
 //! integrated in time), and the thesis scene without a `[multibody]` table
 //! keeps its three models.
 
-use crate::util::{rel, run, run_json, scene_path};
+use crate::multibody::{scene as passenger, thesis};
+use crate::util::{rel, run, run_json};
 use serde_json::Value;
 use std::f64::consts::TAU;
-
-fn passenger() -> String {
-    scene_path("passenger_car.toml")
-        .to_str()
-        .unwrap()
-        .to_string()
-}
-
-fn thesis() -> String {
-    scene_path("thesis.toml").to_str().unwrap().to_string()
-}
 
 fn names(doc: &Value) -> Vec<String> {
     doc["models"]
@@ -112,12 +102,7 @@ fn channel(m: &Value, key: &str, j: usize) -> C {
 /// point to 1e-6.
 #[test]
 fn the_multibody_frf_equals_the_rigid_models_on_the_massless_parallelogram() {
-    let massless = |arm: &str| {
-        format!(
-            "multibody.{arm}={{mass_kg=0.0,com_m=[0.0,0.3,0.3],inertia_kg_m2=[0.0,0.0,0.0,0.0,0.0,0.0]}}"
-        )
-    };
-    let (lower, upper) = (massless("lower_arm"), massless("upper_arm"));
+    let (lower, upper) = crate::multibody::massless_arms();
     let doc = run_json(&[
         "frf",
         &thesis(),
